@@ -1,0 +1,48 @@
+#include "cli_common.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include <bdpgo/io/dataset.hpp>
+
+namespace bdpgo::cli {
+
+void AddCommonOptions(CLI::App* command, CommonOptions* options) {
+  command->add_flag("--json", options->json, "Print one JSON object instead of the summary");
+}
+
+int ReportError(const Status& status) {
+  fmt::print(stderr, "bdpgo: error: {}\n", status.message());
+  switch (status.code()) {
+    case StatusCode::kParseError:
+    case StatusCode::kInvalidArgument:
+    case StatusCode::kNotFound:
+    case StatusCode::kIoError:
+      return kExitBadInput;
+    default:
+      return kExitFailure;
+  }
+}
+
+Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::ReadOptions& options) {
+  io::ReadReport report;
+  Result<AnyPoseGraph> graph = io::LoadDataset(path, options, &report);
+  if (graph.ok()) {
+    for (const std::string& warning : report.warnings) {
+      fmt::print(stderr, "bdpgo: warning: {}: {}\n", path.string(), warning);
+    }
+  }
+  return graph;
+}
+
+void PrintJson(const nlohmann::json& document) { std::cout << document.dump(2) << std::endl; }
+
+std::filesystem::path GroundTruthPathFor(const std::filesystem::path& output) {
+  std::filesystem::path truth = output;
+  truth.replace_filename(output.stem().string() + "_gt" + output.extension().string());
+  return truth;
+}
+
+}  // namespace bdpgo::cli

@@ -1,0 +1,14 @@
+// The subcommands of `bdpgo`. Each Add…Command registers its subcommand on `app`; when the
+// subcommand runs, its callback stores the process exit code in *exit_code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace bdpgo::cli {
+
+void AddInfoCommand(CLI::App* app, int* exit_code);
+void AddGenerateCommand(CLI::App* app, int* exit_code);
+void AddSolveCommand(CLI::App* app, int* exit_code);
+void AddDemoCommand(CLI::App* app, int* exit_code);
+
+}  // namespace bdpgo::cli

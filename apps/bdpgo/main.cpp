@@ -1,0 +1,24 @@
+// bdpgo: the command-line program. This is the only place that parses argv.
+#include <CLI/CLI.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "bdpgo: balanced distributed pose graph optimization for robot swarms.\n"
+      "Run 'bdpgo COMMAND --help' for the options of a command."};
+  app.require_subcommand(1);
+  int exit_code = bdpgo::cli::kExitOk;
+  bdpgo::cli::AddInfoCommand(&app, &exit_code);
+  bdpgo::cli::AddGenerateCommand(&app, &exit_code);
+  bdpgo::cli::AddSolveCommand(&app, &exit_code);
+  bdpgo::cli::AddDemoCommand(&app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? bdpgo::cli::kExitOk : bdpgo::cli::kExitBadInput;
+  }
+  return exit_code;
+}

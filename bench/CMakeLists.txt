@@ -1,0 +1,1 @@
+# google-benchmark micro benchmarks (filled in by the benchmark issues).

@@ -1,0 +1,50 @@
+// Time as the algorithms see it. The agent and the runners ask a Clock, so the same code runs on
+// the wall clock in a real swarm and on simulated time in the discrete-event simulator.
+#pragma once
+
+#include <chrono>
+
+namespace bdpgo {
+
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  // Seconds since an arbitrary, fixed origin; never decreases.
+  [[nodiscard]] virtual double Now() const = 0;
+};
+
+// The operating system's monotonic clock.
+class SteadyClock final : public Clock {
+ public:
+  [[nodiscard]] double Now() const override {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+};
+
+// A clock that moves only when told to: simulated time, and deterministic tests.
+class ManualClock final : public Clock {
+ public:
+  explicit ManualClock(double start = 0.0) : now_(start) {}
+  [[nodiscard]] double Now() const override { return now_; }
+  // Moves time forward; moving it backwards is a programmer error.
+  void AdvanceTo(double time);
+  void Advance(double seconds) { AdvanceTo(now_ + seconds); }
+
+ private:
+  double now_;
+};
+
+// Measures the wall time of a scope of work, for the Summary structs.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  [[nodiscard]] double ElapsedSeconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace bdpgo

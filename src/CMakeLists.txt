@@ -1,0 +1,16 @@
+bdpgo_add_module(core
+  SOURCES core/assert.cpp core/clock.cpp core/costs.cpp core/pose.cpp core/pose_graph.cpp
+          core/rng.cpp core/status.cpp core/types.cpp
+  DEPS Eigen3::Eigen fmt::fmt)
+
+bdpgo_add_module(io
+  SOURCES io/dataset.cpp io/g2o_reader.cpp io/g2o_writer.cpp io/initial_values.cpp
+          io/multi_robot.cpp io/generators/grid3d.cpp io/generators/manhattan.cpp
+          io/generators/registry.cpp io/generators/sphere.cpp io/generators/synthesis.cpp
+          io/generators/torus.cpp
+  DEPS bdpgo::core spdlog::spdlog)
+
+bdpgo_add_module(solver
+  SOURCES solver/central.cpp solver/chi2_problem.cpp solver/chordal_initialization.cpp
+          solver/chordal_problem.cpp solver/summary.cpp solver/trajectory_error.cpp
+  DEPS bdpgo::core Ceres::ceres)
