@@ -11,6 +11,6 @@ bdpgo_add_module(io
   DEPS bdpgo::core spdlog::spdlog)
 
 bdpgo_add_module(solver
-  SOURCES solver/central.cpp solver/chi2_problem.cpp solver/chordal_initialization.cpp
-          solver/chordal_problem.cpp solver/summary.cpp solver/trajectory_error.cpp
+  SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/pose_problem.cpp
+          solver/summary.cpp solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)

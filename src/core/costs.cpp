@@ -102,7 +102,7 @@ Tangent<3> Chi2Error<3>(const Pose<3>& pose_i, const Pose<3>& pose_j, const Pose
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   Tangent<3> e;
   e.head<3>() = delta.translation();
-  e.tail<3>() = q.vec();
+  e.tail<3>() = So3Log(delta.rotation());
   return e;
 }
 

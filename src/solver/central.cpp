@@ -11,8 +11,7 @@
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 
-#include "solver/chi2_problem.hpp"
-#include "solver/chordal_problem.hpp"
+#include "solver/pose_problem.hpp"
 
 namespace bdpgo::solver {
 namespace {
@@ -62,8 +61,8 @@ ceres::Solver::Options CeresOptions(const CentralOptions& options) {
 }
 
 // Runs LM on `problem` and fills the iteration part of the summary.
-template <typename Problem>
-void RunLevenbergMarquardt(const CentralOptions& options, Problem* problem, Summary* summary) {
+template <int D>
+void RunLevenbergMarquardt(const CentralOptions& options, detail::PoseProblem<D>* problem, Summary* summary) {
   ceres::Solver::Summary ceres_summary;
   const Stopwatch watch;
   ceres::Solve(CeresOptions(options), &problem->problem(), &ceres_summary);
@@ -131,16 +130,9 @@ Result<Summary> SolveCentral(PoseGraph<D>* graph, const CentralOptions& options)
     return summary;
   }
   const std::vector<bool> anchors = GaugeAnchors(*graph);
-  std::vector<Pose<D>> solution;
-  if (options.cost == CostType::kChi2) {
-    detail::Chi2Problem<D> problem(*graph, start, anchors);
-    RunLevenbergMarquardt(options, &problem, &summary);
-    solution = problem.Poses();
-  } else {
-    detail::ChordalProblem<D> problem(*graph, start, anchors);
-    RunLevenbergMarquardt(options, &problem, &summary);
-    solution = problem.Poses();
-  }
+  detail::PoseProblem<D> problem(*graph, options.cost, start, anchors);
+  RunLevenbergMarquardt(options, &problem, &summary);
+  const std::vector<Pose<D>> solution = problem.Poses();
   if (!summary.IsSolutionUsable()) return summary;  // the graph keeps its input values
   summary.final = Evaluate(*graph, solution);
   graph->SetPoses(solution);

@@ -1,4 +1,6 @@
-#include "solver/chi2_problem.hpp"
+#include "solver/pose_problem.hpp"
+
+#include <cmath>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -6,22 +8,30 @@
 #include <ceres/manifold.h>
 #include <ceres/rotation.h>
 
+#include <bdpgo/core/costs.hpp>
+
 namespace bdpgo::solver::detail {
 namespace {
 
-// S with SᵀS = Ω, so that ‖S e‖² = eᵀΩe.
-template <int N>
-Eigen::Matrix<double, N, N> SqrtInformation(const Eigen::Matrix<double, N, N>& information) {
-  return information.llt().matrixU();
+// S such that ‖S·e‖² is the edge's cost (see the header).
+template <int D>
+Information<D> ResidualWeight(const Edge<D>& edge, CostType cost) {
+  if (cost == CostType::kChi2) return edge.information.llt().matrixU();
+  const ChordalWeight w = SeSyncWeight<D>(edge.information);
+  Information<D> s = Information<D>::Zero();
+  s.template topLeftCorner<D, D>().diagonal().setConstant(std::sqrt(w.tau));
+  constexpr int kRot = kRotationDim<D>;
+  s.template bottomRightCorner<kRot, kRot>().diagonal().setConstant(std::sqrt(2.0 * w.kappa));
+  return s;
 }
 
-// g2o EDGE_SE2 error: Δ = Z⁻¹ T_i⁻¹ T_j, e = [t(Δ); wrap(θ(Δ))].
-class PlanarChi2Residual {
+class PlanarResidual {
  public:
-  PlanarChi2Residual(const Pose<2>& measurement, const Information<2>& information)
+  PlanarResidual(const Pose<2>& measurement, CostType cost, const Information<2>& weight)
       : measurement_translation_(measurement.translation()),
         measurement_angle_(Angle(measurement.rotation())),
-        sqrt_information_(SqrtInformation<3>(information)) {}
+        cost_(cost),
+        weight_(weight) {}
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* residual) const {
@@ -36,26 +46,29 @@ class PlanarChi2Residual {
     const double cm = std::cos(measurement_angle_);
     const double sm = std::sin(measurement_angle_);
     const T dtheta = b[2] - a[2] - measurement_angle_;
+    const T rotation_error = cost_ == CostType::kChi2 ? ceres::atan2(sin(dtheta), cos(dtheta))
+                                                     : T(2) * sin(dtheta / T(2));
     Eigen::Matrix<T, 3, 1> e;
-    e << cm * tx + sm * ty, -sm * tx + cm * ty, ceres::atan2(sin(dtheta), cos(dtheta));
+    e << cm * tx + sm * ty, -sm * tx + cm * ty, rotation_error;
     Eigen::Map<Eigen::Matrix<T, 3, 1>> r(residual);
-    r = sqrt_information_.cast<T>() * e;
+    r = weight_.cast<T>() * e;
     return true;
   }
 
  private:
   Eigen::Vector2d measurement_translation_;
   double measurement_angle_;
-  Eigen::Matrix3d sqrt_information_;
+  CostType cost_;
+  Information<2> weight_;
 };
 
-// g2o EDGE_SE3:QUAT error: Δ = Z⁻¹ T_i⁻¹ T_j, e = [t(Δ); q_vec(Δ)] with q(Δ)_w ≥ 0.
-class SpatialChi2Residual {
+class SpatialResidual {
  public:
-  SpatialChi2Residual(const Pose<3>& measurement, const Information<3>& information)
+  SpatialResidual(const Pose<3>& measurement, CostType cost, const Information<3>& weight)
       : inverse_rotation_(Eigen::Quaterniond(measurement.rotation()).conjugate()),
         measurement_translation_(measurement.translation()),
-        sqrt_information_(SqrtInformation<6>(information)) {}
+        cost_(cost),
+        weight_(weight) {}
 
   template <typename T>
   bool operator()(const T* ti, const T* qi, const T* tj, const T* qj, T* residual) const {
@@ -67,25 +80,33 @@ class SpatialChi2Residual {
     const Eigen::Quaternion<T> rot_i_inverse = rot_i.conjugate();
     const Eigen::Quaternion<T> m_inverse = inverse_rotation_.cast<T>();
     const Eigen::Quaternion<T> q_delta = m_inverse * (rot_i_inverse * rot_j);
-    const Vector3T t_delta = m_inverse * (rot_i_inverse * (pj - pi) - measurement_translation_.cast<T>());
     Eigen::Matrix<T, 6, 1> e;
-    e.template head<3>() = t_delta;
-    e.template tail<3>() = q_delta.w() < T(0) ? Vector3T(-q_delta.vec()) : Vector3T(q_delta.vec());
+    e.template head<3>() = m_inverse * (rot_i_inverse * (pj - pi) - measurement_translation_.cast<T>());
+    if (cost_ == CostType::kChi2) {
+      const T wxyz[4] = {q_delta.w(), q_delta.x(), q_delta.y(), q_delta.z()};
+      T rotation_vector[3];
+      ceres::QuaternionToAngleAxis(wxyz, rotation_vector);
+      e.template tail<3>() = Vector3T(rotation_vector[0], rotation_vector[1], rotation_vector[2]);
+    } else {
+      e.template tail<3>() = T(2) * q_delta.vec();  // the sign of q is irrelevant to ‖·‖
+    }
     Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residual);
-    r = sqrt_information_.cast<T>() * e;
+    r = weight_.cast<T>() * e;
     return true;
   }
 
  private:
   Eigen::Quaterniond inverse_rotation_;
   Eigen::Vector3d measurement_translation_;
-  Eigen::Matrix<double, 6, 6> sqrt_information_;
+  CostType cost_;
+  Information<3> weight_;
 };
 
 }  // namespace
 
 template <>
-Chi2Problem<2>::Chi2Problem(const PoseGraph<2>& graph,
+PoseProblem<2>::PoseProblem(const PoseGraph<2>& graph,
+                            CostType cost,
                             const std::vector<Pose<2>>& start,
                             const std::vector<bool>& anchors)
     : parameters_(graph.num_vertices()), problem_(std::make_unique<ceres::Problem>()) {
@@ -93,9 +114,9 @@ Chi2Problem<2>::Chi2Problem(const PoseGraph<2>& graph,
     parameters_[v] = {start[v].translation().x(), start[v].translation().y(), Angle(start[v].rotation())};
   }
   for (const Edge<2>& e : graph.edges()) {
-    auto* cost = new ceres::AutoDiffCostFunction<PlanarChi2Residual, 3, 3, 3>(
-        new PlanarChi2Residual(e.measurement, e.information));
-    problem_->AddResidualBlock(cost, nullptr, parameters_[e.from].data(), parameters_[e.to].data());
+    auto* residual = new ceres::AutoDiffCostFunction<PlanarResidual, 3, 3, 3>(
+        new PlanarResidual(e.measurement, cost, ResidualWeight(e, cost)));
+    problem_->AddResidualBlock(residual, nullptr, parameters_[e.from].data(), parameters_[e.to].data());
   }
   for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
     if (anchors[v] && problem_->HasParameterBlock(parameters_[v].data())) {
@@ -105,7 +126,8 @@ Chi2Problem<2>::Chi2Problem(const PoseGraph<2>& graph,
 }
 
 template <>
-Chi2Problem<3>::Chi2Problem(const PoseGraph<3>& graph,
+PoseProblem<3>::PoseProblem(const PoseGraph<3>& graph,
+                            CostType cost,
                             const std::vector<Pose<3>>& start,
                             const std::vector<bool>& anchors)
     : parameters_(graph.num_vertices()), problem_(std::make_unique<ceres::Problem>()) {
@@ -115,9 +137,9 @@ Chi2Problem<3>::Chi2Problem(const PoseGraph<3>& graph,
     parameters_[v] = {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
   }
   for (const Edge<3>& e : graph.edges()) {
-    auto* cost = new ceres::AutoDiffCostFunction<SpatialChi2Residual, 6, 3, 4, 3, 4>(
-        new SpatialChi2Residual(e.measurement, e.information));
-    problem_->AddResidualBlock(cost,
+    auto* residual = new ceres::AutoDiffCostFunction<SpatialResidual, 6, 3, 4, 3, 4>(
+        new SpatialResidual(e.measurement, cost, ResidualWeight(e, cost)));
+    problem_->AddResidualBlock(residual,
                                nullptr,
                                parameters_[e.from].data(),
                                parameters_[e.from].data() + 3,
@@ -136,7 +158,7 @@ Chi2Problem<3>::Chi2Problem(const PoseGraph<3>& graph,
 }
 
 template <>
-std::vector<Pose<2>> Chi2Problem<2>::Poses() const {
+std::vector<Pose<2>> PoseProblem<2>::Poses() const {
   std::vector<Pose<2>> poses;
   poses.reserve(parameters_.size());
   for (const auto& p : parameters_) poses.emplace_back(Rotation2(p[2]), Eigen::Vector2d(p[0], p[1]));
@@ -144,7 +166,7 @@ std::vector<Pose<2>> Chi2Problem<2>::Poses() const {
 }
 
 template <>
-std::vector<Pose<3>> Chi2Problem<3>::Poses() const {
+std::vector<Pose<3>> PoseProblem<3>::Poses() const {
   std::vector<Pose<3>> poses;
   poses.reserve(parameters_.size());
   for (const auto& p : parameters_) {
