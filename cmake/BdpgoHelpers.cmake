@@ -30,5 +30,7 @@ function(bdpgo_add_test name)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "BDPGO_BINARY=$<TARGET_FILE:bdpgo>")
+    # GTEST_SKIP (a test that needs ../shared/datasets where it is absent) counts as skipped.
+    PROPERTIES ENVIRONMENT "BDPGO_BINARY=$<TARGET_FILE:bdpgo>"
+               SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()

@@ -44,10 +44,11 @@ int RunDemo(const DemoOptions& options) {
     PrintStatistics(statistics);
     fmt::print("\nCentralized reference solve (Ceres Levenberg-Marquardt):\n");
     PrintSummary(*summary, errors);
-    fmt::print("\nDead reckoning left the trajectory {:.2f} m (RMS) from the truth; the optimized "
-               "graph is {:.3f} m from it.\n",
-               errors.input.translation_rmse,
-               errors.final.translation_rmse);
+    fmt::print(
+        "\nDead reckoning left the trajectory {:.2f} m (RMS) from the truth; the optimized "
+        "graph is {:.3f} m from it.\n",
+        errors.input.translation_rmse,
+        errors.final.translation_rmse);
   }
   return summary->IsSolutionUsable() ? kExitOk : kExitFailure;
 }
@@ -57,9 +58,12 @@ int RunDemo(const DemoOptions& options) {
 void AddDemoCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<DemoOptions>();
   CLI::App* command = app->add_subcommand("demo", "Generate the default dataset and solve it");
-  command->add_option("--seed", options->dataset.seed, "Seed of the generated dataset")->capture_default_str();
-  command->add_option("--side", options->dataset.side, "Lattice points per axis of the Grid")->capture_default_str();
-  command->add_option("--threads", options->num_threads, "Threads for Ceres")->capture_default_str();
+  command->add_option("--seed", options->dataset.seed, "Seed of the generated dataset")
+      ->capture_default_str();
+  command->add_option("--side", options->dataset.side, "Lattice points per axis of the Grid")
+      ->capture_default_str();
+  command->add_option("--threads", options->num_threads, "Threads for Ceres")
+      ->capture_default_str();
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunDemo(*options); });
 }

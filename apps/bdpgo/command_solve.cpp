@@ -35,13 +35,17 @@ Result<std::optional<GroundTruthErrors>> CompareWithTruth(const SolveOptions& op
   if (!truth_graph.ok()) return truth_graph.status();
   const auto* truth = std::get_if<PoseGraph<D>>(&*truth_graph);
   if (truth == nullptr) {
-    return Status::InvalidArgument(
-        fmt::format("{}: the ground truth is {}D, the graph {}D", options.ground_truth, Dimension(*truth_graph), D));
+    return Status::InvalidArgument(fmt::format("{}: the ground truth is {}D, the graph {}D",
+                                               options.ground_truth,
+                                               Dimension(*truth_graph),
+                                               D));
   }
   const std::vector<Pose<D>> truth_poses = truth->Poses();
-  Result<solver::TrajectoryError> input_error = solver::ComputeTrajectoryError<D>(input, truth_poses);
+  Result<solver::TrajectoryError> input_error =
+      solver::ComputeTrajectoryError<D>(input, truth_poses);
   if (!input_error.ok()) return input_error.status();
-  Result<solver::TrajectoryError> final_error = solver::ComputeTrajectoryError<D>(final, truth_poses);
+  Result<solver::TrajectoryError> final_error =
+      solver::ComputeTrajectoryError<D>(final, truth_poses);
   if (!final_error.ok()) return final_error.status();
   return std::optional<GroundTruthErrors>(GroundTruthErrors{*input_error, *final_error});
 }
@@ -51,7 +55,8 @@ int Solve(const SolveOptions& options, PoseGraph<D>* graph) {
   const std::vector<Pose<D>> input = graph->Poses();
   Result<solver::Summary> summary = solver::SolveCentral(graph, options.central);
   if (!summary.ok()) return ReportError(summary.status());
-  Result<std::optional<GroundTruthErrors>> errors = CompareWithTruth<D>(options, input, graph->Poses());
+  Result<std::optional<GroundTruthErrors>> errors =
+      CompareWithTruth<D>(options, input, graph->Poses());
   if (!errors.ok()) return ReportError(errors.status());
   if (!options.output.empty()) {
     const Status written = io::WriteG2oFile(*graph, options.output);
@@ -65,7 +70,11 @@ int Solve(const SolveOptions& options, PoseGraph<D>* graph) {
     document["edges"] = graph->num_edges();
     PrintJson(document);
   } else {
-    fmt::print("{}: {}D, {} vertices, {} edges\n", options.path, D, graph->num_vertices(), graph->num_edges());
+    fmt::print("{}: {}D, {} vertices, {} edges\n",
+               options.path,
+               D,
+               graph->num_vertices(),
+               graph->num_edges());
     PrintSummary(*summary, *errors);
     if (!options.output.empty()) fmt::print("  wrote {}\n", options.output);
   }
@@ -87,24 +96,32 @@ int RunSolve(SolveOptions options) {
 void AddSolveCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<SolveOptions>();
   CLI::App* command = app->add_subcommand("solve", "Optimize a pose graph");
-  command->add_option("path", options->path, "g2o file, or folder with 0.g2o, 1.g2o, ...")->required();
+  command->add_option("path", options->path, "g2o file, or folder with 0.g2o, 1.g2o, ...")
+      ->required();
   command->add_option("--solver", options->solver, "Solver")
       ->check(CLI::IsMember({"central"}))
       ->capture_default_str();
   command->add_option("--cost", options->cost, "Cost to minimize: g2o chi2 or the chordal cost")
       ->check(CLI::IsMember({"chi2", "chordal"}))
       ->capture_default_str();
-  command->add_option("--init", options->initialization, "Start from the chordal relaxation or the file's values")
+  command
+      ->add_option("--init",
+                   options->initialization,
+                   "Start from the chordal relaxation or the file's values")
       ->check(CLI::IsMember({"chordal", "file"}))
       ->capture_default_str();
-  command->add_option("--max-iterations", options->central.max_iterations, "Levenberg-Marquardt iterations")
+  command
+      ->add_option(
+          "--max-iterations", options->central.max_iterations, "Levenberg-Marquardt iterations")
       ->capture_default_str();
-  command->add_option("--threads", options->central.num_threads, "Threads for Ceres")->capture_default_str();
+  command->add_option("--threads", options->central.num_threads, "Threads for Ceres")
+      ->capture_default_str();
   command->add_option("-o,--output", options->output, "Write the optimized graph to this g2o file");
   command->add_option("--ground-truth",
                       options->ground_truth,
                       "g2o file with the true poses: also report the trajectory error (ATE)");
-  command->add_flag("--strict", options->read.strict, "Reject non-positive-definite information matrices");
+  command->add_flag(
+      "--strict", options->read.strict, "Reject non-positive-definite information matrices");
   command->add_flag("--verbose", options->central.verbose, "Print the solver's per-iteration log");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunSolve(*options); });

@@ -56,7 +56,10 @@ nlohmann::json ToJson(const GraphStatistics& s) {
 void PrintStatistics(const GraphStatistics& s) {
   fmt::print("  dimension    {}D\n", s.dimension);
   fmt::print("  vertices     {}\n", s.vertices);
-  fmt::print("  edges        {} ({} odometry, {} loop closures", s.edges, s.odometry_edges, s.loop_closure_edges);
+  fmt::print("  edges        {} ({} odometry, {} loop closures",
+             s.edges,
+             s.odometry_edges,
+             s.loop_closure_edges);
   if (s.additional_edges > 0) fmt::print(", {} additional", s.additional_edges);
   fmt::print(")\n");
   fmt::print("  robots       {}", s.vertices_per_robot.size());

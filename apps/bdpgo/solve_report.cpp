@@ -38,15 +38,21 @@ void PrintSummary(const solver::Summary& s, const std::optional<GroundTruthError
              s.cost,
              s.initialization,
              s.initialization_time_s);
-  fmt::print("  {}: {} after {} iterations in {:.3f} s\n", solver::ToString(s.termination), s.message, s.iterations, s.time_s);
+  fmt::print("  {}: {} after {} iterations in {:.3f} s\n",
+             solver::ToString(s.termination),
+             s.message,
+             s.iterations,
+             s.time_s);
   fmt::print("  {:<10} {:>16} {:>16}", "", "chi2", "chordal");
   if (errors) fmt::print(" {:>12} {:>12}", "ATE [m]", "ATE [deg]");
   fmt::print("\n");
-  const auto row = [&](const char* stage, const solver::Costs& c, const solver::TrajectoryError* e) {
-    fmt::print("  {:<10} {:>16.6f} {:>16.6f}", stage, c.chi2, c.chordal);
-    if (e != nullptr) fmt::print(" {:>12.4f} {:>12.4f}", e->translation_rmse, e->rotation_rmse_deg);
-    fmt::print("\n");
-  };
+  const auto row =
+      [&](const char* stage, const solver::Costs& c, const solver::TrajectoryError* e) {
+        fmt::print("  {:<10} {:>16.6f} {:>16.6f}", stage, c.chi2, c.chordal);
+        if (e != nullptr)
+          fmt::print(" {:>12.4f} {:>12.4f}", e->translation_rmse, e->rotation_rmse_deg);
+        fmt::print("\n");
+      };
   row("input", s.input, errors ? &errors->input : nullptr);
   row("initial", s.initial, nullptr);
   row("final", s.final, errors ? &errors->final : nullptr);

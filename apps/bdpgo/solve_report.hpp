@@ -16,7 +16,8 @@ struct GroundTruthErrors {
   solver::TrajectoryError final;
 };
 
-nlohmann::json ToJson(const solver::Summary& summary, const std::optional<GroundTruthErrors>& errors);
+nlohmann::json ToJson(const solver::Summary& summary,
+                      const std::optional<GroundTruthErrors>& errors);
 void PrintSummary(const solver::Summary& summary, const std::optional<GroundTruthErrors>& errors);
 
 }  // namespace bdpgo::cli

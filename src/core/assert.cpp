@@ -1,7 +1,7 @@
-#include <bdpgo/core/assert.hpp>
-
 #include <cstdio>
 #include <cstdlib>
+
+#include <bdpgo/core/assert.hpp>
 
 namespace bdpgo::detail {
 

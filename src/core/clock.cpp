@@ -1,6 +1,5 @@
-#include <bdpgo/core/clock.hpp>
-
 #include <bdpgo/core/assert.hpp>
+#include <bdpgo/core/clock.hpp>
 
 namespace bdpgo {
 

@@ -1,7 +1,7 @@
-#include <bdpgo/core/costs.hpp>
-
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+
+#include <bdpgo/core/costs.hpp>
 
 namespace bdpgo {
 namespace {
@@ -60,7 +60,8 @@ ChordalResidualVector<D> ChordalResidual(const Pose<D>& pose_i,
 
   ChordalResidualVector<D> r;
   const RotationMatrix<D> rot_error = ri * rm - rj;
-  r.template head<D * D>() = sk * Eigen::Map<const Eigen::Matrix<double, D * D, 1>>(rot_error.data());
+  r.template head<D * D>() =
+      sk * Eigen::Map<const Eigen::Matrix<double, D * D, 1>>(rot_error.data());
   r.template tail<D>() = st * (pose_j.translation() - pose_i.translation() - ri * tm);
 
   if (jacobian_i != nullptr) {
@@ -130,14 +131,14 @@ double Chi2Cost(const PoseGraph<D>& graph, std::span<const Pose<D>> poses) {
   return cost;
 }
 
-#define BDPGO_INSTANTIATE_COSTS(D)                                                              \
-  template ChordalWeight EdgeWeight<D>(const Edge<D>&, ChordalWeighting);                       \
-  template ChordalResidualVector<D> ChordalResidual<D>(const Pose<D>&,                          \
-                                                       const Pose<D>&,                          \
-                                                       const Pose<D>&,                          \
-                                                       const ChordalWeight&,                    \
-                                                       ChordalJacobian<D>*,                     \
-                                                       ChordalJacobian<D>*);                    \
+#define BDPGO_INSTANTIATE_COSTS(D)                                                                 \
+  template ChordalWeight EdgeWeight<D>(const Edge<D>&, ChordalWeighting);                          \
+  template ChordalResidualVector<D> ChordalResidual<D>(const Pose<D>&,                             \
+                                                       const Pose<D>&,                             \
+                                                       const Pose<D>&,                             \
+                                                       const ChordalWeight&,                       \
+                                                       ChordalJacobian<D>*,                        \
+                                                       ChordalJacobian<D>*);                       \
   template double ChordalCost<D>(const PoseGraph<D>&, std::span<const Pose<D>>, ChordalWeighting); \
   template double Chi2Cost<D>(const PoseGraph<D>&, std::span<const Pose<D>>);
 

@@ -1,9 +1,10 @@
-#include <bdpgo/core/pose.hpp>
+#include <cmath>
+#include <numbers>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <cmath>
-#include <numbers>
+
+#include <bdpgo/core/pose.hpp>
 
 namespace bdpgo {
 namespace {
@@ -185,11 +186,11 @@ bool IsApprox(const Pose<D>& a, const Pose<D>& b, double tolerance) {
          (a.translation() - b.translation()).cwiseAbs().maxCoeff() <= tolerance;
 }
 
-#define BDPGO_INSTANTIATE_POSE(D)                                                            \
-  template RotationMatrix<D> ProjectToRotation<D>(const RotationMatrix<D>&);                 \
-  template Pose<D> Compose<D>(                                                               \
-      const Pose<D>&, const Pose<D>&, TangentMatrix<D>*, TangentMatrix<D>*);                 \
-  template Pose<D> Inverse<D>(const Pose<D>&, TangentMatrix<D>*);                            \
+#define BDPGO_INSTANTIATE_POSE(D)                                            \
+  template RotationMatrix<D> ProjectToRotation<D>(const RotationMatrix<D>&); \
+  template Pose<D> Compose<D>(                                               \
+      const Pose<D>&, const Pose<D>&, TangentMatrix<D>*, TangentMatrix<D>*); \
+  template Pose<D> Inverse<D>(const Pose<D>&, TangentMatrix<D>*);            \
   template bool IsApprox<D>(const Pose<D>&, const Pose<D>&, double);
 
 BDPGO_INSTANTIATE_POSE(2)

@@ -1,13 +1,14 @@
-#include <bdpgo/core/pose_graph.hpp>
-
 #include <algorithm>
+
 #include <fmt/format.h>
+
+#include <bdpgo/core/pose_graph.hpp>
 
 namespace bdpgo {
 
 EdgeKind ClassifyEdge(KeyframeId from, KeyframeId to) {
-  const bool consecutive = from.robot() == to.robot() &&
-                           (from.sequence() + 1 == to.sequence() || to.sequence() + 1 == from.sequence());
+  const bool consecutive = from.robot() == to.robot() && (from.sequence() + 1 == to.sequence() ||
+                                                          to.sequence() + 1 == from.sequence());
   return consecutive ? EdgeKind::kOdometry : EdgeKind::kLoopClosure;
 }
 

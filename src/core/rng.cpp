@@ -1,9 +1,8 @@
-#include <bdpgo/core/rng.hpp>
-
 #include <cmath>
 #include <numbers>
 
 #include <bdpgo/core/assert.hpp>
+#include <bdpgo/core/rng.hpp>
 
 namespace bdpgo {
 
@@ -15,8 +14,8 @@ double Rng::Uniform() {
 std::uint64_t Rng::UniformIndex(std::uint64_t n) {
   BDPGO_ASSERT(n > 0, "UniformIndex needs a non-empty range");
   // Rejection sampling keeps the result exactly uniform.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
   std::uint64_t x;
   do {
     x = engine_();

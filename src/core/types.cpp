@@ -1,8 +1,7 @@
-#include <bdpgo/core/types.hpp>
-
 #include <fmt/format.h>
 
 #include <bdpgo/core/enum_names.hpp>
+#include <bdpgo/core/types.hpp>
 
 namespace bdpgo {
 namespace {
@@ -19,6 +18,8 @@ std::string KeyframeId::ToString() const { return fmt::format("r{}:{}", robot(),
 
 const char* ToString(EdgeKind kind) { return NameOf(kEdgeKindNames, kind); }
 
-bool FromString(std::string_view name, EdgeKind* kind) { return ValueOf(kEdgeKindNames, name, kind); }
+bool FromString(std::string_view name, EdgeKind* kind) {
+  return ValueOf(kEdgeKindNames, name, kind);
+}
 
 }  // namespace bdpgo

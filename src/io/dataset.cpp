@@ -1,7 +1,6 @@
-#include <bdpgo/io/dataset.hpp>
-
 #include <fmt/format.h>
 
+#include <bdpgo/io/dataset.hpp>
 #include <bdpgo/io/multi_robot.hpp>
 
 namespace bdpgo::io {

@@ -49,10 +49,8 @@ class FieldReader {
     BDPGO_RETURN_IF_ERROR(Next(field, &token));
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), *value);
     if (ec != std::errc() || end != token.data() + token.size()) {
-      return Error(fmt::format("field {} ({}) is not a non-negative integer id: '{}'",
-                               next_ - 1,
-                               field,
-                               token));
+      return Error(fmt::format(
+          "field {} ({}) is not a non-negative integer id: '{}'", next_ - 1, field, token));
     }
     return Status::Ok();
   }
@@ -127,8 +125,8 @@ Status ReadRotation<3>(FieldReader& reader, ReadReport* report, RotationMatrix<3
   BDPGO_RETURN_IF_ERROR(reader.Number("qw", &q.w()));
   const double norm = q.norm();
   if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
-    return reader.Error(
-        fmt::format("quaternion norm {:.6g} is not 1 (tolerance {:g})", norm, kQuaternionNormTolerance));
+    return reader.Error(fmt::format(
+        "quaternion norm {:.6g} is not 1 (tolerance {:g})", norm, kQuaternionNormTolerance));
   }
   if (norm != 1.0) ++report->renormalized_quaternions;
   q.coeffs() /= norm;
@@ -161,18 +159,19 @@ Status ReadInformation(FieldReader& reader,
     }
   } else if (count == kFull) {
     for (int r = 0; r < n; ++r) {
-      for (int c = 0; c < n; ++c) BDPGO_RETURN_IF_ERROR(reader.Number("information", &(*info)(r, c)));
+      for (int c = 0; c < n; ++c)
+        BDPGO_RETURN_IF_ERROR(reader.Number("information", &(*info)(r, c)));
     }
     const double scale = std::max(1.0, info->cwiseAbs().maxCoeff());
     if ((*info - info->transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale) {
       return reader.Error("information matrix is not symmetric");
     }
   } else {
-    return reader.Error(fmt::format(
-        "expected {} information values (upper triangle) or {} (full matrix), found {}",
-        kTriangle,
-        kFull,
-        count));
+    return reader.Error(
+        fmt::format("expected {} information values (upper triangle) or {} (full matrix), found {}",
+                    kTriangle,
+                    kFull,
+                    count));
   }
   if (info->llt().info() == Eigen::Success) return Status::Ok();
 
@@ -185,7 +184,8 @@ Status ReadInformation(FieldReader& reader,
     return reader.Error("information matrix is not positive definite (rejected by --strict)");
   }
   if (block_diagonal.llt().info() != Eigen::Success) {
-    return reader.Error("information matrix is not positive definite, not even its diagonal blocks");
+    return reader.Error(
+        "information matrix is not positive definite, not even its diagonal blocks");
   }
   *info = block_diagonal;
   ++report->repaired_information;
@@ -260,8 +260,9 @@ Status ParseLine(const Tokens& tokens,
   }
   if (tag == "VERTEX_SE3:QUAT" || tag == "EDGE_SE3:QUAT") {
     BDPGO_RETURN_IF_ERROR(CheckDimension(3, tokens, where, records));
-    return tag == "VERTEX_SE3:QUAT" ? ParseVertex<3>(tokens, where, report, &records->spatial)
-                                    : ParseEdge<3>(tokens, where, options, report, &records->spatial);
+    return tag == "VERTEX_SE3:QUAT"
+               ? ParseVertex<3>(tokens, where, report, &records->spatial)
+               : ParseEdge<3>(tokens, where, options, report, &records->spatial);
   }
   if (tag == "FIX") return ParseFix(tokens, where, &records->fixes);
   ++report->unknown_tag_lines;
@@ -332,12 +333,12 @@ Result<PoseGraph<D>> AssembleGraph(const RawRecords<D>& raw,
   for (const RawEdge<D>& e : records.edges) {
     for (std::uint64_t end : {e.from, e.to}) {
       if (!defined.contains(end)) {
-        return Status::ParseError(fmt::format(
-            "{}: edge {} -> {} refers to vertex {}, which the file does not define",
-            e.where.ToString(),
-            e.from,
-            e.to,
-            end));
+        return Status::ParseError(
+            fmt::format("{}: edge {} -> {} refers to vertex {}, which the file does not define",
+                        e.where.ToString(),
+                        e.from,
+                        e.to,
+                        end));
       }
     }
     Edge<D> edge;
@@ -350,8 +351,8 @@ Result<PoseGraph<D>> AssembleGraph(const RawRecords<D>& raw,
   }
   for (const RawFix& fix : fixes) {
     if (!defined.contains(fix.id)) {
-      return Status::ParseError(
-          fmt::format("{}: FIX names vertex {}, which the file does not define", fix.where.ToString(), fix.id));
+      return Status::ParseError(fmt::format(
+          "{}: FIX names vertex {}, which the file does not define", fix.where.ToString(), fix.id));
     }
     graph.SetFixed(*graph.FindVertex(*key_to_id(fix.id)), true);
   }
@@ -366,8 +367,8 @@ void AddWarnings(ReadReport* report) {
   if (report->unknown_tag_lines > 0) {
     std::string tags;
     for (const std::string& tag : report->unknown_tags) tags += (tags.empty() ? "" : ", ") + tag;
-    report->warnings.push_back(
-        fmt::format("skipped {} record(s) with unknown tags ({})", report->unknown_tag_lines, tags));
+    report->warnings.push_back(fmt::format(
+        "skipped {} record(s) with unknown tags ({})", report->unknown_tag_lines, tags));
   }
   if (report->repaired_information > 0) {
     report->warnings.push_back(fmt::format(
@@ -376,8 +377,9 @@ void AddWarnings(ReadReport* report) {
         report->repaired_information));
   }
   if (report->duplicate_separators > 0) {
-    report->warnings.push_back(fmt::format(
-        "merged {} separator edge(s) listed by both of their robots", report->duplicate_separators));
+    report->warnings.push_back(
+        fmt::format("merged {} separator edge(s) listed by both of their robots",
+                    report->duplicate_separators));
   }
 }
 

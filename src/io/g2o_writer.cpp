@@ -25,9 +25,11 @@ void WritePose<2>(const Pose<2>& pose, std::string* line) {
 
 template <>
 void WritePose<3>(const Pose<3>& pose, std::string* line) {
-  for (int k = 0; k < 3; ++k) fmt::format_to(std::back_inserter(*line), kNumber, pose.translation()(k));
+  for (int k = 0; k < 3; ++k)
+    fmt::format_to(std::back_inserter(*line), kNumber, pose.translation()(k));
   const Eigen::Quaterniond q(pose.rotation());
-  for (double c : {q.x(), q.y(), q.z(), q.w()}) fmt::format_to(std::back_inserter(*line), kNumber, c);
+  for (double c : {q.x(), q.y(), q.z(), q.w()})
+    fmt::format_to(std::back_inserter(*line), kNumber, c);
 }
 
 template <int D>
@@ -46,7 +48,8 @@ void WriteG2o(const PoseGraph<D>& graph, std::ostream& out) {
     out << line << '\n';
   }
   for (const Edge<D>& e : graph.edges()) {
-    line = fmt::format("{} {} {}", kEdgeTag<D>, graph.vertex(e.from).id.raw(), graph.vertex(e.to).id.raw());
+    line = fmt::format(
+        "{} {} {}", kEdgeTag<D>, graph.vertex(e.from).id.raw(), graph.vertex(e.to).id.raw());
     WritePose<D>(e.measurement, &line);
     for (int r = 0; r < kTangentDim<D>; ++r) {
       for (int c = r; c < kTangentDim<D>; ++c) {

@@ -1,5 +1,3 @@
-#include <bdpgo/io/multi_robot.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <fstream>
@@ -7,6 +5,8 @@
 #include <map>
 
 #include <fmt/format.h>
+
+#include <bdpgo/io/multi_robot.hpp>
 
 #include "io/g2o_records.hpp"
 
@@ -61,11 +61,12 @@ Status CheckVertexOwners(const detail::RawRecords<D>& raw,
     if (!id.ok()) return Status::ParseError(v.where.ToString() + ": " + id.status().message());
     const RobotId owner = robot_of_file.at(v.where.file);
     if (id->robot() != owner) {
-      return Status::ParseError(fmt::format("{}: vertex {} belongs to robot {} but is in robot {}'s file",
-                                            v.where.ToString(),
-                                            v.id,
-                                            id->robot(),
-                                            owner));
+      return Status::ParseError(
+          fmt::format("{}: vertex {} belongs to robot {} but is in robot {}'s file",
+                      v.where.ToString(),
+                      v.id,
+                      id->robot(),
+                      owner));
     }
   }
   return Status::Ok();
@@ -88,7 +89,8 @@ Result<AnyPoseGraph> AssembleFolder(detail::G2oRecords* records,
 
 bool IsMultiRobotFolder(const std::filesystem::path& dir) {
   std::error_code ec;
-  return std::filesystem::is_directory(dir, ec) && std::filesystem::is_regular_file(dir / "0.g2o", ec);
+  return std::filesystem::is_directory(dir, ec) &&
+         std::filesystem::is_regular_file(dir / "0.g2o", ec);
 }
 
 std::uint64_t GtsamSymbolKey(KeyframeId id) {
@@ -98,10 +100,11 @@ std::uint64_t GtsamSymbolKey(KeyframeId id) {
 Result<KeyframeId> KeyframeFromGtsamSymbol(std::uint64_t key) {
   const std::uint64_t letter = key >> KeyframeId::kSequenceBits;
   if (letter < kFirstRobotLetter || letter > 'z') {
-    return Status::ParseError(fmt::format(
-        "key {} is not a GTSAM symbol with a robot letter a-z in its top byte", key));
+    return Status::ParseError(
+        fmt::format("key {} is not a GTSAM symbol with a robot letter a-z in its top byte", key));
   }
-  return KeyframeId(static_cast<RobotId>(letter - kFirstRobotLetter), key & KeyframeId::kMaxSequence);
+  return KeyframeId(static_cast<RobotId>(letter - kFirstRobotLetter),
+                    key & KeyframeId::kMaxSequence);
 }
 
 Result<AnyPoseGraph> ReadMultiRobotFolder(const std::filesystem::path& dir,
@@ -119,9 +122,8 @@ Result<AnyPoseGraph> ReadMultiRobotFolder(const std::filesystem::path& dir,
       if (robot != expected) break;
       ++expected;
     }
-    return Status::NotFound(fmt::format("{}: {}.g2o is missing (robots must be numbered 0..N-1)",
-                                        dir.string(),
-                                        expected));
+    return Status::NotFound(fmt::format(
+        "{}: {}.g2o is missing (robots must be numbered 0..N-1)", dir.string(), expected));
   }
   std::list<std::string> names;  // stable addresses for the records' SourceLine
   std::map<const std::string*, RobotId> robot_of_file;
@@ -134,7 +136,8 @@ Result<AnyPoseGraph> ReadMultiRobotFolder(const std::filesystem::path& dir,
     BDPGO_RETURN_IF_ERROR(detail::ParseRecords(in, names.back(), options, r, &records));
   }
   if (!records.dimension) {
-    return Status::ParseError(fmt::format("{}: no vertex or edge records in any file", dir.string()));
+    return Status::ParseError(
+        fmt::format("{}: no vertex or edge records in any file", dir.string()));
   }
   Result<AnyPoseGraph> graph = *records.dimension == 2
                                    ? AssembleFolder<2>(&records, robot_of_file, r)

@@ -1,5 +1,3 @@
-#include <bdpgo/solver/central.hpp>
-
 #include <array>
 #include <cmath>
 
@@ -9,6 +7,7 @@
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/costs.hpp>
 #include <bdpgo/core/enum_names.hpp>
+#include <bdpgo/solver/central.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 
 #include "solver/pose_problem.hpp"
@@ -62,7 +61,9 @@ ceres::Solver::Options CeresOptions(const CentralOptions& options) {
 
 // Runs LM on `problem` and fills the iteration part of the summary.
 template <int D>
-void RunLevenbergMarquardt(const CentralOptions& options, detail::PoseProblem<D>* problem, Summary* summary) {
+void RunLevenbergMarquardt(const CentralOptions& options,
+                           detail::PoseProblem<D>* problem,
+                           Summary* summary) {
   ceres::Solver::Summary ceres_summary;
   const Stopwatch watch;
   ceres::Solve(CeresOptions(options), &problem->problem(), &ceres_summary);
@@ -90,7 +91,8 @@ Status CentralOptions::Validate() const {
         fmt::format("function_tolerance = {:g} must be in (0, 1)", function_tolerance));
   }
   if (!(gradient_tolerance >= 0.0) || !std::isfinite(gradient_tolerance)) {
-    return Status::InvalidArgument(fmt::format("gradient_tolerance = {:g} must be >= 0", gradient_tolerance));
+    return Status::InvalidArgument(
+        fmt::format("gradient_tolerance = {:g} must be >= 0", gradient_tolerance));
   }
   if (!(parameter_tolerance >= 0.0) || !std::isfinite(parameter_tolerance)) {
     return Status::InvalidArgument(

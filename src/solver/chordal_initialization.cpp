@@ -1,7 +1,7 @@
-#include <bdpgo/solver/chordal_initialization.hpp>
-
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+
+#include <bdpgo/solver/chordal_initialization.hpp>
 
 namespace bdpgo::solver {
 namespace {
@@ -32,7 +32,9 @@ void AddBlock(Triplets* triplets, int row, int col, const Eigen::MatrixXd& block
   }
 }
 
-Result<Eigen::MatrixXd> SolveNormalEquations(int size, const Triplets& triplets, const Eigen::MatrixXd& rhs) {
+Result<Eigen::MatrixXd> SolveNormalEquations(int size,
+                                             const Triplets& triplets,
+                                             const Eigen::MatrixXd& rhs) {
   SparseMatrix h(size, size);
   h.setFromTriplets(triplets.begin(), triplets.end());
   Eigen::SimplicialLDLT<SparseMatrix> ldlt(h);
@@ -68,11 +70,13 @@ Result<std::vector<RotationMatrix<D>>> EstimateRotations(const PoseGraph<D>& gra
     } else if (si >= 0) {
       rhs.middleRows<D>(D * si) += kappa * rm * graph.vertex(e.to).pose.rotation().transpose();
     } else if (sj >= 0) {
-      rhs.middleRows<D>(D * sj) += kappa * rm.transpose() * graph.vertex(e.from).pose.rotation().transpose();
+      rhs.middleRows<D>(D * sj) +=
+          kappa * rm.transpose() * graph.vertex(e.from).pose.rotation().transpose();
     }
   }
   std::vector<RotationMatrix<D>> rotations(graph.num_vertices());
-  for (VertexIndex v = 0; v < graph.num_vertices(); ++v) rotations[v] = graph.vertex(v).pose.rotation();
+  for (VertexIndex v = 0; v < graph.num_vertices(); ++v)
+    rotations[v] = graph.vertex(v).pose.rotation();
   if (unknowns.count == 0) return rotations;
   Result<Eigen::MatrixXd> x = SolveNormalEquations(D * unknowns.count, triplets, rhs);
   if (!x.ok()) return x.status();
@@ -165,7 +169,9 @@ Result<std::vector<Pose<D>>> ChordalInitialization(const PoseGraph<D>& graph,
 
 template std::vector<bool> GaugeAnchors<2>(const PoseGraph<2>&);
 template std::vector<bool> GaugeAnchors<3>(const PoseGraph<3>&);
-template Result<std::vector<Pose<2>>> ChordalInitialization<2>(const PoseGraph<2>&, ChordalWeighting);
-template Result<std::vector<Pose<3>>> ChordalInitialization<3>(const PoseGraph<3>&, ChordalWeighting);
+template Result<std::vector<Pose<2>>> ChordalInitialization<2>(const PoseGraph<2>&,
+                                                               ChordalWeighting);
+template Result<std::vector<Pose<3>>> ChordalInitialization<3>(const PoseGraph<3>&,
+                                                               ChordalWeighting);
 
 }  // namespace bdpgo::solver

@@ -47,7 +47,7 @@ class PlanarResidual {
     const double sm = std::sin(measurement_angle_);
     const T dtheta = b[2] - a[2] - measurement_angle_;
     const T rotation_error = cost_ == CostType::kChi2 ? ceres::atan2(sin(dtheta), cos(dtheta))
-                                                     : T(2) * sin(dtheta / T(2));
+                                                      : T(2) * sin(dtheta / T(2));
     Eigen::Matrix<T, 3, 1> e;
     e << cm * tx + sm * ty, -sm * tx + cm * ty, rotation_error;
     Eigen::Map<Eigen::Matrix<T, 3, 1>> r(residual);
@@ -81,7 +81,8 @@ class SpatialResidual {
     const Eigen::Quaternion<T> m_inverse = inverse_rotation_.cast<T>();
     const Eigen::Quaternion<T> q_delta = m_inverse * (rot_i_inverse * rot_j);
     Eigen::Matrix<T, 6, 1> e;
-    e.template head<3>() = m_inverse * (rot_i_inverse * (pj - pi) - measurement_translation_.cast<T>());
+    e.template head<3>() =
+        m_inverse * (rot_i_inverse * (pj - pi) - measurement_translation_.cast<T>());
     if (cost_ == CostType::kChi2) {
       const T wxyz[4] = {q_delta.w(), q_delta.x(), q_delta.y(), q_delta.z()};
       T rotation_vector[3];
@@ -111,12 +112,14 @@ PoseProblem<2>::PoseProblem(const PoseGraph<2>& graph,
                             const std::vector<bool>& anchors)
     : parameters_(graph.num_vertices()), problem_(std::make_unique<ceres::Problem>()) {
   for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
-    parameters_[v] = {start[v].translation().x(), start[v].translation().y(), Angle(start[v].rotation())};
+    parameters_[v] = {
+        start[v].translation().x(), start[v].translation().y(), Angle(start[v].rotation())};
   }
   for (const Edge<2>& e : graph.edges()) {
     auto* residual = new ceres::AutoDiffCostFunction<PlanarResidual, 3, 3, 3>(
         new PlanarResidual(e.measurement, cost, ResidualWeight(e, cost)));
-    problem_->AddResidualBlock(residual, nullptr, parameters_[e.from].data(), parameters_[e.to].data());
+    problem_->AddResidualBlock(
+        residual, nullptr, parameters_[e.from].data(), parameters_[e.to].data());
   }
   for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
     if (anchors[v] && problem_->HasParameterBlock(parameters_[v].data())) {
@@ -161,7 +164,8 @@ template <>
 std::vector<Pose<2>> PoseProblem<2>::Poses() const {
   std::vector<Pose<2>> poses;
   poses.reserve(parameters_.size());
-  for (const auto& p : parameters_) poses.emplace_back(Rotation2(p[2]), Eigen::Vector2d(p[0], p[1]));
+  for (const auto& p : parameters_)
+    poses.emplace_back(Rotation2(p[2]), Eigen::Vector2d(p[0], p[1]));
   return poses;
 }
 

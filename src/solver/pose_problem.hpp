@@ -44,9 +44,15 @@ class PoseProblem {
 };
 
 template <>
-PoseProblem<2>::PoseProblem(const PoseGraph<2>&, CostType, const std::vector<Pose<2>>&, const std::vector<bool>&);
+PoseProblem<2>::PoseProblem(const PoseGraph<2>&,
+                            CostType,
+                            const std::vector<Pose<2>>&,
+                            const std::vector<bool>&);
 template <>
-PoseProblem<3>::PoseProblem(const PoseGraph<3>&, CostType, const std::vector<Pose<3>>&, const std::vector<bool>&);
+PoseProblem<3>::PoseProblem(const PoseGraph<3>&,
+                            CostType,
+                            const std::vector<Pose<3>>&,
+                            const std::vector<bool>&);
 template <>
 std::vector<Pose<2>> PoseProblem<2>::Poses() const;
 template <>

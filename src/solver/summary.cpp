@@ -1,6 +1,6 @@
-#include <bdpgo/solver/summary.hpp>
-
 #include <fmt/format.h>
+
+#include <bdpgo/solver/summary.hpp>
 
 namespace bdpgo::solver {
 

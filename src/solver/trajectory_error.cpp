@@ -1,9 +1,9 @@
-#include <bdpgo/solver/trajectory_error.hpp>
-
 #include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
+
+#include <bdpgo/solver/trajectory_error.hpp>
 
 namespace bdpgo::solver {
 namespace {
@@ -38,10 +38,13 @@ Result<TrajectoryError> ComputeTrajectoryError(std::span<const Pose<D>> estimate
     rotation += angle * angle;
   }
   const auto n = static_cast<double>(estimate.size());
-  return TrajectoryError{std::sqrt(translation / n), std::sqrt(rotation / n) * 180.0 / std::numbers::pi};
+  return TrajectoryError{std::sqrt(translation / n),
+                         std::sqrt(rotation / n) * 180.0 / std::numbers::pi};
 }
 
-template Result<TrajectoryError> ComputeTrajectoryError<2>(std::span<const Pose<2>>, std::span<const Pose<2>>);
-template Result<TrajectoryError> ComputeTrajectoryError<3>(std::span<const Pose<3>>, std::span<const Pose<3>>);
+template Result<TrajectoryError> ComputeTrajectoryError<2>(std::span<const Pose<2>>,
+                                                           std::span<const Pose<2>>);
+template Result<TrajectoryError> ComputeTrajectoryError<3>(std::span<const Pose<3>>,
+                                                           std::span<const Pose<3>>);
 
 }  // namespace bdpgo::solver

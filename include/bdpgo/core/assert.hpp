@@ -17,8 +17,8 @@ namespace bdpgo::detail {
 
 // Cheap checks, on in every build unless BDPGO_ASSERTION_LEVEL is 0.
 #if BDPGO_ASSERTION_LEVEL >= 1
-#define BDPGO_ASSERT(cond, msg)                                           \
-  do {                                                                    \
+#define BDPGO_ASSERT(cond, msg)                                                      \
+  do {                                                                               \
     if (!(cond)) ::bdpgo::detail::AssertionFailed(#cond, __FILE__, __LINE__, (msg)); \
   } while (false)
 #else

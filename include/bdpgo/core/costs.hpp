@@ -35,7 +35,7 @@ ChordalWeight EdgeWeight(const Edge<D>& edge, ChordalWeighting weighting);
 // Stacked chordal residual r = [√κ·vec(R_i R̃ − R_j); √τ·(t_j − t_i − R_i t̃)], column-major vec,
 // so that rᵀr is the edge's chordal cost.
 template <int D>
-inline constexpr int kChordalResidualDim = D * D + D;
+inline constexpr int kChordalResidualDim = D* D + D;
 template <int D>
 using ChordalResidualVector = Eigen::Matrix<double, kChordalResidualDim<D>, 1>;
 template <int D>

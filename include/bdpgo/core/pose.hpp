@@ -7,7 +7,7 @@
 //  - Perturbations are on the right: T ⊞ ξ = T · Exp(ξ). Jacobians below follow this convention.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 namespace bdpgo {
 

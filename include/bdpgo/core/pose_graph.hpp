@@ -25,7 +25,7 @@ template <int D>
 struct Edge {
   VertexIndex from = kInvalidVertex;
   VertexIndex to = kInvalidVertex;
-  Pose<D> measurement;            // pose `to` expressed in the frame of pose `from`
+  Pose<D> measurement;  // pose `to` expressed in the frame of pose `from`
   Information<D> information = Information<D>::Identity();  // tangent order [translation; rotation]
   EdgeKind kind = EdgeKind::kLoopClosure;
 };

@@ -27,7 +27,9 @@ class [[nodiscard]] Status {
   Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
 
   static Status Ok() { return {}; }
-  static Status InvalidArgument(std::string m) { return {StatusCode::kInvalidArgument, std::move(m)}; }
+  static Status InvalidArgument(std::string m) {
+    return {StatusCode::kInvalidArgument, std::move(m)};
+  }
   static Status ParseError(std::string m) { return {StatusCode::kParseError, std::move(m)}; }
   static Status NotFound(std::string m) { return {StatusCode::kNotFound, std::move(m)}; }
   static Status IoError(std::string m) { return {StatusCode::kIoError, std::move(m)}; }
@@ -51,7 +53,7 @@ class [[nodiscard]] Status {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Result(T value) : state_(std::move(value)) {}        // NOLINT(google-explicit-constructor)
   Result(Status status) : state_(std::move(status)) {  // NOLINT(google-explicit-constructor)
     BDPGO_ASSERT(!std::get<Status>(state_).ok(), "a Result built from a Status must hold an error");
   }
@@ -83,8 +85,8 @@ class [[nodiscard]] Result {
 }  // namespace bdpgo
 
 // Propagates a non-OK Status to the caller.
-#define BDPGO_RETURN_IF_ERROR(expr)          \
-  do {                                       \
-    ::bdpgo::Status bdpgo_status_ = (expr);  \
+#define BDPGO_RETURN_IF_ERROR(expr)                \
+  do {                                             \
+    ::bdpgo::Status bdpgo_status_ = (expr);        \
     if (!bdpgo_status_.ok()) return bdpgo_status_; \
   } while (false)

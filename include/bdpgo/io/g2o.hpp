@@ -1,8 +1,8 @@
 // Reading and writing pose graphs in the g2o text format.
 //
 // Records: VERTEX_SE2 id x y θ · EDGE_SE2 i j x y θ Ω(upper triangle, 6) ·
-// VERTEX_SE3:QUAT id x y z qx qy qz qw · EDGE_SE3:QUAT i j x y z qx qy qz qw Ω(upper triangle, 21) ·
-// FIX id… . Information matrices are in g2o order, translation first; a full matrix (9 or 36
+// VERTEX_SE3:QUAT id x y z qx qy qz qw · EDGE_SE3:QUAT i j x y z qx qy qz qw Ω(upper triangle, 21)
+// · FIX id… . Information matrices are in g2o order, translation first; a full matrix (9 or 36
 // values, row-major) is accepted too and must then be symmetric.
 //
 // What the reader does with imperfect input:

@@ -30,9 +30,9 @@ struct MeasurementNoise {
 // orientations. The default keeps the fraction of loop closures that gives the paper's 22236
 // edges on the 20³ lattice.
 struct Grid3dOptions {
-  int side = 20;                                        // ≥ 2
-  double spacing = 1.0;                                 // metres between lattice points, > 0
-  double loop_closure_fraction = 14237.0 / 14801.0;     // share of candidate pairs kept, [0, 1]
+  int side = 20;                                     // ≥ 2
+  double spacing = 1.0;                              // metres between lattice points, > 0
+  double loop_closure_fraction = 14237.0 / 14801.0;  // share of candidate pairs kept, [0, 1]
   MeasurementNoise noise;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
@@ -42,11 +42,11 @@ struct Grid3dOptions {
 // with loop closures to the pose one turn earlier, across the seam between the last and the
 // first ring too.
 struct TorusOptions {
-  int rings = 50;                          // turns around the tube, ≥ 2
-  int poses_per_ring = 100;                // ≥ 3
-  double major_radius = 10.0;              // > minor_radius
-  double minor_radius = 3.0;               // > 0
-  double loop_closure_fraction = 0.8098;   // share of the one-turn-back pairs kept, [0, 1]
+  int rings = 50;                         // turns around the tube, ≥ 2
+  int poses_per_ring = 100;               // ≥ 3
+  double major_radius = 10.0;             // > minor_radius
+  double minor_radius = 3.0;              // > 0
+  double loop_closure_fraction = 0.8098;  // share of the one-turn-back pairs kept, [0, 1]
   MeasurementNoise noise;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
@@ -55,10 +55,10 @@ struct TorusOptions {
 // A helix from pole to pole on a sphere (like sphere_bignoise_vertex3: 2200 poses, about 8647
 // edges), each pose closing loops with 1 or 3 poses of the previous ring.
 struct SphereOptions {
-  int rings = 44;                 // ≥ 2
-  int poses_per_ring = 50;        // ≥ 3
-  double radius = 100.0;          // metres, > 0
-  int loop_closures_per_pose = 3; // 1 (same longitude) or 3 (and both neighbours)
+  int rings = 44;                  // ≥ 2
+  int poses_per_ring = 50;         // ≥ 3
+  double radius = 100.0;           // metres, > 0
+  int loop_closures_per_pose = 3;  // 1 (same longitude) or 3 (and both neighbours)
   MeasurementNoise noise;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;

@@ -18,7 +18,8 @@ const char* ToString(CostType type);
 bool FromString(std::string_view name, CostType* type);
 
 enum class InitializationType {
-  kChordal,  // the chordal relaxation (the default: LM from the file's values can end in worse minima)
+  kChordal,  // the chordal relaxation (the default: LM from the file's values can end in worse
+             // minima)
   kFile,     // the values the graph holds
 };
 const char* ToString(InitializationType type);

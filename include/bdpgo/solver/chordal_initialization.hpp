@@ -24,7 +24,6 @@ std::vector<bool> GaugeAnchors(const PoseGraph<D>& graph);
 // anchors rule out for valid graphs.
 template <int D>
 Result<std::vector<Pose<D>>> ChordalInitialization(
-    const PoseGraph<D>& graph,
-    ChordalWeighting weighting = ChordalWeighting::kSeSync);
+    const PoseGraph<D>& graph, ChordalWeighting weighting = ChordalWeighting::kSeSync);
 
 }  // namespace bdpgo::solver

@@ -7,9 +7,9 @@
 namespace bdpgo::solver {
 
 enum class TerminationType {
-  kConverged,     // a convergence tolerance was met
-  kNoConvergence, // the iteration or time limit was reached first
-  kFailure,       // the solver could not proceed (e.g. a singular system)
+  kConverged,      // a convergence tolerance was met
+  kNoConvergence,  // the iteration or time limit was reached first
+  kFailure,        // the solver could not proceed (e.g. a singular system)
 };
 const char* ToString(TerminationType type);
 
@@ -24,12 +24,12 @@ struct Summary {
   std::string cost;            // the cost minimized: "chi2" or "chordal"
   std::string initialization;  // where the iterations started: "chordal" or "file"
   TerminationType termination = TerminationType::kFailure;
-  std::string message;         // the solver's own words on why it stopped
+  std::string message;  // the solver's own words on why it stopped
   int iterations = 0;
   double initialization_time_s = 0.0;
-  double time_s = 0.0;         // the iterations alone, without the initialization
-  Costs input;                 // at the values the caller passed in
-  Costs initial;               // where the iterations started (after the initialization)
+  double time_s = 0.0;  // the iterations alone, without the initialization
+  Costs input;          // at the values the caller passed in
+  Costs initial;        // where the iterations started (after the initialization)
   Costs final;
 
   [[nodiscard]] bool IsSolutionUsable() const { return termination != TerminationType::kFailure; }

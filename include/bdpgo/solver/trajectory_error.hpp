@@ -10,8 +10,8 @@
 namespace bdpgo::solver {
 
 struct TrajectoryError {
-  double translation_rmse = 0.0;  // metres
-  double rotation_rmse_deg = 0.0; // degrees
+  double translation_rmse = 0.0;   // metres
+  double rotation_rmse_deg = 0.0;  // degrees
 };
 
 // Both spans are indexed alike and hold the same, non-zero number of poses.

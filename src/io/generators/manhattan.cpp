@@ -13,15 +13,17 @@ namespace {
 using Cell = std::array<int, 2>;
 constexpr std::array<Cell, 4> kHeadings = {{{1, 0}, {0, 1}, {-1, 0}, {0, -1}}};  // E, N, W, S
 
-bool InCity(const Cell& c, int size) { return c[0] >= 0 && c[1] >= 0 && c[0] <= size && c[1] <= size; }
+bool InCity(const Cell& c, int size) {
+  return c[0] >= 0 && c[1] >= 0 && c[0] <= size && c[1] <= size;
+}
 
 // At a crossing: straight with probability ½, else left or right; never off the map, and a
 // U-turn only at a dead end.
 int ChooseHeading(const Cell& at, int heading, int city_size, Rng* rng) {
   const std::array<int, 3> preference =
-      rng->Uniform() < 0.5 ? std::array<int, 3>{0, 1, 3}
-                           : (rng->Uniform() < 0.5 ? std::array<int, 3>{1, 3, 0}
-                                                   : std::array<int, 3>{3, 1, 0});
+      rng->Uniform() < 0.5
+          ? std::array<int, 3>{0, 1, 3}
+          : (rng->Uniform() < 0.5 ? std::array<int, 3>{1, 3, 0} : std::array<int, 3>{3, 1, 0});
   for (int turn : preference) {
     const int h = (heading + turn) % 4;
     const Cell next = {at[0] + kHeadings[h][0], at[1] + kHeadings[h][1]};
@@ -36,7 +38,8 @@ Status ManhattanOptions::Validate() const {
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("poses", poses, 2, 1e8));
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("block", block, 1, 1e6));
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("city_size", city_size, block, 1e6));
-  BDPGO_RETURN_IF_ERROR(detail::CheckRange("loop_closure_probability", loop_closure_probability, 0, 1));
+  BDPGO_RETURN_IF_ERROR(
+      detail::CheckRange("loop_closure_probability", loop_closure_probability, 0, 1));
   return noise.Validate();
 }
 

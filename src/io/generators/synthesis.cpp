@@ -53,8 +53,8 @@ GeneratedDataset<D> Synthesize(const std::vector<Pose<D>>& truth,
   GeneratedDataset<D> data;
   for (std::size_t k = 0; k < truth.size(); ++k) {
     const KeyframeId id(0, k);
-    [[maybe_unused]] const bool added = data.ground_truth.AddVertex(id, truth[k]).ok() &&
-                                        data.noisy.AddVertex(id, truth[k]).ok();
+    [[maybe_unused]] const bool added =
+        data.ground_truth.AddVertex(id, truth[k]).ok() && data.noisy.AddVertex(id, truth[k]).ok();
     BDPGO_ASSERT(added, "generated ids are unique");
   }
   const Information<D> information = NoiseInformation<D>(noise);
@@ -82,7 +82,8 @@ GeneratedDataset<D> Synthesize(const std::vector<Pose<D>>& truth,
 std::vector<MeasuredPair> SampleFraction(std::vector<MeasuredPair> candidates,
                                          double fraction,
                                          Rng* rng) {
-  const auto keep = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(candidates.size())));
+  const auto keep =
+      static_cast<std::size_t>(std::llround(fraction * static_cast<double>(candidates.size())));
   // Partial Fisher–Yates: the first `keep` entries become a uniform sample.
   for (std::size_t i = 0; i < keep; ++i) {
     const std::size_t j = i + rng->UniformIndex(candidates.size() - i);

@@ -11,7 +11,8 @@ Status TorusOptions::Validate() const {
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("rings", rings, 2, 1e6));
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("poses_per_ring", poses_per_ring, 3, 1e6));
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("minor_radius", minor_radius, 1e-9, 1e9));
-  BDPGO_RETURN_IF_ERROR(detail::CheckRange("major_radius", major_radius, minor_radius * (1 + 1e-9), 1e9));
+  BDPGO_RETURN_IF_ERROR(
+      detail::CheckRange("major_radius", major_radius, minor_radius * (1 + 1e-9), 1e9));
   BDPGO_RETURN_IF_ERROR(detail::CheckRange("loop_closure_fraction", loop_closure_fraction, 0, 1));
   return noise.Validate();
 }

@@ -1,0 +1,27 @@
+include(GoogleTest)
+
+# Builders, matchers and paths shared by every test.
+add_library(bdpgo_testing STATIC testing/testing.cpp)
+target_include_directories(bdpgo_testing PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bdpgo_testing PUBLIC bdpgo::io bdpgo::solver GTest::gtest)
+target_compile_definitions(bdpgo_testing PUBLIC
+  BDPGO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  BDPGO_SHARED_DATASETS_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets")
+bdpgo_configure_target(bdpgo_testing)
+
+bdpgo_add_test(core_test
+  SOURCES core/costs_test.cpp core/pose_graph_test.cpp core/pose_test.cpp core/rng_test.cpp
+          core/status_test.cpp
+  DEPS bdpgo::core)
+bdpgo_add_test(io_test
+  SOURCES io/g2o_reader_test.cpp io/g2o_writer_test.cpp io/generators_test.cpp
+          io/multi_robot_test.cpp io/shared_datasets_test.cpp
+  DEPS bdpgo::io)
+bdpgo_add_test(solver_test
+  SOURCES solver/central_test.cpp solver/chordal_initialization_test.cpp
+          solver/reference_optima_test.cpp solver/trajectory_error_test.cpp
+  DEPS bdpgo::solver)
+bdpgo_add_test(endtoend_test
+  SOURCES endtoend/cli_test.cpp
+  DEPS bdpgo::io nlohmann_json::nlohmann_json)
+add_dependencies(endtoend_test bdpgo)

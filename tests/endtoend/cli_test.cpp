@@ -1,0 +1,177 @@
+// The bdpgo program as a user runs it: arguments in, exit code, stdout and stderr out.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <bdpgo/io/g2o.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo {
+namespace {
+
+using testing::TestDataPath;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* binary = std::getenv("BDPGO_BINARY");
+    ASSERT_NE(binary, nullptr) << "BDPGO_BINARY is set by ctest";
+    binary_ = binary;
+    dir_ = std::filesystem::temp_directory_path() /
+           ("bdpgo_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  CliRun Run(const std::string& arguments) {
+    const std::string command = binary_ + " " + arguments + " > " + (dir_ / "out").string() + " 2> " +
+                                (dir_ / "err").string();
+    const int status = std::system(command.c_str());
+    CliRun run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = ReadAll(dir_ / "out");
+    run.err = ReadAll(dir_ / "err");
+    return run;
+  }
+
+  std::string binary_;
+  std::filesystem::path dir_;
+};
+
+TEST_F(CliTest, InfoPrintsJsonCounts) {
+  const CliRun run = Run("info --json " + TestDataPath("small_2d.g2o").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["dimension"], 2);
+  EXPECT_EQ(json["vertices"], 4);
+  EXPECT_EQ(json["edges"], 5);
+  EXPECT_EQ(json["components"], 1);
+  EXPECT_EQ(json["odometry_edges"], 3);
+  EXPECT_EQ(json["loop_closure_edges"], 2);
+}
+
+TEST_F(CliTest, InfoOnAMultiRobotFolderCountsRobots) {
+  const CliRun run = Run("info --json " + TestDataPath("multi_robot/two_robots").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["robots"], 2);
+  EXPECT_EQ(json["edges"], 3);
+  EXPECT_NE(run.err.find("merged 1 separator"), std::string::npos);
+}
+
+TEST_F(CliTest, BadInputExitsWithTwoAndNamesFileAndLine) {
+  const std::string file = TestDataPath("bad/duplicate_vertex.g2o").string();
+  const CliRun run = Run("info " + file);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(file + ":3: duplicate vertex id 1"), std::string::npos) << run.err;
+  EXPECT_TRUE(run.out.empty());
+}
+
+TEST_F(CliTest, MissingFileAndBadOptionsExitWithTwo) {
+  EXPECT_EQ(Run("info /no/such/file.g2o").exit_code, 2);
+  EXPECT_EQ(Run("solve " + TestDataPath("small_2d.g2o").string() + " --cost nonsense").exit_code, 2);
+  EXPECT_EQ(Run("solve " + TestDataPath("small_2d.g2o").string() + " --max-iterations 0").exit_code, 2);
+  EXPECT_EQ(Run("frobnicate").exit_code, 2);
+  EXPECT_EQ(Run("--help").exit_code, 0);
+}
+
+TEST_F(CliTest, WarningsGoToStderrAndTheGraphIsStillRead) {
+  const CliRun run = Run("info " + TestDataPath("unknown_tags.g2o").string());
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.err.find("warning:"), std::string::npos);
+  EXPECT_NE(run.err.find("skipped 3 record(s)"), std::string::npos);
+}
+
+TEST_F(CliTest, StrictRejectsWhatIsOtherwiseRepaired) {
+  const std::string file = TestDataPath("bad/indefinite_information.g2o").string();
+  EXPECT_EQ(Run("info " + file).exit_code, 0);
+  EXPECT_EQ(Run("info --strict " + file).exit_code, 2);
+}
+
+TEST_F(CliTest, GenerateThenSolveWithGroundTruth) {
+  const std::string noisy = (dir_ / "grid.g2o").string();
+  const CliRun generated = Run("generate grid3d --side 4 --seed 3 --json -o " + noisy);
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const auto gen = nlohmann::json::parse(generated.out);
+  EXPECT_EQ(gen["vertices"], 64);
+  EXPECT_EQ(gen["ground_truth"], (dir_ / "grid_gt.g2o").string());
+  ASSERT_TRUE(std::filesystem::exists(dir_ / "grid_gt.g2o"));
+
+  const std::string optimized = (dir_ / "optimized.g2o").string();
+  const CliRun solved = Run("solve " + noisy + " --json --ground-truth " + (dir_ / "grid_gt.g2o").string() + " -o " + optimized);
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const auto json = nlohmann::json::parse(solved.out);
+  for (const char* key : {"final_cost_chi2", "final_cost_chordal", "initial_cost_chi2", "initial_cost_chordal",
+                          "iterations", "time_s", "termination", "initialization"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["termination"], "converged");
+  EXPECT_EQ(json["initialization"], "chordal");
+  EXPECT_LT(json["final_cost_chi2"].get<double>(), json["initial_cost_chi2"].get<double>());
+  EXPECT_LT(json["final_ate_translation_m"].get<double>(), json["input_ate_translation_m"].get<double>());
+
+  // The written graph holds the optimized poses: solving it again from its own values barely moves.
+  const CliRun again = Run("solve " + optimized + " --init file --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto again_json = nlohmann::json::parse(again.out);
+  EXPECT_NEAR(again_json["input_cost_chi2"].get<double>(), json["final_cost_chi2"].get<double>(),
+              1e-6 * json["final_cost_chi2"].get<double>());
+}
+
+TEST_F(CliTest, GeneratedGraphsAreReproducibleFromTheSeed) {
+  const std::string a = (dir_ / "a.g2o").string();
+  const std::string b = (dir_ / "b.g2o").string();
+  ASSERT_EQ(Run("generate torus --rings 5 --poses-per-ring 10 --seed 9 -o " + a).exit_code, 0);
+  ASSERT_EQ(Run("generate torus --rings 5 --poses-per-ring 10 --seed 9 -o " + b).exit_code, 0);
+  EXPECT_EQ(ReadAll(a), ReadAll(b));
+  ASSERT_EQ(Run("generate torus --rings 5 --poses-per-ring 10 --seed 10 -o " + b).exit_code, 0);
+  EXPECT_NE(ReadAll(a), ReadAll(b));
+}
+
+TEST_F(CliTest, EveryGeneratorRuns) {
+  for (const char* type : {"grid3d --side 3", "torus --rings 3 --poses-per-ring 8", "sphere --rings 3 --poses-per-ring 8",
+                           "manhattan2d --poses 100"}) {
+    const CliRun run = Run(std::string("generate ") + type + " -o " + (dir_ / "g.g2o").string());
+    EXPECT_EQ(run.exit_code, 0) << type << ": " << run.err;
+  }
+  EXPECT_EQ(Run("generate grid3d --side 1 -o " + (dir_ / "g.g2o").string()).exit_code, 2);
+}
+
+TEST_F(CliTest, SolveChordalOnASmallPlanarGraph) {
+  const CliRun run = Run("solve " + TestDataPath("small_2d.g2o").string() + " --cost chordal --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["cost"], "chordal");
+  EXPECT_LE(json["final_cost_chordal"].get<double>(), json["initial_cost_chordal"].get<double>());
+}
+
+TEST_F(CliTest, DemoRunsOnASmallGrid) {
+  const CliRun run = Run("demo --side 5 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["dataset"]["vertices"], 125);
+  EXPECT_EQ(json["termination"], "converged");
+  EXPECT_LT(json["final_ate_translation_m"].get<double>(), json["input_ate_translation_m"].get<double>());
+}
+
+}  // namespace
+}  // namespace bdpgo
