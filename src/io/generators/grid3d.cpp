@@ -48,9 +48,7 @@ Result<GeneratedDataset<3>> GenerateGrid3d(const Grid3dOptions& options) {
     const Eigen::Vector3d position(c[0], c[1], c[2]);
     truth.emplace_back(detail::RandomRotation(&rng), options.spacing * position);
   }
-  std::vector<detail::MeasuredPair> odometry;
   std::vector<detail::MeasuredPair> candidates;
-  for (VertexIndex k = 0; k + 1 < cells.size(); ++k) odometry.push_back({k, k + 1});
   for (const Cell& c : cells) {
     for (int axis = 0; axis < 3; ++axis) {
       Cell n = c;
@@ -61,7 +59,7 @@ Result<GeneratedDataset<3>> GenerateGrid3d(const Grid3dOptions& options) {
       candidates.push_back({std::min(a, b), std::max(a, b)});
     }
   }
-  std::vector<detail::MeasuredPair> pairs = odometry;
+  std::vector<detail::MeasuredPair> pairs = detail::OdometryChain(static_cast<VertexIndex>(cells.size()));
   for (const auto& p : detail::SampleFraction(candidates, options.loop_closure_fraction, &rng)) {
     pairs.push_back(p);
   }

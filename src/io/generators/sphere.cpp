@@ -24,22 +24,16 @@ Result<GeneratedDataset<3>> GenerateSphere(const SphereOptions& options) {
   const VertexIndex n = static_cast<VertexIndex>(options.rings) * m;
   // Longitude advances one turn per ring; the polar angle climbs from near the south pole to near
   // the north pole, half a ring clear of each so no pose sits on a pole.
-  const auto position = [&](double k) {
+  const auto unit = [&](double k) {
     const double longitude = 2.0 * std::numbers::pi * k / m;
     const double polar = std::numbers::pi * (n - k + 0.5 * m) / (n + m);
     return Eigen::Vector3d(std::sin(polar) * std::cos(longitude),
                            std::sin(polar) * std::sin(longitude),
                            std::cos(polar));
   };
-  std::vector<Pose<3>> truth;
-  truth.reserve(n);
-  for (VertexIndex k = 0; k < n; ++k) {
-    const Eigen::Vector3d up = position(k);
-    const Eigen::Vector3d forward = position(k + 0.5) - position(k - 0.5);
-    truth.emplace_back(detail::FrameFromForwardUp(forward, up), options.radius * up);
-  }
-  std::vector<detail::MeasuredPair> pairs;
-  for (VertexIndex k = 0; k + 1 < n; ++k) pairs.push_back({k, k + 1});
+  const auto on_sphere = [&](double k) { return Eigen::Vector3d(options.radius * unit(k)); };
+  const std::vector<Pose<3>> truth = detail::PosesAlongCurve(n, on_sphere, unit);
+  std::vector<detail::MeasuredPair> pairs = detail::OdometryChain(n);
   const int reach = options.loop_closures_per_pose == 3 ? 1 : 0;
   for (VertexIndex k = m; k < n; ++k) {
     for (int offset = -reach; offset <= reach; ++offset) {

@@ -93,6 +93,24 @@ std::vector<MeasuredPair> SampleFraction(std::vector<MeasuredPair> candidates,
   return candidates;
 }
 
+std::vector<MeasuredPair> OdometryChain(VertexIndex n) {
+  std::vector<MeasuredPair> pairs;
+  for (VertexIndex k = 0; k + 1 < n; ++k) pairs.push_back({k, k + 1});
+  return pairs;
+}
+
+std::vector<Pose<3>> PosesAlongCurve(VertexIndex n,
+                                     const std::function<Eigen::Vector3d(double)>& position,
+                                     const std::function<Eigen::Vector3d(double)>& up) {
+  std::vector<Pose<3>> poses;
+  poses.reserve(n);
+  for (VertexIndex k = 0; k < n; ++k) {
+    const Eigen::Vector3d forward = position(k + 0.5) - position(k - 0.5);
+    poses.emplace_back(FrameFromForwardUp(forward, up(k)), position(k));
+  }
+  return poses;
+}
+
 Eigen::Matrix3d RandomRotation(Rng* rng) {
   Eigen::Quaterniond q;
   do {

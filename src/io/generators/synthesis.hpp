@@ -2,6 +2,7 @@
 // noisy and ground-truth graphs.
 #pragma once
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,15 @@ GeneratedDataset<D> Synthesize(const std::vector<Pose<D>>& truth,
 std::vector<MeasuredPair> SampleFraction(std::vector<MeasuredPair> candidates,
                                          double fraction,
                                          Rng* rng);
+
+// The pairs (k, k+1) for k < n − 1: the odometry of a trajectory of n poses.
+std::vector<MeasuredPair> OdometryChain(VertexIndex n);
+
+// n poses along a smooth curve: pose k sits at position(k), its x axis follows the curve and its
+// z axis points along up(k).
+std::vector<Pose<3>> PosesAlongCurve(VertexIndex n,
+                                     const std::function<Eigen::Vector3d(double)>& position,
+                                     const std::function<Eigen::Vector3d(double)>& up);
 
 // A uniformly distributed random rotation.
 Eigen::Matrix3d RandomRotation(Rng* rng);

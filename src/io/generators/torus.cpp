@@ -26,24 +26,17 @@ Result<GeneratedDataset<3>> GenerateTorus(const TorusOptions& options) {
   const double small = options.minor_radius;
   // Angle u around the torus' axis advances one turn over the whole run, angle v around the tube
   // one turn per ring.
+  const auto tube_normal = [&](double k) {
+    const double u = 2.0 * std::numbers::pi * k / n;
+    const double v = 2.0 * std::numbers::pi * k / m;
+    return Eigen::Vector3d(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
+  };
   const auto position = [&](double k) {
     const double u = 2.0 * std::numbers::pi * k / n;
-    const double v = 2.0 * std::numbers::pi * k / m;
-    return Eigen::Vector3d((big + small * std::cos(v)) * std::cos(u),
-                           (big + small * std::cos(v)) * std::sin(u),
-                           small * std::sin(v));
+    return Eigen::Vector3d(big * std::cos(u), big * std::sin(u), 0.0) + small * tube_normal(k);
   };
-  std::vector<Pose<3>> truth;
-  truth.reserve(n);
-  for (VertexIndex k = 0; k < n; ++k) {
-    const double u = 2.0 * std::numbers::pi * k / n;
-    const double v = 2.0 * std::numbers::pi * k / m;
-    const Eigen::Vector3d normal(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
-    const Eigen::Vector3d forward = position(k + 0.5) - position(k - 0.5);
-    truth.emplace_back(detail::FrameFromForwardUp(forward, normal), position(k));
-  }
-  std::vector<detail::MeasuredPair> pairs;
-  for (VertexIndex k = 0; k + 1 < n; ++k) pairs.push_back({k, k + 1});
+  const std::vector<Pose<3>> truth = detail::PosesAlongCurve(n, position, tube_normal);
+  std::vector<detail::MeasuredPair> pairs = detail::OdometryChain(n);
   std::vector<detail::MeasuredPair> candidates;
   for (VertexIndex k = m; k < n; ++k) candidates.push_back({k - m, k});
   for (VertexIndex j = 0; j < m; ++j) candidates.push_back({j, n - m + j});  // across the seam
