@@ -31,7 +31,7 @@ Result<GeneratedDataset<3>> GenerateTorus(const TorusOptions& options) {
     const double v = 2.0 * std::numbers::pi * k / m;
     return Eigen::Vector3d(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
   };
-  const auto position = [&](double k) {
+  const auto position = [&](double k) -> Eigen::Vector3d {
     const double u = 2.0 * std::numbers::pi * k / n;
     return Eigen::Vector3d(big * std::cos(u), big * std::sin(u), 0.0) + small * tube_normal(k);
   };
