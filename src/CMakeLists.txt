@@ -11,6 +11,7 @@ bdpgo_add_module(io
   DEPS bdpgo::core spdlog::spdlog)
 
 bdpgo_add_module(solver
-  SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/pose_problem.cpp
-          solver/summary.cpp solver/trajectory_error.cpp
+  SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/fill_reducing_ordering.cpp
+          solver/pose_problem.cpp solver/summary.cpp solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)
+target_link_libraries(bdpgo_solver PRIVATE METIS::METIS)

@@ -19,8 +19,11 @@ bdpgo_add_test(io_test
   DEPS bdpgo::io)
 bdpgo_add_test(solver_test
   SOURCES solver/central_test.cpp solver/chordal_initialization_test.cpp
-          solver/reference_optima_test.cpp solver/trajectory_error_test.cpp
-  DEPS bdpgo::solver)
+          solver/fill_reducing_ordering_test.cpp solver/reference_optima_test.cpp
+          solver/trajectory_error_test.cpp
+  DEPS bdpgo::solver METIS::METIS)
+# White-box tests of private solver pieces include their headers from src/.
+target_include_directories(solver_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 bdpgo_add_test(endtoend_test
   SOURCES endtoend/cli_test.cpp
   DEPS bdpgo::io nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   bdpgo::cli::AddGenerateCommand(&app, &exit_code);
   bdpgo::cli::AddSolveCommand(&app, &exit_code);
   bdpgo::cli::AddDemoCommand(&app, &exit_code);
+  bdpgo::cli::AddBenchCommand(&app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 #include <bdpgo/solver/central.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 
+#include "solver/fill_reducing_ordering.hpp"
 #include "solver/pose_problem.hpp"
 
 namespace bdpgo::solver {
@@ -62,11 +63,16 @@ ceres::Solver::Options CeresOptions(const CentralOptions& options) {
 // Runs LM on `problem` and fills the iteration part of the summary.
 template <int D>
 void RunLevenbergMarquardt(const CentralOptions& options,
+                           const Adjacency& adjacency,
                            detail::PoseProblem<D>* problem,
                            Summary* summary) {
   ceres::Solver::Summary ceres_summary;
   const Stopwatch watch;
-  ceres::Solve(CeresOptions(options), &problem->problem(), &ceres_summary);
+  ceres::Solver::Options ceres_options = CeresOptions(options);
+  if (const auto order = detail::ChooseEliminationOrder(adjacency)) {
+    ceres_options.linear_solver_ordering = problem->EliminationOrdering(*order);
+  }
+  ceres::Solve(ceres_options, &problem->problem(), &ceres_summary);
   summary->time_s = watch.ElapsedSeconds();
   summary->termination = FromCeres(ceres_summary.termination_type);
   summary->message = ceres_summary.message;
@@ -133,7 +139,7 @@ Result<Summary> SolveCentral(PoseGraph<D>* graph, const CentralOptions& options)
   }
   const std::vector<bool> anchors = GaugeAnchors(*graph);
   detail::PoseProblem<D> problem(*graph, options.cost, start, anchors);
-  RunLevenbergMarquardt(options, &problem, &summary);
+  RunLevenbergMarquardt(options, BuildAdjacency(*graph), &problem, &summary);
   const std::vector<Pose<D>> solution = problem.Poses();
   if (!summary.IsSolutionUsable()) return summary;  // the graph keeps its input values
   summary.final = Evaluate(*graph, solution);

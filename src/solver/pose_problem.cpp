@@ -160,6 +160,26 @@ PoseProblem<3>::PoseProblem(const PoseGraph<3>& graph,
   }
 }
 
+template <int D>
+std::shared_ptr<ceres::ParameterBlockOrdering> PoseProblem<D>::EliminationOrdering(
+    const std::vector<VertexIndex>& order) {
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    double* block = parameters_[order[k]].data();
+    const int group = static_cast<int>(k);
+    if (problem_->HasParameterBlock(block)) ordering->AddElementToGroup(block, group);
+    if constexpr (D == 3) {
+      if (problem_->HasParameterBlock(block + 3)) ordering->AddElementToGroup(block + 3, group);
+    }
+  }
+  return ordering;
+}
+
+template std::shared_ptr<ceres::ParameterBlockOrdering> PoseProblem<2>::EliminationOrdering(
+    const std::vector<VertexIndex>&);
+template std::shared_ptr<ceres::ParameterBlockOrdering> PoseProblem<3>::EliminationOrdering(
+    const std::vector<VertexIndex>&);
+
 template <>
 std::vector<Pose<2>> PoseProblem<2>::Poses() const {
   std::vector<Pose<2>> poses;

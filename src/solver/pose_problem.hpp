@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include <ceres/ordered_groups.h>
 #include <ceres/problem.h>
 
 #include <bdpgo/core/pose_graph.hpp>
@@ -35,6 +36,10 @@ class PoseProblem {
   PoseProblem& operator=(const PoseProblem&) = delete;
 
   ceres::Problem& problem() { return *problem_; }
+  // Ceres' elimination ordering that eliminates the vertices' blocks in `order` (a permutation of
+  // the vertices).
+  [[nodiscard]] std::shared_ptr<ceres::ParameterBlockOrdering> EliminationOrdering(
+      const std::vector<VertexIndex>& order);
   [[nodiscard]] std::vector<Pose<D>> Poses() const;
 
  private:

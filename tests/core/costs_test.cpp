@@ -1,9 +1,9 @@
-#include <bdpgo/core/costs.hpp>
-
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/core/costs.hpp>
 
 #include "testing/testing.hpp"
 
@@ -56,7 +56,8 @@ TEST(SeSyncWeightTest, PlanarWeightsUseTheAngleInformationDirectly) {
 
 TEST(ChordalCostTest, ThirtyDegreeRotationErrorMatchesTheClosedForm) {
   // solvers.md §7.2: ‖R_i R̃ − R_j‖²_F = 4(1 − cos θ) = 0.5359 for θ = 30°.
-  const PoseGraph<3> graph = OneEdgeGraph<3>(RotationAboutZ(std::numbers::pi / 6), Information<3>::Identity());
+  const PoseGraph<3> graph =
+      OneEdgeGraph<3>(RotationAboutZ(std::numbers::pi / 6), Information<3>::Identity());
   const std::vector<Pose<3>> poses = graph.Poses();
   const double unit = ChordalCost<3>(graph, poses, ChordalWeighting::kUnit);
   EXPECT_NEAR(unit, 4.0 * (1.0 - std::cos(std::numbers::pi / 6)), 1e-12);
@@ -87,7 +88,8 @@ template <int D>
 Pose<D> ChordalPerturb(const Pose<D>& pose, const Tangent<D>& delta) {
   Tangent<D> rotation_only = Tangent<D>::Zero();
   rotation_only.template tail<kRotationDim<D>>() = delta.template tail<kRotationDim<D>>();
-  return Pose<D>((pose * Exp<D>(rotation_only)).rotation(), pose.translation() + delta.template head<D>());
+  return Pose<D>((pose * Exp<D>(rotation_only)).rotation(),
+                 pose.translation() + delta.template head<D>());
 }
 
 TYPED_TEST(ChordalResidualTest, JacobiansMatchNumericalDifferentiation) {
@@ -104,10 +106,14 @@ TYPED_TEST(ChordalResidualTest, JacobiansMatchNumericalDifferentiation) {
     constexpr double h = 1e-6;
     for (int k = 0; k < kTangentDim<D>; ++k) {
       const Tangent<D> step = h * Tangent<D>::Unit(k);
-      const ChordalResidualVector<D> di = (ChordalResidual<D>(ChordalPerturb(pi, step), pj, m, weight) -
-                       ChordalResidual<D>(ChordalPerturb(pi, Tangent<D>(-step)), pj, m, weight)) / (2 * h);
-      const ChordalResidualVector<D> dj = (ChordalResidual<D>(pi, ChordalPerturb(pj, step), m, weight) -
-                       ChordalResidual<D>(pi, ChordalPerturb(pj, Tangent<D>(-step)), m, weight)) / (2 * h);
+      const ChordalResidualVector<D> di =
+          (ChordalResidual<D>(ChordalPerturb(pi, step), pj, m, weight) -
+           ChordalResidual<D>(ChordalPerturb(pi, Tangent<D>(-step)), pj, m, weight)) /
+          (2 * h);
+      const ChordalResidualVector<D> dj =
+          (ChordalResidual<D>(pi, ChordalPerturb(pj, step), m, weight) -
+           ChordalResidual<D>(pi, ChordalPerturb(pj, Tangent<D>(-step)), m, weight)) /
+          (2 * h);
       EXPECT_LT((ji.col(k) - di).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose i, column " << k;
       EXPECT_LT((jj.col(k) - dj).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose j, column " << k;
     }
@@ -121,8 +127,10 @@ TYPED_TEST(ChordalResidualTest, SquaredNormIsTheWeightedEdgeCost) {
   const Pose<D> pj = RandomPose<D>(&rng);
   const Pose<D> m = RandomPose<D>(&rng);
   const ChordalWeight weight{3.0, 0.5};
-  const double expected = weight.kappa * (pi.rotation() * m.rotation() - pj.rotation()).squaredNorm() +
-                          weight.tau * (pj.translation() - pi.translation() - pi.rotation() * m.translation()).squaredNorm();
+  const double expected =
+      weight.kappa * (pi.rotation() * m.rotation() - pj.rotation()).squaredNorm() +
+      weight.tau *
+          (pj.translation() - pi.translation() - pi.rotation() * m.translation()).squaredNorm();
   EXPECT_NEAR(ChordalResidual<D>(pi, pj, m, weight).squaredNorm(), expected, 1e-10);
 }
 

@@ -1,6 +1,6 @@
-#include <bdpgo/core/pose_graph.hpp>
-
 #include <gtest/gtest.h>
+
+#include <bdpgo/core/pose_graph.hpp>
 
 namespace bdpgo {
 namespace {

@@ -1,11 +1,11 @@
-#include <bdpgo/core/pose.hpp>
-
 #include <cmath>
 #include <numbers>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <bdpgo/core/pose.hpp>
 
 #include "testing/testing.hpp"
 

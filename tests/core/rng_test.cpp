@@ -1,9 +1,9 @@
-#include <bdpgo/core/rng.hpp>
-
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/core/rng.hpp>
 
 namespace bdpgo {
 namespace {

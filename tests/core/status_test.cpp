@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/status.hpp>
-
-#include <gtest/gtest.h>
 
 namespace bdpgo {
 namespace {

@@ -1,9 +1,8 @@
 // The bdpgo program as a user runs it: arguments in, exit code, stdout and stderr out.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -37,14 +36,15 @@ class CliTest : public ::testing::Test {
     ASSERT_NE(binary, nullptr) << "BDPGO_BINARY is set by ctest";
     binary_ = binary;
     dir_ = std::filesystem::temp_directory_path() /
-           ("bdpgo_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("bdpgo_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   CliRun Run(const std::string& arguments) {
-    const std::string command = binary_ + " " + arguments + " > " + (dir_ / "out").string() + " 2> " +
-                                (dir_ / "err").string();
+    const std::string command = binary_ + " " + arguments + " > " + (dir_ / "out").string() +
+                                " 2> " + (dir_ / "err").string();
     const int status = std::system(command.c_str());
     CliRun run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -88,8 +88,10 @@ TEST_F(CliTest, BadInputExitsWithTwoAndNamesFileAndLine) {
 
 TEST_F(CliTest, MissingFileAndBadOptionsExitWithTwo) {
   EXPECT_EQ(Run("info /no/such/file.g2o").exit_code, 2);
-  EXPECT_EQ(Run("solve " + TestDataPath("small_2d.g2o").string() + " --cost nonsense").exit_code, 2);
-  EXPECT_EQ(Run("solve " + TestDataPath("small_2d.g2o").string() + " --max-iterations 0").exit_code, 2);
+  EXPECT_EQ(Run("solve " + TestDataPath("small_2d.g2o").string() + " --cost nonsense").exit_code,
+            2);
+  EXPECT_EQ(Run("solve " + TestDataPath("small_2d.g2o").string() + " --max-iterations 0").exit_code,
+            2);
   EXPECT_EQ(Run("frobnicate").exit_code, 2);
   EXPECT_EQ(Run("--help").exit_code, 0);
 }
@@ -117,23 +119,32 @@ TEST_F(CliTest, GenerateThenSolveWithGroundTruth) {
   ASSERT_TRUE(std::filesystem::exists(dir_ / "grid_gt.g2o"));
 
   const std::string optimized = (dir_ / "optimized.g2o").string();
-  const CliRun solved = Run("solve " + noisy + " --json --ground-truth " + (dir_ / "grid_gt.g2o").string() + " -o " + optimized);
+  const CliRun solved = Run("solve " + noisy + " --json --ground-truth " +
+                            (dir_ / "grid_gt.g2o").string() + " -o " + optimized);
   ASSERT_EQ(solved.exit_code, 0) << solved.err;
   const auto json = nlohmann::json::parse(solved.out);
-  for (const char* key : {"final_cost_chi2", "final_cost_chordal", "initial_cost_chi2", "initial_cost_chordal",
-                          "iterations", "time_s", "termination", "initialization"}) {
+  for (const char* key : {"final_cost_chi2",
+                          "final_cost_chordal",
+                          "initial_cost_chi2",
+                          "initial_cost_chordal",
+                          "iterations",
+                          "time_s",
+                          "termination",
+                          "initialization"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_EQ(json["termination"], "converged");
   EXPECT_EQ(json["initialization"], "chordal");
   EXPECT_LT(json["final_cost_chi2"].get<double>(), json["initial_cost_chi2"].get<double>());
-  EXPECT_LT(json["final_ate_translation_m"].get<double>(), json["input_ate_translation_m"].get<double>());
+  EXPECT_LT(json["final_ate_translation_m"].get<double>(),
+            json["input_ate_translation_m"].get<double>());
 
   // The written graph holds the optimized poses: solving it again from its own values barely moves.
   const CliRun again = Run("solve " + optimized + " --init file --json");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   const auto again_json = nlohmann::json::parse(again.out);
-  EXPECT_NEAR(again_json["input_cost_chi2"].get<double>(), json["final_cost_chi2"].get<double>(),
+  EXPECT_NEAR(again_json["input_cost_chi2"].get<double>(),
+              json["final_cost_chi2"].get<double>(),
               1e-6 * json["final_cost_chi2"].get<double>());
 }
 
@@ -148,7 +159,9 @@ TEST_F(CliTest, GeneratedGraphsAreReproducibleFromTheSeed) {
 }
 
 TEST_F(CliTest, EveryGeneratorRuns) {
-  for (const char* type : {"grid3d --side 3", "torus --rings 3 --poses-per-ring 8", "sphere --rings 3 --poses-per-ring 8",
+  for (const char* type : {"grid3d --side 3",
+                           "torus --rings 3 --poses-per-ring 8",
+                           "sphere --rings 3 --poses-per-ring 8",
                            "manhattan2d --poses 100"}) {
     const CliRun run = Run(std::string("generate ") + type + " -o " + (dir_ / "g.g2o").string());
     EXPECT_EQ(run.exit_code, 0) << type << ": " << run.err;
@@ -157,7 +170,8 @@ TEST_F(CliTest, EveryGeneratorRuns) {
 }
 
 TEST_F(CliTest, SolveChordalOnASmallPlanarGraph) {
-  const CliRun run = Run("solve " + TestDataPath("small_2d.g2o").string() + " --cost chordal --json");
+  const CliRun run =
+      Run("solve " + TestDataPath("small_2d.g2o").string() + " --cost chordal --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["cost"], "chordal");
@@ -170,7 +184,8 @@ TEST_F(CliTest, DemoRunsOnASmallGrid) {
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["dataset"]["vertices"], 125);
   EXPECT_EQ(json["termination"], "converged");
-  EXPECT_LT(json["final_ate_translation_m"].get<double>(), json["input_ate_translation_m"].get<double>());
+  EXPECT_LT(json["final_ate_translation_m"].get<double>(),
+            json["input_ate_translation_m"].get<double>());
 }
 
 }  // namespace

@@ -14,8 +14,8 @@ using testing::TestDataPath;
 
 struct BadInput {
   const char* file;
-  const char* where;     // "file:line" suffix expected in the message, or "" for a whole-file error
-  const char* reason;    // a fragment of the reason
+  const char* where;   // "file:line" suffix expected in the message, or "" for a whole-file error
+  const char* reason;  // a fragment of the reason
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
@@ -33,23 +33,27 @@ TEST_P(BadInputTest, IsRejectedWithFileLineAndReason) {
 INSTANTIATE_TEST_SUITE_P(
     Fixtures,
     BadInputTest,
-    ::testing::Values(BadInput{"empty.g2o", ": no vertex or edge records", "no vertex"},
-                      BadInput{"comments_only.g2o", ": no vertex or edge records", "no vertex"},
-                      BadInput{"missing_field.g2o", ":2:", "missing field 4 (theta)"},
-                      BadInput{"non_numeric.g2o", ":3:", "field 4 (y) is not a number: 'zero'"},
-                      BadInput{"nan.g2o", ":2:", "field 2 (x) is not finite: 'nan'"},
-                      BadInput{"inf.g2o", ":3:", "(information) is not finite: 'inf'"},
-                      BadInput{"duplicate_vertex.g2o", ":3:", "duplicate vertex id 1 (first defined at"},
-                      BadInput{"unknown_vertex.g2o", ":4:", "refers to vertex 2, which the file does not define"},
-                      BadInput{"self_loop.g2o", ":3:", "self-loop on vertex 1"},
-                      BadInput{"asymmetric_information.g2o", ":3:", "not symmetric"},
-                      BadInput{"indefinite_blocks.g2o", ":3:", "not positive definite, not even its diagonal blocks"},
-                      BadInput{"bad_quaternion.g2o", ":2:", "quaternion norm 0.9 is not 1"},
-                      BadInput{"mixed_dimensions.g2o", ":3:", "a 3D record in a 2D graph (first record at"},
-                      BadInput{"wrong_information_count.g2o", ":3:", "expected 6 information values (upper triangle) or 9"},
-                      BadInput{"negative_id.g2o", ":1:", "not a non-negative integer id: '-1'"},
-                      BadInput{"extra_field.g2o", ":1:", "unexpected extra field 5: '7'"},
-                      BadInput{"fix_unknown.g2o", ":2:", "FIX names vertex 3"}),
+    ::testing::Values(
+        BadInput{"empty.g2o", ": no vertex or edge records", "no vertex"},
+        BadInput{"comments_only.g2o", ": no vertex or edge records", "no vertex"},
+        BadInput{"missing_field.g2o", ":2:", "missing field 4 (theta)"},
+        BadInput{"non_numeric.g2o", ":3:", "field 4 (y) is not a number: 'zero'"},
+        BadInput{"nan.g2o", ":2:", "field 2 (x) is not finite: 'nan'"},
+        BadInput{"inf.g2o", ":3:", "(information) is not finite: 'inf'"},
+        BadInput{"duplicate_vertex.g2o", ":3:", "duplicate vertex id 1 (first defined at"},
+        BadInput{"unknown_vertex.g2o", ":4:", "refers to vertex 2, which the file does not define"},
+        BadInput{"self_loop.g2o", ":3:", "self-loop on vertex 1"},
+        BadInput{"asymmetric_information.g2o", ":3:", "not symmetric"},
+        BadInput{
+            "indefinite_blocks.g2o", ":3:", "not positive definite, not even its diagonal blocks"},
+        BadInput{"bad_quaternion.g2o", ":2:", "quaternion norm 0.9 is not 1"},
+        BadInput{"mixed_dimensions.g2o", ":3:", "a 3D record in a 2D graph (first record at"},
+        BadInput{"wrong_information_count.g2o",
+                 ":3:",
+                 "expected 6 information values (upper triangle) or 9"},
+        BadInput{"negative_id.g2o", ":1:", "not a non-negative integer id: '-1'"},
+        BadInput{"extra_field.g2o", ":1:", "unexpected extra field 5: '7'"},
+        BadInput{"fix_unknown.g2o", ":2:", "FIX names vertex 3"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) {
       std::string name = param_info.param.file;
       name = name.substr(0, name.find('.'));
@@ -58,7 +62,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(G2oReaderTest, IndefiniteInformationIsRepairedWithOneWarning) {
   ReadReport report;
-  const Result<AnyPoseGraph> graph = ReadG2oFile(TestDataPath("bad/indefinite_information.g2o"), {}, &report);
+  const Result<AnyPoseGraph> graph =
+      ReadG2oFile(TestDataPath("bad/indefinite_information.g2o"), {}, &report);
   ASSERT_TRUE(graph.ok()) << graph.status().ToString();
   EXPECT_EQ(report.repaired_information, 1u);
   ASSERT_EQ(report.warnings.size(), 1u);
@@ -82,13 +87,15 @@ TEST(G2oReaderTest, UnknownTagsAreSkippedWithOneCountingWarning) {
   ASSERT_TRUE(graph.ok()) << graph.status().ToString();
   EXPECT_EQ(report.unknown_tag_lines, 3u);
   ASSERT_EQ(report.warnings.size(), 1u);
-  EXPECT_EQ(report.warnings[0], "skipped 3 record(s) with unknown tags (VERTEX_XY, PARAMS_SE2OFFSET)");
+  EXPECT_EQ(report.warnings[0],
+            "skipped 3 record(s) with unknown tags (VERTEX_XY, PARAMS_SE2OFFSET)");
   EXPECT_EQ(std::get<PoseGraph<2>>(*graph).num_vertices(), 2u);
 }
 
 TEST(G2oReaderTest, BlankLinesAndCommentsAreNotRecords) {
   ReadReport report;
-  const Result<AnyPoseGraph> graph = ReadG2oFile(TestDataPath("comments_and_blanks.g2o"), {}, &report);
+  const Result<AnyPoseGraph> graph =
+      ReadG2oFile(TestDataPath("comments_and_blanks.g2o"), {}, &report);
   ASSERT_TRUE(graph.ok()) << graph.status().ToString();
   const auto& g = std::get<PoseGraph<3>>(*graph);
   EXPECT_EQ(g.num_vertices(), 2u);
@@ -125,13 +132,15 @@ TEST(G2oReaderTest, EdgeOnlyFileComposesInitialValuesAlongABreadthFirstTree) {
   EXPECT_EQ(g.vertex(0).id.raw(), 5u);  // ascending ids; the lowest is the root
   EXPECT_TRUE(IsApprox(g.vertex(0).pose, Pose<2>::Identity(), 1e-15));
   // 5 -> 6 forwards.
-  EXPECT_TRUE(IsApprox(g.vertex(1).pose, Pose<2>(Rotation2(std::numbers::pi / 2), Eigen::Vector2d(1, 0)), 1e-12));
+  EXPECT_TRUE(IsApprox(
+      g.vertex(1).pose, Pose<2>(Rotation2(std::numbers::pi / 2), Eigen::Vector2d(1, 0)), 1e-12));
   // 7 is reached from 5 through the edge 7 -> 5, walked backwards: T7 = T5 · Z⁻¹.
   EXPECT_TRUE(IsApprox(g.vertex(2).pose, Pose<2>(Rotation2(0), Eigen::Vector2d(0, -2)), 1e-12));
 }
 
 TEST(G2oReaderTest, ParsesFromMemoryWithTheGivenSourceName) {
-  const Result<AnyPoseGraph> graph = ParseG2o("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 0 1 1 1\n", "robot3/keyframes");
+  const Result<AnyPoseGraph> graph =
+      ParseG2o("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 0 1 1 1\n", "robot3/keyframes");
   ASSERT_FALSE(graph.ok());
   EXPECT_NE(graph.status().message().find("robot3/keyframes:2:"), std::string::npos);
 }

@@ -51,7 +51,8 @@ TEST(G2oWriterTest, PlanarRoundTripKeepsFixedVerticesAndRobots) {
   PoseGraph<2> graph = testing::ValueOrDie(GenerateManhattan(options)).noisy;
   graph.SetFixed(3, true);
   PoseGraph<2> multi;
-  ASSERT_TRUE(multi.AddVertex(KeyframeId(2, 7), Pose<2>(Rotation2(0.3), Eigen::Vector2d(1, 2))).ok());
+  ASSERT_TRUE(
+      multi.AddVertex(KeyframeId(2, 7), Pose<2>(Rotation2(0.3), Eigen::Vector2d(1, 2))).ok());
   ASSERT_TRUE(multi.AddVertex(KeyframeId(5, 0), Pose<2>()).ok());
   Edge<2> e;
   e.from = 0;

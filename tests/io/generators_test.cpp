@@ -1,8 +1,7 @@
-#include <bdpgo/io/generators.hpp>
-
 #include <gtest/gtest.h>
 
 #include <bdpgo/core/costs.hpp>
+#include <bdpgo/io/generators.hpp>
 
 #include "testing/testing.hpp"
 
@@ -62,7 +61,8 @@ TEST(GeneratorsTest, SphereResemblesSphereBignoise) {
   ExpectWellFormed(data);
   EXPECT_EQ(data.noisy.num_vertices(), 2200u);
   EXPECT_NEAR(static_cast<double>(data.noisy.num_edges()), 8647.0, 10.0);
-  for (const Vertex<3>& v : data.ground_truth.vertices()) ASSERT_NEAR(v.pose.translation().norm(), 100.0, 1e-9);
+  for (const Vertex<3>& v : data.ground_truth.vertices())
+    ASSERT_NEAR(v.pose.translation().norm(), 100.0, 1e-9);
 }
 
 TEST(GeneratorsTest, ManhattanResemblesM3500) {

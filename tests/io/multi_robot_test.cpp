@@ -19,7 +19,8 @@ TEST(GtsamSymbolTest, RobotLetterRoundTrips) {
 
 TEST(MultiRobotTest, MergesRobotsAndKeepsOneCopyOfEachSeparator) {
   ReadReport report;
-  const Result<AnyPoseGraph> graph = ReadMultiRobotFolder(TestDataPath("multi_robot/two_robots"), {}, &report);
+  const Result<AnyPoseGraph> graph =
+      ReadMultiRobotFolder(TestDataPath("multi_robot/two_robots"), {}, &report);
   ASSERT_TRUE(graph.ok()) << graph.status().ToString();
   const auto& g = std::get<PoseGraph<3>>(*graph);
   EXPECT_EQ(g.num_vertices(), 4u);
@@ -41,15 +42,18 @@ TEST(MultiRobotTest, LoadDatasetRecognizesFolders) {
 }
 
 TEST(MultiRobotTest, AGapInTheRobotNumbersIsAnError) {
-  const Result<AnyPoseGraph> graph = ReadMultiRobotFolder(TestDataPath("multi_robot/missing_robot"));
+  const Result<AnyPoseGraph> graph =
+      ReadMultiRobotFolder(TestDataPath("multi_robot/missing_robot"));
   ASSERT_FALSE(graph.ok());
-  EXPECT_NE(graph.status().message().find("1.g2o is missing"), std::string::npos) << graph.status().message();
+  EXPECT_NE(graph.status().message().find("1.g2o is missing"), std::string::npos)
+      << graph.status().message();
 }
 
 TEST(MultiRobotTest, AVertexInAnotherRobotsFileIsAnError) {
   const Result<AnyPoseGraph> graph = ReadMultiRobotFolder(TestDataPath("multi_robot/wrong_owner"));
   ASSERT_FALSE(graph.ok());
-  EXPECT_NE(graph.status().message().find("1.g2o:2: vertex 6989586621679009797 belongs to robot 0 but is in robot 1's file"),
+  EXPECT_NE(graph.status().message().find(
+                "1.g2o:2: vertex 6989586621679009797 belongs to robot 0 but is in robot 1's file"),
             std::string::npos)
       << graph.status().message();
 }
@@ -57,7 +61,8 @@ TEST(MultiRobotTest, AVertexInAnotherRobotsFileIsAnError) {
 TEST(MultiRobotTest, KeysWithoutARobotLetterAreAnError) {
   const Result<AnyPoseGraph> graph = ReadMultiRobotFolder(TestDataPath("multi_robot/not_a_symbol"));
   ASSERT_FALSE(graph.ok());
-  EXPECT_NE(graph.status().message().find("0.g2o:1: key 12 is not a GTSAM symbol"), std::string::npos)
+  EXPECT_NE(graph.status().message().find("0.g2o:1: key 12 is not a GTSAM symbol"),
+            std::string::npos)
       << graph.status().message();
 }
 

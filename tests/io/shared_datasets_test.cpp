@@ -49,25 +49,26 @@ TEST_P(SharedDatasetTest, LoadsWithTheReadmeCounts) {
   EXPECT_EQ(report.unknown_tag_lines, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Readme,
-                         SharedDatasetTest,
-                         ::testing::Values(DatasetCounts{"torus3D.g2o", 3, 5000, 9048, 1},
-                                           DatasetCounts{"sphere_bignoise_vertex3.g2o", 3, 2200, 8647, 1},
-                                           DatasetCounts{"cubicle.g2o", 3, 5750, 16869, 1},
-                                           DatasetCounts{"input_INTEL_g2o.g2o", 2, 1228, 1483, 1},
-                                           DatasetCounts{"input_M3500_g2o.g2o", 2, 3500, 5453, 1},
-                                           DatasetCounts{"manhattan_edges_only.g2o", 2, 3500, 5453, 1},
-                                           DatasetCounts{"smallGrid3D.g2o", 3, 125, 297, 1},
-                                           DatasetCounts{"tinyGrid3D.g2o", 3, 9, 11, 1},
-                                           DatasetCounts{"distributed-mapper/example_2robots", 3, 16, 28, 2},
-                                           DatasetCounts{"distributed-mapper/example_4robots", 3, 64, 144, 4}),
-                         [](const ::testing::TestParamInfo<DatasetCounts>& param_info) {
-                           std::string name = param_info.param.name;
-                           for (char& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Readme,
+    SharedDatasetTest,
+    ::testing::Values(DatasetCounts{"torus3D.g2o", 3, 5000, 9048, 1},
+                      DatasetCounts{"sphere_bignoise_vertex3.g2o", 3, 2200, 8647, 1},
+                      DatasetCounts{"cubicle.g2o", 3, 5750, 16869, 1},
+                      DatasetCounts{"input_INTEL_g2o.g2o", 2, 1228, 1483, 1},
+                      DatasetCounts{"input_M3500_g2o.g2o", 2, 3500, 5453, 1},
+                      DatasetCounts{"manhattan_edges_only.g2o", 2, 3500, 5453, 1},
+                      DatasetCounts{"smallGrid3D.g2o", 3, 125, 297, 1},
+                      DatasetCounts{"tinyGrid3D.g2o", 3, 9, 11, 1},
+                      DatasetCounts{"distributed-mapper/example_2robots", 3, 16, 28, 2},
+                      DatasetCounts{"distributed-mapper/example_4robots", 3, 64, 144, 4}),
+    [](const ::testing::TestParamInfo<DatasetCounts>& param_info) {
+      std::string name = param_info.param.name;
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
 
 TEST(SharedDatasetTest, CubicleHas5021RepairedInformationMatrices) {
   BDPGO_SKIP_WITHOUT_SHARED_DATASETS(dir);
@@ -80,7 +81,8 @@ TEST(SharedDatasetTest, CubicleHas5021RepairedInformationMatrices) {
 TEST(SharedDatasetTest, EdgeOnlyManhattanGetsInitialValuesFromASpanningTree) {
   BDPGO_SKIP_WITHOUT_SHARED_DATASETS(dir);
   ReadReport report;
-  const Result<AnyPoseGraph> edges_only = LoadDataset(dir / "manhattan_edges_only.g2o", {}, &report);
+  const Result<AnyPoseGraph> edges_only =
+      LoadDataset(dir / "manhattan_edges_only.g2o", {}, &report);
   const Result<AnyPoseGraph> full = LoadDataset(dir / "input_M3500_g2o.g2o");
   ASSERT_TRUE(edges_only.ok() && full.ok());
   EXPECT_TRUE(report.composed_initial_values);

@@ -1,9 +1,8 @@
-#include <bdpgo/solver/central.hpp>
-
 #include <gtest/gtest.h>
 
 #include <bdpgo/core/costs.hpp>
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/solver/central.hpp>
 
 #include "testing/testing.hpp"
 
@@ -68,7 +67,8 @@ TEST(CentralTest, NoisyGridIsOptimizedAndTheSummaryIsConsistent) {
   EXPECT_LT(summary.final.chi2, summary.initial.chi2);
   // The summary's final costs are those of the poses written back into the graph.
   EXPECT_DOUBLE_EQ(summary.final.chi2, Chi2Cost<3>(graph, graph.Poses()));
-  EXPECT_DOUBLE_EQ(summary.final.chordal, ChordalCost<3>(graph, graph.Poses(), ChordalWeighting::kSeSync));
+  EXPECT_DOUBLE_EQ(summary.final.chordal,
+                   ChordalCost<3>(graph, graph.Poses(), ChordalWeighting::kSeSync));
   // χ² at the optimum is close to its expectation, the number of residual degrees of freedom.
   const double dof = 6.0 * (graph.num_edges() - (graph.num_vertices() - 1));
   EXPECT_GT(summary.final.chi2, 0.5 * dof);

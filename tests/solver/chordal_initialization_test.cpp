@@ -1,10 +1,9 @@
-#include <bdpgo/solver/chordal_initialization.hpp>
-
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/solver/chordal_initialization.hpp>
 
 #include "testing/testing.hpp"
 
@@ -39,7 +38,8 @@ TEST(ChordalInitializationTest, RecoversTheTruthFromNoiseFreeMeasurements) {
   PoseGraph<3> graph = ValueOrDie(io::GenerateGrid3d(options)).ground_truth;
   const std::vector<Pose<3>> truth = graph.Poses();
   Rng rng(3);
-  for (VertexIndex v = 1; v < graph.num_vertices(); ++v) graph.SetPose(v, testing::RandomPose<3>(&rng));
+  for (VertexIndex v = 1; v < graph.num_vertices(); ++v)
+    graph.SetPose(v, testing::RandomPose<3>(&rng));
   const std::vector<Pose<3>> poses = ValueOrDie(ChordalInitialization(graph));
   EXPECT_TRUE(testing::PosesNear<3>(poses, truth, 1e-8));
 }
@@ -59,7 +59,8 @@ TEST(ChordalInitializationTest, RotationTriangleSharesTheLoopError) {
   AddEdge(&graph, 0, 1, RotationAboutZ(0.3));
   AddEdge(&graph, 1, 2, RotationAboutZ(0.5));
   AddEdge(&graph, 0, 2, RotationAboutZ(0.95));
-  const std::vector<Pose<3>> poses = ValueOrDie(ChordalInitialization(graph, ChordalWeighting::kUnit));
+  const std::vector<Pose<3>> poses =
+      ValueOrDie(ChordalInitialization(graph, ChordalWeighting::kUnit));
   EXPECT_NEAR(Angle(poses[1].rotation().topLeftCorner<2, 2>()), 0.349958, 1e-6);
   EXPECT_NEAR(Angle(poses[2].rotation().topLeftCorner<2, 2>()), 0.900042, 1e-6);
 }
@@ -87,7 +88,8 @@ TEST(ChordalInitializationTest, EveryComponentGetsAnAnchor) {
   const std::vector<Pose<3>> poses = ValueOrDie(ChordalInitialization(graph));
   // Each component keeps its first pose and composes the measurement from it.
   EXPECT_TRUE(IsApprox(poses[1], RotationAboutZ(0.1, Eigen::Vector3d(1, 0, 0)), 1e-12));
-  EXPECT_TRUE(IsApprox(poses[3], graph.vertex(2).pose * RotationAboutZ(0.2, Eigen::Vector3d(0, 1, 0)), 1e-12));
+  EXPECT_TRUE(IsApprox(
+      poses[3], graph.vertex(2).pose * RotationAboutZ(0.2, Eigen::Vector3d(0, 1, 0)), 1e-12));
 }
 
 TEST(ChordalInitializationTest, FixedVerticesAreTheAnchors) {

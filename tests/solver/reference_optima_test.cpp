@@ -27,7 +27,8 @@ TEST_P(ReferenceOptimumTest, IsReachedFromTheChordalInitialization) {
   const Summary summary =
       testing::ValueOrDie(std::visit([&](auto& g) { return SolveCentral(&g, options); }, graph));
   EXPECT_EQ(summary.termination, TerminationType::kConverged) << summary.message;
-  const double reached = reference.cost == CostType::kChi2 ? summary.final.chi2 : summary.final.chordal;
+  const double reached =
+      reference.cost == CostType::kChi2 ? summary.final.chi2 : summary.final.chordal;
   EXPECT_NEAR(reached / reference.optimum, 1.0, 1e-4) << "reached " << reached;
 }
 
@@ -35,7 +36,8 @@ INSTANTIATE_TEST_SUITE_P(
     SharedDatasets,
     ReferenceOptimumTest,
     ::testing::Values(ReferenceOptimum{"torus3D.g2o", CostType::kChordal, 24227.0456},
-                      ReferenceOptimum{"sphere_bignoise_vertex3.g2o", CostType::kChordal, 2961756.49},
+                      ReferenceOptimum{
+                          "sphere_bignoise_vertex3.g2o", CostType::kChordal, 2961756.49},
                       ReferenceOptimum{"cubicle.g2o", CostType::kChordal, 717.12599},
                       ReferenceOptimum{"input_M3500_g2o.g2o", CostType::kChordal, 193.862259},
                       ReferenceOptimum{"input_INTEL_g2o.g2o", CostType::kChordal, 393.652541},

@@ -1,9 +1,9 @@
-#include <bdpgo/solver/trajectory_error.hpp>
-
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/solver/trajectory_error.hpp>
 
 #include "testing/testing.hpp"
 
@@ -27,8 +27,8 @@ TEST(TrajectoryErrorTest, OneDisplacedPoseGivesTheRootMeanSquare) {
   std::vector<Pose<2>> estimate(4);
   estimate[2] = Pose<2>(Rotation2(std::numbers::pi / 18), Eigen::Vector2d(2, 0));  // 10°, 2 m
   const TrajectoryError e = testing::ValueOrDie(ComputeTrajectoryError<2>(estimate, truth));
-  EXPECT_NEAR(e.translation_rmse, 1.0, 1e-12);   // √(4 / 4)
-  EXPECT_NEAR(e.rotation_rmse_deg, 5.0, 1e-9);   // √(100 / 4)
+  EXPECT_NEAR(e.translation_rmse, 1.0, 1e-12);  // √(4 / 4)
+  EXPECT_NEAR(e.rotation_rmse_deg, 5.0, 1e-9);  // √(100 / 4)
 }
 
 TEST(TrajectoryErrorTest, MismatchedSizesAreAnError) {

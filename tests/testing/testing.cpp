@@ -17,7 +17,8 @@ std::optional<std::filesystem::path> SharedDatasetsDir() {
 
 template <>
 Pose<2> RandomPose<2>(Rng* rng) {
-  return Pose<2>(Rotation2(rng->Uniform(-3.1, 3.1)), Eigen::Vector2d(rng->Uniform(-5, 5), rng->Uniform(-5, 5)));
+  return Pose<2>(Rotation2(rng->Uniform(-3.1, 3.1)),
+                 Eigen::Vector2d(rng->Uniform(-5, 5), rng->Uniform(-5, 5)));
 }
 
 template <>
@@ -46,7 +47,11 @@ template <int D>
   return ::testing::AssertionSuccess();
 }
 
-template ::testing::AssertionResult PosesNear<2>(std::span<const Pose<2>>, std::span<const Pose<2>>, double);
-template ::testing::AssertionResult PosesNear<3>(std::span<const Pose<3>>, std::span<const Pose<3>>, double);
+template ::testing::AssertionResult PosesNear<2>(std::span<const Pose<2>>,
+                                                 std::span<const Pose<2>>,
+                                                 double);
+template ::testing::AssertionResult PosesNear<3>(std::span<const Pose<3>>,
+                                                 std::span<const Pose<3>>,
+                                                 double);
 
 }  // namespace bdpgo::testing

@@ -19,9 +19,9 @@ std::filesystem::path TestDataPath(const std::string& name);
 // ../shared/datasets beside the checkout, if it exists. Tests that need it skip without it.
 std::optional<std::filesystem::path> SharedDatasetsDir();
 
-#define BDPGO_SKIP_WITHOUT_SHARED_DATASETS(dir_variable)                                 \
-  const auto dir_variable##_optional = ::bdpgo::testing::SharedDatasetsDir();           \
-  if (!dir_variable##_optional) GTEST_SKIP() << "../shared/datasets is not present";    \
+#define BDPGO_SKIP_WITHOUT_SHARED_DATASETS(dir_variable)                             \
+  const auto dir_variable##_optional = ::bdpgo::testing::SharedDatasetsDir();        \
+  if (!dir_variable##_optional) GTEST_SKIP() << "../shared/datasets is not present"; \
   const std::filesystem::path dir_variable = *dir_variable##_optional
 
 // A pose with every coordinate drawn at random (rotation uniform, translation in [−5, 5]).

@@ -59,7 +59,8 @@ Result<GeneratedDataset<3>> GenerateGrid3d(const Grid3dOptions& options) {
       candidates.push_back({std::min(a, b), std::max(a, b)});
     }
   }
-  std::vector<detail::MeasuredPair> pairs = detail::OdometryChain(static_cast<VertexIndex>(cells.size()));
+  std::vector<detail::MeasuredPair> pairs =
+      detail::OdometryChain(static_cast<VertexIndex>(cells.size()));
   for (const auto& p : detail::SampleFraction(candidates, options.loop_closure_fraction, &rng)) {
     pairs.push_back(p);
   }

@@ -1,0 +1,64 @@
+#include "benchmark_datasets.hpp"
+
+#include <fstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include <bdpgo/io/dataset.hpp>
+#include <bdpgo/io/generators.hpp>
+
+namespace bdpgo::cli {
+namespace {
+
+struct PaperDataset {
+  const char* name;
+  const char* file;
+};
+
+constexpr PaperDataset kPaperFiles[] = {
+    {"Torus", "torus3D.g2o"},
+    {"Sphere", "sphere_bignoise_vertex3.g2o"},
+    {"Cubicle", "cubicle.g2o"},
+    {"Intel", "input_INTEL_g2o.g2o"},
+    {"Manhattan", "input_M3500_g2o.g2o"},
+};
+
+std::string CpuModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown CPU";
+}
+
+}  // namespace
+
+Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir) {
+  std::vector<BenchmarkDataset> datasets;
+  for (const PaperDataset& paper : kPaperFiles) {
+    const std::filesystem::path path = data_dir / paper.file;
+    std::error_code ec;
+    if (data_dir.empty() || !std::filesystem::exists(path, ec)) {
+      fmt::print(stderr, "bdpgo: note: {} not found, {} skipped\n", path.string(), paper.name);
+      continue;
+    }
+    Result<AnyPoseGraph> graph = io::LoadDataset(path);
+    if (!graph.ok()) return graph.status();
+    datasets.push_back({paper.name, path.string(), std::move(graph).value()});
+  }
+  Result<io::GeneratedDataset<3>> grid = io::GenerateGrid3d({});
+  if (!grid.ok()) return grid.status();
+  datasets.push_back({"Grid", "generated grid3d (seed 1)", AnyPoseGraph(std::move(grid->noisy))});
+  return datasets;
+}
+
+std::string DescribeMachine() {
+  return fmt::format("{}, {} hardware threads", CpuModel(), std::thread::hardware_concurrency());
+}
+
+}  // namespace bdpgo::cli

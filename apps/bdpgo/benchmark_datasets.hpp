@@ -1,0 +1,26 @@
+// The paper's six datasets, as the benchmarks find them: five files of a data folder and the
+// generated Grid.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
+
+namespace bdpgo::cli {
+
+struct BenchmarkDataset {
+  std::string name;  // the paper's name: Torus, Sphere, Cubicle, Intel, Manhattan, Grid
+  std::string source;  // the file it came from, or "generated grid3d (seed 1)"
+  AnyPoseGraph graph;
+};
+
+// Loads those present in `data_dir` (an empty path: none) and generates the Grid. A dataset file
+// that exists but does not load is an error; a missing one is skipped with a note on stderr.
+Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir);
+
+// One line naming the machine, for the header of every benchmark table.
+std::string DescribeMachine();
+
+}  // namespace bdpgo::cli

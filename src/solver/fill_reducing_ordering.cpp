@@ -1,0 +1,91 @@
+#include "solver/fill_reducing_ordering.hpp"
+
+#include <metis.h>
+
+#include <numeric>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+namespace bdpgo::solver::detail {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+std::size_t NumVertices(const Adjacency& adjacency) {
+  return adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
+}
+
+// A symmetric positive definite matrix with the graph's pattern: the Laplacian plus identity.
+SparseMatrix PatternMatrix(const Adjacency& adjacency) {
+  const std::size_t n = NumVertices(adjacency);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (std::size_t v = 0; v < n; ++v) {
+    const double degree = adjacency.offsets[v + 1] - adjacency.offsets[v];
+    triplets.emplace_back(v, v, degree + 1.0);
+    for (std::uint32_t k = adjacency.offsets[v]; k < adjacency.offsets[v + 1]; ++k) {
+      triplets.emplace_back(v, adjacency.targets[k], -1.0);
+    }
+  }
+  SparseMatrix m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  m.setFromTriplets(triplets.begin(), triplets.end());
+  return m;
+}
+
+}  // namespace
+
+EliminationOrder NestedDissectionOrder(const Adjacency& adjacency) {
+  const auto n = static_cast<idx_t>(NumVertices(adjacency));
+  EliminationOrder order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), VertexIndex{0});
+  if (n < 2) return order;
+  std::vector<idx_t> xadj(adjacency.offsets.begin(), adjacency.offsets.end());
+  std::vector<idx_t> adjncy(adjacency.targets.begin(), adjacency.targets.end());
+  std::vector<idx_t> permutation(static_cast<std::size_t>(n));
+  std::vector<idx_t> inverse(static_cast<std::size_t>(n));
+  idx_t options[METIS_NOPTIONS];
+  METIS_SetDefaultOptions(options);
+  options[METIS_OPTION_SEED] = 1;  // deterministic
+  idx_t vertices = n;
+  // METIS fails only when it cannot allocate; the identity is then a valid, if slower, order.
+  if (METIS_NodeND(&vertices, xadj.data(), adjncy.data(), nullptr, options, permutation.data(),
+                   inverse.data()) == METIS_OK) {
+    // permutation[k] is the vertex placed at position k.
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<VertexIndex>(permutation[k]);
+  }
+  return order;
+}
+
+EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
+  const SparseMatrix m = PatternMatrix(adjacency);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
+  Eigen::AMDOrdering<int>()(m, permutation);
+  return EliminationOrder(permutation.indices().data(), permutation.indices().data() + permutation.size());
+}
+
+double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
+  const std::size_t n = NumVertices(adjacency);
+  if (n == 0) return 0.0;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation(static_cast<int>(n));
+  for (std::size_t k = 0; k < n; ++k) permutation.indices()[order[k]] = static_cast<int>(k);
+  const SparseMatrix permuted = permutation * PatternMatrix(adjacency) * permutation.transpose();
+  Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> cholesky(permuted);
+  const SparseMatrix factor = cholesky.matrixL();
+  double flops = 0.0;
+  for (Eigen::Index j = 0; j < factor.outerSize(); ++j) {
+    const double count = factor.outerIndexPtr()[j + 1] - factor.outerIndexPtr()[j];
+    flops += count * count;
+  }
+  return flops;
+}
+
+std::optional<EliminationOrder> ChooseEliminationOrder(const Adjacency& adjacency) {
+  EliminationOrder nested = NestedDissectionOrder(adjacency);
+  const double nested_flops = FactorizationFlops(adjacency, nested);
+  const double amd_flops = FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency));
+  if (nested_flops < 0.8 * amd_flops) return nested;
+  return std::nullopt;
+}
+
+}  // namespace bdpgo::solver::detail

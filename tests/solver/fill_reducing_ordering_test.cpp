@@ -1,0 +1,58 @@
+// White-box test of the solver's private elimination-order choice.
+#include "solver/fill_reducing_ordering.hpp"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include <bdpgo/io/generators.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo::solver::detail {
+namespace {
+
+bool IsPermutation(EliminationOrder order, std::size_t n) {
+  std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < n; ++k) {
+    if (order.size() != n || order[k] != k) return false;
+  }
+  return true;
+}
+
+TEST(FillReducingOrderingTest, BothOrdersArePermutations) {
+  io::Grid3dOptions options;
+  options.side = 6;
+  const Adjacency adjacency = BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
+  EXPECT_TRUE(IsPermutation(NestedDissectionOrder(adjacency), 216));
+  EXPECT_TRUE(IsPermutation(ApproximateMinimumDegreeOrder(adjacency), 216));
+}
+
+TEST(FillReducingOrderingTest, NestedDissectionIsChosenForALattice) {
+  io::Grid3dOptions options;
+  options.side = 12;
+  const Adjacency adjacency = BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
+  const double nested = FactorizationFlops(adjacency, NestedDissectionOrder(adjacency));
+  const double amd = FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency));
+  EXPECT_LT(nested, 0.8 * amd);
+  EXPECT_TRUE(ChooseEliminationOrder(adjacency).has_value());
+}
+
+TEST(FillReducingOrderingTest, AChainIsLeftToCeres) {
+  io::ManhattanOptions options;
+  options.poses = 300;
+  options.loop_closure_probability = 0.0;  // odometry only: a path
+  const Adjacency adjacency = BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+  // Any order of a path without reversals factors with no fill: n columns of at most 2 entries.
+  EXPECT_LE(FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency)), 4.0 * 300);
+  EXPECT_FALSE(ChooseEliminationOrder(adjacency).has_value());
+}
+
+TEST(FillReducingOrderingTest, EmptyGraph) {
+  const Adjacency empty = BuildAdjacency(PoseGraph<2>());
+  EXPECT_TRUE(NestedDissectionOrder(empty).empty());
+  EXPECT_DOUBLE_EQ(FactorizationFlops(empty, {}), 0.0);
+}
+
+}  // namespace
+}  // namespace bdpgo::solver::detail
