@@ -11,7 +11,7 @@
 namespace bdpgo::cli {
 
 struct BenchmarkDataset {
-  std::string name;  // the paper's name: Torus, Sphere, Cubicle, Intel, Manhattan, Grid
+  std::string name;    // the paper's name: Torus, Sphere, Cubicle, Intel, Manhattan, Grid
   std::string source;  // the file it came from, or "generated grid3d (seed 1)"
   AnyPoseGraph graph;
 };

@@ -13,8 +13,16 @@
 namespace bdpgo::cli {
 namespace {
 
+// The embedded default: the paper's Grid at 12³ poses, which solves in seconds; --side 20 gives
+// the paper's full 8000-pose Grid.
+io::Grid3dOptions DemoDataset() {
+  io::Grid3dOptions options;
+  options.side = 12;
+  return options;
+}
+
 struct DemoOptions {
-  io::Grid3dOptions dataset;  // the embedded default: the paper's Grid, generated
+  io::Grid3dOptions dataset = DemoDataset();
   int num_threads = 1;
   CommonOptions common;
 };
@@ -40,7 +48,9 @@ int RunDemo(const DemoOptions& options) {
     document["dataset"]["seed"] = options.dataset.seed;
     PrintJson(document);
   } else {
-    fmt::print("bdpgo demo: the paper's Grid dataset, generated (seed {})\n", options.dataset.seed);
+    fmt::print("bdpgo demo: a {}^3 Grid like the paper's, generated (seed {})\n",
+               options.dataset.side,
+               options.dataset.seed);
     PrintStatistics(statistics);
     fmt::print("\nCentralized reference solve (Ceres Levenberg-Marquardt):\n");
     PrintSummary(*summary, errors);

@@ -1,7 +1,6 @@
 #include "solver/fill_reducing_ordering.hpp"
 
 #include <metis.h>
-
 #include <numeric>
 
 #include <Eigen/OrderingMethods>
@@ -49,10 +48,16 @@ EliminationOrder NestedDissectionOrder(const Adjacency& adjacency) {
   options[METIS_OPTION_SEED] = 1;  // deterministic
   idx_t vertices = n;
   // METIS fails only when it cannot allocate; the identity is then a valid, if slower, order.
-  if (METIS_NodeND(&vertices, xadj.data(), adjncy.data(), nullptr, options, permutation.data(),
+  if (METIS_NodeND(&vertices,
+                   xadj.data(),
+                   adjncy.data(),
+                   nullptr,
+                   options,
+                   permutation.data(),
                    inverse.data()) == METIS_OK) {
     // permutation[k] is the vertex placed at position k.
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<VertexIndex>(permutation[k]);
+    for (std::size_t k = 0; k < order.size(); ++k)
+      order[k] = static_cast<VertexIndex>(permutation[k]);
   }
   return order;
 }
@@ -61,7 +66,8 @@ EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
   const SparseMatrix m = PatternMatrix(adjacency);
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
   Eigen::AMDOrdering<int>()(m, permutation);
-  return EliminationOrder(permutation.indices().data(), permutation.indices().data() + permutation.size());
+  return EliminationOrder(permutation.indices().data(),
+                          permutation.indices().data() + permutation.size());
 }
 
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {

@@ -23,7 +23,8 @@ bool IsPermutation(EliminationOrder order, std::size_t n) {
 TEST(FillReducingOrderingTest, BothOrdersArePermutations) {
   io::Grid3dOptions options;
   options.side = 6;
-  const Adjacency adjacency = BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
+  const Adjacency adjacency =
+      BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
   EXPECT_TRUE(IsPermutation(NestedDissectionOrder(adjacency), 216));
   EXPECT_TRUE(IsPermutation(ApproximateMinimumDegreeOrder(adjacency), 216));
 }
@@ -31,7 +32,8 @@ TEST(FillReducingOrderingTest, BothOrdersArePermutations) {
 TEST(FillReducingOrderingTest, NestedDissectionIsChosenForALattice) {
   io::Grid3dOptions options;
   options.side = 12;
-  const Adjacency adjacency = BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
+  const Adjacency adjacency =
+      BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
   const double nested = FactorizationFlops(adjacency, NestedDissectionOrder(adjacency));
   const double amd = FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency));
   EXPECT_LT(nested, 0.8 * amd);
@@ -42,7 +44,8 @@ TEST(FillReducingOrderingTest, AChainIsLeftToCeres) {
   io::ManhattanOptions options;
   options.poses = 300;
   options.loop_closure_probability = 0.0;  // odometry only: a path
-  const Adjacency adjacency = BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+  const Adjacency adjacency =
+      BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
   // Any order of a path without reversals factors with no fill: n columns of at most 2 entries.
   EXPECT_LE(FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency)), 4.0 * 300);
   EXPECT_FALSE(ChooseEliminationOrder(adjacency).has_value());

@@ -68,10 +68,10 @@ struct SphereOptions {
 // turns at crossings, and a loop closure (with some probability) whenever the robot returns to a
 // place it visited before.
 struct ManhattanOptions {
-  int poses = 3500;                       // ≥ 2
-  int city_size = 30;                     // metres across, ≥ block
-  int block = 5;                          // metres between crossings, ≥ 1
-  double loop_closure_probability = 0.9;  // [0, 1]
+  int poses = 3500;                        // ≥ 2
+  int city_size = 30;                      // metres across, ≥ block
+  int block = 5;                           // metres between crossings, ≥ 1
+  double loop_closure_probability = 0.63;  // [0, 1]; the default gives about M3500's 5453 edges
   MeasurementNoise noise = {0.05, 0.01};
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
