@@ -24,7 +24,8 @@ BENCHMARK(BM_Chi2Cost)->Arg(10)->Arg(50);
 void BM_ChordalCost(benchmark::State& state) {
   const PoseGraph<3> graph = Torus(static_cast<int>(state.range(0)));
   const std::vector<Pose<3>> poses = graph.Poses();
-  for (auto _ : state) benchmark::DoNotOptimize(ChordalCost<3>(graph, poses, ChordalWeighting::kSeSync));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ChordalCost<3>(graph, poses, ChordalWeighting::kSeSync));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(graph.num_edges()));
 }
 BENCHMARK(BM_ChordalCost)->Arg(10)->Arg(50);

@@ -38,7 +38,8 @@ std::string CpuModel() {
 
 }  // namespace
 
-Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir) {
+Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir,
+                                                            int grid_side) {
   std::vector<BenchmarkDataset> datasets;
   for (const PaperDataset& paper : kPaperFiles) {
     const std::filesystem::path path = data_dir / paper.file;
@@ -51,9 +52,13 @@ Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesyste
     if (!graph.ok()) return graph.status();
     datasets.push_back({paper.name, path.string(), std::move(graph).value()});
   }
-  Result<io::GeneratedDataset<3>> grid = io::GenerateGrid3d({});
+  io::Grid3dOptions grid_options;
+  grid_options.side = grid_side;
+  Result<io::GeneratedDataset<3>> grid = io::GenerateGrid3d(grid_options);
   if (!grid.ok()) return grid.status();
-  datasets.push_back({"Grid", "generated grid3d (seed 1)", AnyPoseGraph(std::move(grid->noisy))});
+  datasets.push_back({"Grid",
+                      fmt::format("generated grid3d, side {}, seed 1", grid_side),
+                      AnyPoseGraph(std::move(grid->noisy))});
   return datasets;
 }
 

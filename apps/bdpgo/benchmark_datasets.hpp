@@ -16,9 +16,11 @@ struct BenchmarkDataset {
   AnyPoseGraph graph;
 };
 
-// Loads those present in `data_dir` (an empty path: none) and generates the Grid. A dataset file
-// that exists but does not load is an error; a missing one is skipped with a note on stderr.
-Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir);
+// Loads those present in `data_dir` (an empty path: none) and generates the Grid with
+// grid_side³ poses (the paper's: 20). A dataset file that exists but does not load is an error; a
+// missing one is skipped with a note on stderr.
+Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir,
+                                                            int grid_side);
 
 // One line naming the machine, for the header of every benchmark table.
 std::string DescribeMachine();

@@ -1,6 +1,5 @@
 // `bdpgo bench central`: the centralized reference solver on the paper's datasets, timed.
 #include <algorithm>
-#include <fstream>
 #include <memory>
 
 #include <fmt/format.h>
@@ -11,6 +10,7 @@
 #include "benchmark_datasets.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "table.hpp"
 
 namespace bdpgo::cli {
 namespace {
@@ -18,23 +18,24 @@ namespace {
 struct BenchOptions {
   std::string data_dir = io::DefaultDataDir().string();
   int repeat = 3;
+  int grid_side = 20;  // the paper's Grid
   int num_threads = 1;
   std::string csv;
   CommonOptions common;
 };
 
-struct CentralRow {
-  std::string dataset;
-  std::string cost;
-  std::size_t vertices = 0;
-  std::size_t edges = 0;
-  double median_time_s = 0.0;
-  double initialization_time_s = 0.0;
-  int iterations = 0;
-  std::string termination;
-  double final_chi2 = 0.0;
-  double final_chordal = 0.0;
-};
+Table CentralTable() {
+  return Table({{"dataset", "dataset"},
+                {"poses", "poses"},
+                {"edges", "edges"},
+                {"cost", "cost"},
+                {"LM time s", "lm_time_s", 3},
+                {"init s", "init_time_s", 3},
+                {"iterations", "iterations"},
+                {"termination", "termination"},
+                {"final chi2", "final_chi2", 6},
+                {"final chordal", "final_chordal", 6}});
+}
 
 double Median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -42,15 +43,14 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-// Solves a fresh copy of the graph `repeat` times; the costs are those of the last run (every run
-// computes the same thing).
-Result<CentralRow> TimeCentral(const BenchmarkDataset& dataset,
-                               solver::CostType cost,
-                               const BenchOptions& options) {
-  CentralRow row;
-  row.dataset = dataset.name;
-  row.cost = solver::ToString(cost);
+// Solves a fresh copy of the graph `repeat` times and adds a row with the median time; the costs
+// are those of the last run (every run computes the same thing).
+Status TimeCentral(const BenchmarkDataset& dataset,
+                   solver::CostType cost,
+                   const BenchOptions& options,
+                   Table* table) {
   std::vector<double> times;
+  solver::Summary last;
   for (int run = 0; run < options.repeat; ++run) {
     AnyPoseGraph graph = dataset.graph;
     solver::CentralOptions central;
@@ -60,106 +60,54 @@ Result<CentralRow> TimeCentral(const BenchmarkDataset& dataset,
         std::visit([&](auto& g) { return solver::SolveCentral(&g, central); }, graph);
     if (!summary.ok()) return summary.status();
     times.push_back(summary->time_s);
-    row.initialization_time_s = summary->initialization_time_s;
-    row.iterations = summary->iterations;
-    row.termination = solver::ToString(summary->termination);
-    row.final_chi2 = summary->final.chi2;
-    row.final_chordal = summary->final.chordal;
-    std::visit(
-        [&](const auto& g) {
-          row.vertices = g.num_vertices();
-          row.edges = g.num_edges();
-        },
-        graph);
+    last = *summary;
   }
-  row.median_time_s = Median(times);
-  return row;
-}
-
-void PrintTable(const std::vector<CentralRow>& rows, const BenchOptions& options) {
-  fmt::print(
-      "Central solver (Ceres LM, sparse normal Cholesky, chordal initialization), {} thread(s), "
-      "median of {} runs\n",
-      options.num_threads,
-      options.repeat);
-  fmt::print("Machine: {}\n\n", DescribeMachine());
-  fmt::print(
-      "| dataset | poses | edges | cost | LM time s | init s | iterations | termination | final "
-      "chi2 | final chordal |\n");
-  fmt::print("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const CentralRow& r : rows) {
-    fmt::print("| {} | {} | {} | {} | {:.3f} | {:.3f} | {} | {} | {:.6f} | {:.6f} |\n",
-               r.dataset,
-               r.vertices,
-               r.edges,
-               r.cost,
-               r.median_time_s,
-               r.initialization_time_s,
-               r.iterations,
-               r.termination,
-               r.final_chi2,
-               r.final_chordal);
-  }
-}
-
-Status WriteCsv(const std::vector<CentralRow>& rows, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) return Status::IoError(fmt::format("{}: cannot open for writing", path));
-  out << "dataset,poses,edges,cost,lm_time_s,init_time_s,iterations,termination,final_chi2,final_"
-         "chordal\n";
-  for (const CentralRow& r : rows) {
-    out << fmt::format("{},{},{},{},{:.6f},{:.6f},{},{},{:.9g},{:.9g}\n",
-                       r.dataset,
-                       r.vertices,
-                       r.edges,
-                       r.cost,
-                       r.median_time_s,
-                       r.initialization_time_s,
-                       r.iterations,
-                       r.termination,
-                       r.final_chi2,
-                       r.final_chordal);
-  }
-  return out ? Status::Ok() : Status::IoError(fmt::format("{}: write failed", path));
+  const auto [vertices, edges] = std::visit(
+      [](const auto& g) { return std::pair(g.num_vertices(), g.num_edges()); }, dataset.graph);
+  table->AddRow({dataset.name,
+                 vertices,
+                 edges,
+                 solver::ToString(cost),
+                 Median(times),
+                 last.initialization_time_s,
+                 last.iterations,
+                 solver::ToString(last.termination),
+                 last.final.chi2,
+                 last.final.chordal});
+  return Status::Ok();
 }
 
 int RunBenchCentral(const BenchOptions& options) {
   if (options.repeat < 1) return ReportError(Status::InvalidArgument("--repeat must be >= 1"));
-  Result<std::vector<BenchmarkDataset>> datasets = LoadBenchmarkDatasets(options.data_dir);
+  Result<std::vector<BenchmarkDataset>> datasets =
+      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
   if (!datasets.ok()) return ReportError(datasets.status());
-  std::vector<CentralRow> rows;
+  Table table = CentralTable();
   const std::size_t total = 2 * datasets->size();
+  std::size_t done = 0;
   for (const BenchmarkDataset& dataset : *datasets) {
     for (solver::CostType cost : {solver::CostType::kChi2, solver::CostType::kChordal}) {
-      fmt::print(
-          stderr, "[{}/{}] {} {}\n", rows.size() + 1, total, dataset.name, solver::ToString(cost));
-      Result<CentralRow> row = TimeCentral(dataset, cost, options);
-      if (!row.ok()) return ReportError(row.status());
-      rows.push_back(*row);
+      fmt::print(stderr, "[{}/{}] {} {}\n", ++done, total, dataset.name, solver::ToString(cost));
+      if (const Status s = TimeCentral(dataset, cost, options, &table); !s.ok())
+        return ReportError(s);
     }
   }
   if (!options.csv.empty()) {
-    if (const Status s = WriteCsv(rows, options.csv); !s.ok()) return ReportError(s);
+    if (const Status s = table.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   if (options.common.json) {
-    nlohmann::json document = {{"machine", DescribeMachine()},
-                               {"repeat", options.repeat},
-                               {"threads", options.num_threads}};
-    for (const CentralRow& r : rows) {
-      document["rows"].push_back({{"dataset", r.dataset},
-                                  {"poses", r.vertices},
-                                  {"edges", r.edges},
-                                  {"cost", r.cost},
-                                  {"lm_time_s", r.median_time_s},
-                                  {"init_time_s", r.initialization_time_s},
-                                  {"iterations", r.iterations},
-                                  {"termination", r.termination},
-                                  {"final_chi2", r.final_chi2},
-                                  {"final_chordal", r.final_chordal}});
-    }
-    PrintJson(document);
+    PrintJson({{"machine", DescribeMachine()},
+               {"repeat", options.repeat},
+               {"threads", options.num_threads},
+               {"rows", table.ToJson()}});
   } else {
-    PrintTable(rows, options);
+    fmt::print(
+        "Central solver (Ceres LM, sparse normal Cholesky, chordal initialization), {} thread(s), "
+        "median of {} runs\nMachine: {}\n\n{}",
+        options.num_threads,
+        options.repeat,
+        DescribeMachine(),
+        table.ToMarkdown());
   }
   return kExitOk;
 }
@@ -175,6 +123,8 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   central->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
       ->capture_default_str();
   central->add_option("--repeat", options->repeat, "Runs per measurement; the median is reported")
+      ->capture_default_str();
+  central->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
       ->capture_default_str();
   central->add_option("--threads", options->num_threads, "Threads for Ceres")
       ->capture_default_str();

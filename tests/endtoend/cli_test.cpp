@@ -1,4 +1,5 @@
 // The bdpgo program as a user runs it: arguments in, exit code, stdout and stderr out.
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -186,6 +187,30 @@ TEST_F(CliTest, DemoRunsOnASmallGrid) {
   EXPECT_EQ(json["termination"], "converged");
   EXPECT_LT(json["final_ate_translation_m"].get<double>(),
             json["input_ate_translation_m"].get<double>());
+}
+
+TEST_F(CliTest, BenchCentralWritesTheSameRowsAsMarkdownCsvAndJson) {
+  // A data folder without the paper's files: only the generated Grid is measured.
+  const std::string common = "bench central --repeat 1 --grid-side 4 --data-dir " + dir_.string();
+  const CliRun json_run = Run(common + " --json --csv " + (dir_ / "central.csv").string());
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.err;
+  const auto json = nlohmann::json::parse(json_run.out);
+  ASSERT_EQ(json["rows"].size(), 2u);  // chi2 and chordal
+  EXPECT_EQ(json["rows"][0]["dataset"], "Grid");
+  EXPECT_EQ(json["rows"][0]["poses"], 64);
+  EXPECT_EQ(json["rows"][1]["cost"], "chordal");
+  EXPECT_EQ(json["rows"][0]["termination"], "converged");
+  EXPECT_NE(json_run.err.find("Torus skipped"), std::string::npos);
+  const std::string csv = ReadAll(dir_ / "central.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "dataset,poses,edges,cost,lm_time_s,init_time_s,iterations,termination,final_chi2,"
+            "final_chordal");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  const CliRun markdown = Run(common);
+  ASSERT_EQ(markdown.exit_code, 0) << markdown.err;
+  EXPECT_NE(markdown.out.find("| Grid | 64 |"), std::string::npos) << markdown.out;
+  EXPECT_NE(markdown.out.find("Machine: "), std::string::npos);
+  EXPECT_EQ(Run(common + " --repeat 0").exit_code, 2);
 }
 
 }  // namespace
