@@ -10,6 +10,10 @@ bdpgo_add_module(io
           io/generators/torus.cpp
   DEPS bdpgo::core spdlog::spdlog)
 
+bdpgo_add_module(partition
+  SOURCES partition/fennel.cpp partition/metrics.cpp partition/partition.cpp
+  DEPS bdpgo::core)
+
 bdpgo_add_module(solver
   SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/fill_reducing_ordering.cpp
           solver/pose_problem.cpp solver/summary.cpp solver/trajectory_error.cpp

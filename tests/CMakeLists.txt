@@ -17,6 +17,9 @@ bdpgo_add_test(io_test
   SOURCES io/g2o_reader_test.cpp io/g2o_writer_test.cpp io/generators_test.cpp
           io/multi_robot_test.cpp io/shared_datasets_test.cpp
   DEPS bdpgo::io)
+bdpgo_add_test(partition_test
+  SOURCES partition/fennel_test.cpp partition/metrics_test.cpp
+  DEPS bdpgo::partition)
 bdpgo_add_test(solver_test
   SOURCES solver/central_test.cpp solver/chordal_initialization_test.cpp
           solver/fill_reducing_ordering_test.cpp solver/reference_optima_test.cpp

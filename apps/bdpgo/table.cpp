@@ -15,7 +15,8 @@ std::string Table::Format(const nlohmann::json& cell, const Column& column) cons
   if (cell.is_string()) return cell.get<std::string>();
   if (cell.is_number_float()) {
     const double value = cell.get<double>();
-    return column.precision < 0 ? fmt::format("{}", value) : fmt::format("{:.{}f}", value, column.precision);
+    return column.precision < 0 ? fmt::format("{}", value)
+                                : fmt::format("{:.{}f}", value, column.precision);
   }
   return cell.dump();
 }

@@ -1,0 +1,83 @@
+#include <bdpgo/partition/fennel.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace bdpgo::partition {
+
+Status FennelOptions::Validate() const {
+  if (!(gamma > 1.0) || !std::isfinite(gamma)) {
+    return Status::InvalidArgument(fmt::format("fennel gamma = {:g} must be > 1", gamma));
+  }
+  if (!(nu >= 1.0) || !std::isfinite(nu)) {
+    return Status::InvalidArgument(fmt::format("fennel nu = {:g} must be >= 1", nu));
+  }
+  return Status::Ok();
+}
+
+Fennel::Fennel(std::size_t num_parts, const FennelOptions& options)
+    : num_parts_(num_parts), options_(options) {
+  BDPGO_ASSERT(num_parts > 0, "FENNEL needs at least one part");
+  BDPGO_ASSERT(options.Validate().ok(), "validate FennelOptions first");
+}
+
+void Fennel::SetExpectedSize(double vertices, double edges) {
+  BDPGO_ASSERT(vertices >= 1.0 && edges >= 0.0, "expected sizes out of range");
+  expected_vertices_ = vertices;
+  expected_edges_ = edges;
+}
+
+void Fennel::UpdateParameters(std::size_t vertices, std::size_t edges, std::size_t dn) {
+  const double next = static_cast<double>(vertices + dn);
+  const double density = vertices == 0 ? 0.0 : static_cast<double>(edges) / static_cast<double>(vertices);
+  SetExpectedSize(std::max(next, 1.0), next * density);
+}
+
+double Fennel::alpha() const {
+  const double k = static_cast<double>(num_parts_);
+  return expected_edges_ * std::pow(k, options_.gamma - 1.0) / std::pow(expected_vertices_, options_.gamma);
+}
+
+std::size_t Fennel::capacity() const {
+  // The tolerance keeps 1.1·200/10 = 22.000000000000004 from rounding up to 23.
+  const double cap = std::ceil(options_.nu * expected_vertices_ / static_cast<double>(num_parts_) - 1e-9);
+  return std::max<std::size_t>(1, static_cast<std::size_t>(cap));
+}
+
+PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
+                      std::span<const std::size_t> sizes,
+                      const std::vector<bool>& eligible) const {
+  BDPGO_ASSERT(sizes.size() == num_parts_, "one size per part");
+  BDPGO_ASSERT(eligible.empty() || eligible.size() == num_parts_, "one eligibility flag per part");
+  std::vector<std::size_t> neighbours_in(num_parts_, 0);
+  for (PartId p : neighbour_parts) {
+    if (p != kNoPart && p < num_parts_) ++neighbours_in[p];
+  }
+  const double a = alpha();
+  const std::size_t cap = capacity();
+  PartId best = kNoPart;
+  double best_score = 0.0;
+  PartId smallest = kNoPart;  // the fallback when every eligible part is full
+  // Ties: smaller part first, then lower label (the loop's order).
+  const auto better = [&](PartId p, double score, PartId current, double current_score) {
+    if (current == kNoPart) return true;
+    if (score != current_score) return score > current_score;
+    return sizes[p] < sizes[current];
+  };
+  for (PartId p = 0; p < num_parts_; ++p) {
+    if (!eligible.empty() && !eligible[p]) continue;
+    if (smallest == kNoPart || sizes[p] < sizes[smallest]) smallest = p;
+    if (sizes[p] >= cap) continue;
+    const double penalty = a * options_.gamma * std::pow(static_cast<double>(sizes[p]), options_.gamma - 1.0);
+    const double score = static_cast<double>(neighbours_in[p]) - penalty;
+    if (better(p, score, best, best_score)) {
+      best = p;
+      best_score = score;
+    }
+  }
+  return best != kNoPart ? best : smallest;
+}
+
+}  // namespace bdpgo::partition

@@ -1,0 +1,43 @@
+#include <bdpgo/partition/metrics.hpp>
+
+#include <algorithm>
+
+namespace bdpgo::partition {
+
+PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& partition) {
+  const std::size_t n = adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
+  BDPGO_ASSERT(partition.num_vertices() == n, "one label per vertex");
+  PartitionMetrics m;
+  m.vertices = n;
+  m.smallest_part = std::numeric_limits<std::size_t>::max();
+  for (std::size_t size : partition.sizes()) {
+    if (size == 0) continue;
+    ++m.parts_in_use;
+    m.largest_part = std::max(m.largest_part, size);
+    m.smallest_part = std::min(m.smallest_part, size);
+  }
+  if (m.parts_in_use == 0) m.smallest_part = 0;
+  m.imbalance = m.parts_in_use == 0 ? 0.0 : static_cast<double>(m.largest_part) / m.smallest_part;
+
+  std::vector<PartId> foreign;  // D(v), reused
+  for (VertexIndex v = 0; v < n; ++v) {
+    const PartId own = partition.part(v);
+    if (own == kNoPart) continue;
+    foreign.clear();
+    for (std::uint32_t k = adjacency.offsets[v]; k < adjacency.offsets[v + 1]; ++k) {
+      const VertexIndex w = adjacency.targets[k];
+      const PartId other = partition.part(w);
+      if (other == kNoPart || other == own) continue;
+      if (v < w) ++m.cut_pairs;
+      if (std::find(foreign.begin(), foreign.end(), other) == foreign.end()) foreign.push_back(other);
+    }
+    m.communication_volume += foreign.size();
+  }
+  if (n > 0) {
+    m.cut = static_cast<double>(m.cut_pairs) / static_cast<double>(n);
+    m.volume = static_cast<double>(m.communication_volume) / static_cast<double>(n);
+  }
+  return m;
+}
+
+}  // namespace bdpgo::partition

@@ -1,0 +1,78 @@
+#include <bdpgo/partition/fennel.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace bdpgo::partition {
+namespace {
+
+// k = 3, n_v = 12, n_e = 18: α = 18·√3 / 12^1.5 = 0.75, so the size penalty of a part is
+// α·γ·√|P| = 1.125·√|P|; the capacity is ⌈1.1·12/3⌉ = 5.
+Fennel SmallExample() {
+  Fennel fennel(3, FennelOptions{});
+  fennel.SetExpectedSize(12, 18);
+  return fennel;
+}
+
+TEST(FennelTest, ParametersFollowTheFormula) {
+  const Fennel fennel = SmallExample();
+  EXPECT_NEAR(fennel.alpha(), 18.0 * std::sqrt(3.0) / std::pow(12.0, 1.5), 1e-15);
+  EXPECT_NEAR(fennel.alpha(), 0.75, 1e-12);
+  EXPECT_EQ(fennel.capacity(), 5u);
+}
+
+TEST(FennelTest, BalanceTermCanOutweighNeighbours) {
+  const Fennel fennel = SmallExample();
+  const std::vector<std::size_t> sizes = {4, 1, 0};
+  // Two neighbours in part 0, one in part 1: scores 2 − 2.25, 1 − 1.125 and 0. Part 2 wins.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 0, 1}, sizes), 2u);
+  // Three neighbours in part 0: 3 − 2.25 = 0.75 beats 0.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 0, 0}, sizes), 0u);
+}
+
+TEST(FennelTest, FullPartsAreSkipped) {
+  const Fennel fennel = SmallExample();
+  // Part 0 is at the capacity of 5: however many neighbours it has, it gets nothing.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>(10, 0), std::vector<std::size_t>{5, 3, 4}), 1u);
+  // Every part full: the smallest is chosen.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0}, std::vector<std::size_t>{7, 5, 6}), 1u);
+}
+
+TEST(FennelTest, TiesGoToTheSmallerPartThenTheLowerLabel) {
+  const Fennel fennel = SmallExample();
+  // Parts 1 and 2 both score 1 − 1.125 at equal sizes: the lower label.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{1, 2}, std::vector<std::size_t>{4, 1, 1}), 1u);
+  // No neighbours, sizes 0, 0, 0: part 0.
+  EXPECT_EQ(fennel.Choose({}, std::vector<std::size_t>{0, 0, 0}), 0u);
+  // Without expected edges α = 0, every part without neighbours scores 0: the smallest wins.
+  Fennel no_edges(3, FennelOptions{});
+  no_edges.SetExpectedSize(30, 0);
+  EXPECT_EQ(no_edges.Choose({}, std::vector<std::size_t>{3, 1, 2}), 1u);
+}
+
+TEST(FennelTest, OnlyEligiblePartsReceive) {
+  const Fennel fennel = SmallExample();
+  const std::vector<bool> eligible = {false, true, false};
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 0, 0}, std::vector<std::size_t>{0, 3, 0}, eligible), 1u);
+  const std::vector<bool> none = {false, false, false};
+  EXPECT_EQ(fennel.Choose({}, std::vector<std::size_t>{0, 0, 0}, none), kNoPart);
+}
+
+TEST(FennelTest, UpdateParametersExpectsDnMoreKeyframes) {
+  Fennel fennel(10, FennelOptions{});
+  fennel.UpdateParameters(100, 150, 100);
+  EXPECT_DOUBLE_EQ(fennel.expected_vertices(), 200.0);
+  EXPECT_DOUBLE_EQ(fennel.expected_edges(), 300.0);
+  EXPECT_EQ(fennel.capacity(), 22u);  // ⌈1.1 · 200 / 10⌉
+}
+
+TEST(FennelOptionsTest, DefaultsAreValidAndRangesChecked) {
+  EXPECT_TRUE(FennelOptions{}.Validate().ok());
+  EXPECT_FALSE((FennelOptions{.gamma = 1.0}).Validate().ok());
+  EXPECT_FALSE((FennelOptions{.nu = 0.9}).Validate().ok());
+}
+
+}  // namespace
+}  // namespace bdpgo::partition
