@@ -11,8 +11,11 @@ bdpgo_add_module(io
   DEPS bdpgo::core spdlog::spdlog)
 
 bdpgo_add_module(partition
-  SOURCES partition/fennel.cpp partition/metrics.cpp partition/partition.cpp
+  SOURCES partition/contract.cpp partition/fennel.cpp partition/metis_backend.cpp
+          partition/metrics.cpp partition/partition.cpp partition/repartitioner.cpp
+          partition/scotch_backend.cpp partition/ura_pick_backend.cpp
   DEPS bdpgo::core)
+target_link_libraries(bdpgo_partition PRIVATE METIS::METIS SCOTCH::SCOTCH)
 
 bdpgo_add_module(solver
   SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/fill_reducing_ordering.cpp

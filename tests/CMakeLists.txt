@@ -3,7 +3,7 @@ include(GoogleTest)
 # Builders, matchers and paths shared by every test.
 add_library(bdpgo_testing STATIC testing/testing.cpp)
 target_include_directories(bdpgo_testing PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(bdpgo_testing PUBLIC bdpgo::io bdpgo::solver GTest::gtest)
+target_link_libraries(bdpgo_testing PUBLIC bdpgo::io bdpgo::partition bdpgo::solver GTest::gtest)
 target_compile_definitions(bdpgo_testing PUBLIC
   BDPGO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   BDPGO_SHARED_DATASETS_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets")
@@ -18,7 +18,7 @@ bdpgo_add_test(io_test
           io/multi_robot_test.cpp io/shared_datasets_test.cpp
   DEPS bdpgo::io)
 bdpgo_add_test(partition_test
-  SOURCES partition/fennel_test.cpp partition/metrics_test.cpp
+  SOURCES partition/fennel_test.cpp partition/metrics_test.cpp partition/repartitioner_test.cpp
   DEPS bdpgo::partition)
 bdpgo_add_test(solver_test
   SOURCES solver/central_test.cpp solver/chordal_initialization_test.cpp

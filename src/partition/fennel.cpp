@@ -1,9 +1,9 @@
-#include <bdpgo/partition/fennel.hpp>
-
 #include <cmath>
 #include <vector>
 
 #include <fmt/format.h>
+
+#include <bdpgo/partition/fennel.hpp>
 
 namespace bdpgo::partition {
 
@@ -31,18 +31,21 @@ void Fennel::SetExpectedSize(double vertices, double edges) {
 
 void Fennel::UpdateParameters(std::size_t vertices, std::size_t edges, std::size_t dn) {
   const double next = static_cast<double>(vertices + dn);
-  const double density = vertices == 0 ? 0.0 : static_cast<double>(edges) / static_cast<double>(vertices);
+  const double density =
+      vertices == 0 ? 0.0 : static_cast<double>(edges) / static_cast<double>(vertices);
   SetExpectedSize(std::max(next, 1.0), next * density);
 }
 
 double Fennel::alpha() const {
   const double k = static_cast<double>(num_parts_);
-  return expected_edges_ * std::pow(k, options_.gamma - 1.0) / std::pow(expected_vertices_, options_.gamma);
+  return expected_edges_ * std::pow(k, options_.gamma - 1.0) /
+         std::pow(expected_vertices_, options_.gamma);
 }
 
 std::size_t Fennel::capacity() const {
   // The tolerance keeps 1.1·200/10 = 22.000000000000004 from rounding up to 23.
-  const double cap = std::ceil(options_.nu * expected_vertices_ / static_cast<double>(num_parts_) - 1e-9);
+  const double cap =
+      std::ceil(options_.nu * expected_vertices_ / static_cast<double>(num_parts_) - 1e-9);
   return std::max<std::size_t>(1, static_cast<std::size_t>(cap));
 }
 
@@ -70,7 +73,8 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
     if (!eligible.empty() && !eligible[p]) continue;
     if (smallest == kNoPart || sizes[p] < sizes[smallest]) smallest = p;
     if (sizes[p] >= cap) continue;
-    const double penalty = a * options_.gamma * std::pow(static_cast<double>(sizes[p]), options_.gamma - 1.0);
+    const double penalty =
+        a * options_.gamma * std::pow(static_cast<double>(sizes[p]), options_.gamma - 1.0);
     const double score = static_cast<double>(neighbours_in[p]) - penalty;
     if (better(p, score, best, best_score)) {
       best = p;

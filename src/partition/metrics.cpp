@@ -1,6 +1,6 @@
-#include <bdpgo/partition/metrics.hpp>
-
 #include <algorithm>
+
+#include <bdpgo/partition/metrics.hpp>
 
 namespace bdpgo::partition {
 
@@ -29,7 +29,8 @@ PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& par
       const PartId other = partition.part(w);
       if (other == kNoPart || other == own) continue;
       if (v < w) ++m.cut_pairs;
-      if (std::find(foreign.begin(), foreign.end(), other) == foreign.end()) foreign.push_back(other);
+      if (std::find(foreign.begin(), foreign.end(), other) == foreign.end())
+        foreign.push_back(other);
     }
     m.communication_volume += foreign.size();
   }

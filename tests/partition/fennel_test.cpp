@@ -1,9 +1,9 @@
-#include <bdpgo/partition/fennel.hpp>
-
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/partition/fennel.hpp>
 
 namespace bdpgo::partition {
 namespace {
@@ -55,7 +55,8 @@ TEST(FennelTest, TiesGoToTheSmallerPartThenTheLowerLabel) {
 TEST(FennelTest, OnlyEligiblePartsReceive) {
   const Fennel fennel = SmallExample();
   const std::vector<bool> eligible = {false, true, false};
-  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 0, 0}, std::vector<std::size_t>{0, 3, 0}, eligible), 1u);
+  EXPECT_EQ(
+      fennel.Choose(std::vector<PartId>{0, 0, 0}, std::vector<std::size_t>{0, 3, 0}, eligible), 1u);
   const std::vector<bool> none = {false, false, false};
   EXPECT_EQ(fennel.Choose({}, std::vector<std::size_t>{0, 0, 0}, none), kNoPart);
 }

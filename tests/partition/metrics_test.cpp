@@ -1,6 +1,6 @@
-#include <bdpgo/partition/metrics.hpp>
-
 #include <gtest/gtest.h>
+
+#include <bdpgo/partition/metrics.hpp>
 
 namespace bdpgo::partition {
 namespace {
@@ -64,7 +64,8 @@ TEST(MetricsTest, OnePartHasNoCutAndUnitImbalance) {
 }
 
 TEST(MetricsTest, UnassignedVerticesCountInTheTotalOnly) {
-  const PartitionMetrics m = ComputeMetrics(HandGraph(), Partition(2, std::vector<PartId>{0, 1, kNoPart, kNoPart, kNoPart}));
+  const PartitionMetrics m = ComputeMetrics(
+      HandGraph(), Partition(2, std::vector<PartId>{0, 1, kNoPart, kNoPart, kNoPart}));
   EXPECT_EQ(m.cut_pairs, 1u);  // 0-1
   EXPECT_DOUBLE_EQ(m.cut, 0.2);
   EXPECT_EQ(m.communication_volume, 2u);

@@ -28,7 +28,9 @@ struct PartitionMetrics {
   double imbalance = 0.0;                // λ_imb; 1 for one part in use, 0 for none
   double cut = 0.0;                      // λ_cut
   double volume = 0.0;                   // λ_vol
-  [[nodiscard]] std::size_t CommunicationBytes() const { return kBytesPerPose * communication_volume; }
+  [[nodiscard]] std::size_t CommunicationBytes() const {
+    return kBytesPerPose * communication_volume;
+  }
 };
 
 // `partition` has one label per vertex of `adjacency`.

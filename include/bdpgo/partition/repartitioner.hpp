@@ -1,0 +1,68 @@
+// The second stage of BDPGO: repartition the whole graph seen so far, keeping most vertices in
+// place (the role of the Unified Repartitioning Algorithm in the paper). Backends:
+//  - scotch: SCOTCH_graphRepart with an explicit multilevel strategy and a migration cost (the
+//    default; partitioning.md measured it against the alternatives);
+//  - metis: METIS k-way from scratch, with the new labels greedily matched to the old ones;
+//  - ura-pick: both, keeping the balanced candidate with the lower cut + em·migrated, which is
+//    URA's own choice between diffusion and scratch-remap.
+//
+// Contract of every backend: the graph is a symmetric adjacency without self-loops; old labels
+// ≥ k or kNoPart mean "no old part". n = 0 gives no labels, k = 1 labels everything 0, n ≤ k gives
+// one vertex per part. Results are checked (labels < k, balance within the tolerance, no empty
+// part when n ≥ k); a failed check falls back to METIS, and if that fails too the old labels are
+// kept, with unlabelled vertices given to the smallest parts. Identical calls give identical labels.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/core/status.hpp>
+#include <bdpgo/partition/partition.hpp>
+
+namespace bdpgo::partition {
+
+enum class RepartitionBackend { kScotch, kMetis, kUraPick };
+const char* ToString(RepartitionBackend backend);
+bool FromString(std::string_view name, RepartitionBackend* backend);
+std::vector<std::string> RepartitionBackendNames();
+
+struct RepartitionOptions {
+  RepartitionBackend backend = RepartitionBackend::kScotch;
+  // Largest part allowed, relative to n/k: 0.03 means max part ≤ ⌈1.03·n/k⌉. In [0, 1].
+  double imbalance_tolerance = 0.03;
+  // em: the cost of moving one vertex, in cut edges (ParMETIS itr = 1/em). Scotch resolves it to
+  // 0.01, and below 0.005 ignores migration altogether, so it must be ≥ 0.01.
+  double migration_cost = 0.01;
+  std::uint64_t seed = 1;
+  [[nodiscard]] Status Validate() const;
+};
+
+struct RepartitionResult {
+  std::vector<PartId> labels;
+  std::string backend;        // the backend whose labels these are ("scotch", "metis", "kept")
+  std::size_t migrated = 0;   // vertices with an old part that changed part
+  std::size_t cut_pairs = 0;  // of the result
+};
+
+class Repartitioner {
+ public:
+  virtual ~Repartitioner() = default;
+  Repartitioner() = default;
+  Repartitioner(const Repartitioner&) = delete;
+  Repartitioner& operator=(const Repartitioner&) = delete;
+
+  [[nodiscard]] virtual const char* name() const = 0;
+  // `old_labels` has one entry per vertex of `graph`. k ≥ 1.
+  virtual RepartitionResult Repartition(const Adjacency& graph,
+                                        std::span<const PartId> old_labels,
+                                        std::size_t num_parts) = 0;
+};
+
+// Options must be valid.
+std::unique_ptr<Repartitioner> CreateRepartitioner(const RepartitionOptions& options);
+
+}  // namespace bdpgo::partition

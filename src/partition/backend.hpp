@@ -1,0 +1,39 @@
+// Private to partition: the repartitioning libraries behind Repartitioner, and the contract
+// checks every result passes before it is used.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <bdpgo/partition/repartitioner.hpp>
+
+namespace bdpgo::partition::detail {
+
+// A library call. Inputs satisfy the contract: n > k ≥ 2, old labels < k or kNoPart. Returns
+// nullopt when the library fails; the labels it returns are checked by the caller.
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  [[nodiscard]] virtual const char* name() const = 0;
+  virtual std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
+                                                     std::span<const PartId> old_labels,
+                                                     std::size_t num_parts) = 0;
+};
+
+std::unique_ptr<Backend> CreateScotchBackend(const RepartitionOptions& options);
+std::unique_ptr<Backend> CreateMetisBackend(const RepartitionOptions& options);
+// Runs both candidates and keeps the acceptable one with the lower cut + em·migrated.
+std::unique_ptr<Backend> CreateUraPickBackend(const RepartitionOptions& options);
+
+// Old labels with everything ≥ k mapped to kNoPart.
+std::vector<PartId> SanitizeLabels(std::span<const PartId> labels, std::size_t num_parts);
+
+// labels < k, no part above ⌈(1 + tolerance)·n/k⌉, and no empty part (n ≥ k here).
+bool IsAcceptable(std::span<const PartId> labels, std::size_t num_parts, double tolerance);
+
+std::size_t CountMigrated(std::span<const PartId> old_labels, std::span<const PartId> labels);
+std::size_t CountCutPairs(const Adjacency& graph, std::span<const PartId> labels);
+
+}  // namespace bdpgo::partition::detail

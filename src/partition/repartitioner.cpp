@@ -1,0 +1,135 @@
+#include <bdpgo/partition/repartitioner.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <bdpgo/core/enum_names.hpp>
+
+#include "partition/backend.hpp"
+
+namespace bdpgo::partition {
+namespace {
+
+constexpr EnumNames<RepartitionBackend, 3> kBackendNames = {{
+    {RepartitionBackend::kScotch, "scotch"},
+    {RepartitionBackend::kMetis, "metis"},
+    {RepartitionBackend::kUraPick, "ura-pick"},
+}};
+
+// n ≤ k: one vertex per part, keeping each vertex's old part when no other vertex claimed it.
+std::vector<PartId> OneVertexPerPart(std::span<const PartId> old_labels, std::size_t num_parts) {
+  std::vector<PartId> labels(old_labels.size(), kNoPart);
+  std::vector<bool> used(num_parts, false);
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    const PartId p = old_labels[v];
+    if (p != kNoPart && !used[p]) {
+      labels[v] = p;
+      used[p] = true;
+    }
+  }
+  PartId next = 0;
+  for (PartId& label : labels) {
+    if (label != kNoPart) continue;
+    while (used[next]) ++next;
+    label = next;
+    used[next] = true;
+  }
+  return labels;
+}
+
+// The last resort: the old labels, with unlabelled vertices given to the smallest parts.
+std::vector<PartId> KeepOldLabels(std::span<const PartId> old_labels, std::size_t num_parts) {
+  std::vector<PartId> labels(old_labels.begin(), old_labels.end());
+  std::vector<std::size_t> sizes(num_parts, 0);
+  for (PartId p : labels) {
+    if (p != kNoPart) ++sizes[p];
+  }
+  for (PartId& label : labels) {
+    if (label != kNoPart) continue;
+    label = static_cast<PartId>(std::min_element(sizes.begin(), sizes.end()) - sizes.begin());
+    ++sizes[label];
+  }
+  return labels;
+}
+
+class CheckedRepartitioner final : public Repartitioner {
+ public:
+  CheckedRepartitioner(const RepartitionOptions& options, std::unique_ptr<detail::Backend> primary)
+      : options_(options), primary_(std::move(primary)), fallback_(detail::CreateMetisBackend(options)) {}
+
+  [[nodiscard]] const char* name() const override { return primary_->name(); }
+
+  RepartitionResult Repartition(const Adjacency& graph,
+                                std::span<const PartId> old_labels,
+                                std::size_t num_parts) override {
+    BDPGO_ASSERT(num_parts >= 1, "at least one part");
+    const std::size_t n = graph.offsets.empty() ? 0 : graph.offsets.size() - 1;
+    BDPGO_ASSERT(old_labels.size() == n, "one old label per vertex");
+    const std::vector<PartId> old = detail::SanitizeLabels(old_labels, num_parts);
+    RepartitionResult result;
+    if (num_parts == 1 || n <= num_parts) {
+      result.labels = num_parts == 1 ? std::vector<PartId>(n, 0) : OneVertexPerPart(old, num_parts);
+      result.backend = "trivial";
+    } else {
+      Solve(graph, old, num_parts, &result);
+    }
+    result.migrated = detail::CountMigrated(old, result.labels);
+    result.cut_pairs = detail::CountCutPairs(graph, result.labels);
+    return result;
+  }
+
+ private:
+  void Solve(const Adjacency& graph, const std::vector<PartId>& old, std::size_t num_parts, RepartitionResult* result) {
+    for (detail::Backend* backend : {primary_.get(), fallback_.get()}) {
+      std::optional<std::vector<PartId>> labels = backend->Compute(graph, old, num_parts);
+      if (labels && detail::IsAcceptable(*labels, num_parts, options_.imbalance_tolerance)) {
+        result->labels = std::move(*labels);
+        result->backend = backend->name();
+        return;
+      }
+    }
+    result->labels = KeepOldLabels(old, num_parts);
+    result->backend = "kept";
+  }
+
+  RepartitionOptions options_;
+  std::unique_ptr<detail::Backend> primary_;
+  std::unique_ptr<detail::Backend> fallback_;
+};
+
+}  // namespace
+
+const char* ToString(RepartitionBackend backend) { return NameOf(kBackendNames, backend); }
+bool FromString(std::string_view name, RepartitionBackend* backend) {
+  return ValueOf(kBackendNames, name, backend);
+}
+std::vector<std::string> RepartitionBackendNames() { return AllNames(kBackendNames); }
+
+Status RepartitionOptions::Validate() const {
+  if (!(imbalance_tolerance >= 0.0 && imbalance_tolerance <= 1.0)) {
+    return Status::InvalidArgument(
+        fmt::format("imbalance_tolerance = {:g} must be in [0, 1]", imbalance_tolerance));
+  }
+  if (!(migration_cost >= 0.01) || !std::isfinite(migration_cost)) {
+    return Status::InvalidArgument(fmt::format(
+        "migration_cost = {:g} must be >= 0.01 (Scotch rounds it to hundredths)", migration_cost));
+  }
+  return Status::Ok();
+}
+
+std::unique_ptr<Repartitioner> CreateRepartitioner(const RepartitionOptions& options) {
+  BDPGO_ASSERT(options.Validate().ok(), "validate RepartitionOptions first");
+  switch (options.backend) {
+    case RepartitionBackend::kScotch:
+      return std::make_unique<CheckedRepartitioner>(options, detail::CreateScotchBackend(options));
+    case RepartitionBackend::kMetis:
+      return std::make_unique<CheckedRepartitioner>(options, detail::CreateMetisBackend(options));
+    case RepartitionBackend::kUraPick:
+      return std::make_unique<CheckedRepartitioner>(options, detail::CreateUraPickBackend(options));
+  }
+  return nullptr;
+}
+
+}  // namespace bdpgo::partition

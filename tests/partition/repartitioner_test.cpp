@@ -1,0 +1,177 @@
+#include <bdpgo/partition/repartitioner.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/metrics.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo::partition {
+namespace {
+
+Adjacency GridAdjacency(int side) {
+  io::Grid3dOptions options;
+  options.side = side;
+  return BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
+}
+
+std::size_t NumVertices(const Adjacency& a) { return a.offsets.size() - 1; }
+
+// A stale input like the one BDPGO sees: a good partition of the first 90 %, the last 10 % dumped
+// into part 0.
+std::vector<PartId> StaleLabels(const Adjacency& graph, std::size_t k) {
+  RepartitionOptions options;
+  options.backend = RepartitionBackend::kMetis;
+  const std::size_t n = NumVertices(graph);
+  std::vector<PartId> labels =
+      CreateRepartitioner(options)->Repartition(graph, std::vector<PartId>(n, kNoPart), k).labels;
+  for (std::size_t v = n - n / 10; v < n; ++v) labels[v] = 0;
+  return labels;
+}
+
+double MaxPartOverAverage(const std::vector<PartId>& labels, std::size_t k) {
+  std::vector<std::size_t> sizes(k, 0);
+  for (PartId p : labels) ++sizes[p];
+  return static_cast<double>(*std::max_element(sizes.begin(), sizes.end())) /
+         (static_cast<double>(labels.size()) / static_cast<double>(k));
+}
+
+class RepartitionerTest : public ::testing::TestWithParam<RepartitionBackend> {
+ protected:
+  std::unique_ptr<Repartitioner> Make(double em = 0.01) {
+    RepartitionOptions options;
+    options.backend = GetParam();
+    options.migration_cost = em;
+    return CreateRepartitioner(options);
+  }
+};
+
+TEST_P(RepartitionerTest, EmptyGraphGivesNoLabels) {
+  const RepartitionResult r = Make()->Repartition(BuildAdjacency(PoseGraph<2>()), {}, 10);
+  EXPECT_TRUE(r.labels.empty());
+}
+
+TEST_P(RepartitionerTest, OnePartLabelsEverythingZero) {
+  const Adjacency graph = GridAdjacency(4);
+  const RepartitionResult r = Make()->Repartition(graph, std::vector<PartId>(64, 3), 1);
+  EXPECT_EQ(r.labels, std::vector<PartId>(64, 0));
+}
+
+TEST_P(RepartitionerTest, FewerVerticesThanPartsGivesOneVertexPerPart) {
+  io::ManhattanOptions options;
+  options.poses = 6;
+  const Adjacency graph = BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+  const std::vector<PartId> old = {7, 7, 2, kNoPart, 12, 1};
+  const RepartitionResult r = Make()->Repartition(graph, old, 10);
+  ASSERT_EQ(r.labels.size(), 6u);
+  std::vector<PartId> sorted = r.labels;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) << "distinct parts";
+  EXPECT_TRUE(std::all_of(sorted.begin(), sorted.end(), [](PartId p) { return p < 10; }));
+  EXPECT_EQ(r.labels[0], 7u);  // kept its old part
+  EXPECT_EQ(r.labels[2], 2u);
+}
+
+TEST_P(RepartitionerTest, DisconnectedInputAndStaleLabelsAreHandled) {
+  // Two grids side by side with no edge between them; old labels include parts ≥ k.
+  const Adjacency one = GridAdjacency(5);
+  Adjacency two = one;
+  const auto n = static_cast<std::uint32_t>(NumVertices(one));
+  for (std::size_t k = 1; k < one.offsets.size(); ++k) two.offsets.push_back(one.offsets[k] + one.offsets.back());
+  for (VertexIndex t : one.targets) two.targets.push_back(t + n);
+  std::vector<PartId> old(2 * n, 15);  // a robot that left: labels ≥ k
+  const RepartitionResult r = Make()->Repartition(two, old, 4);
+  ASSERT_EQ(r.labels.size(), 2u * n);
+  EXPECT_LE(MaxPartOverAverage(r.labels, 4), 1.03 + 1e-9);
+  EXPECT_EQ(r.migrated, 0u);  // no vertex had a valid old part
+}
+
+TEST_P(RepartitionerTest, IdenticalCallsGiveIdenticalLabels) {
+  const Adjacency graph = GridAdjacency(8);
+  const std::vector<PartId> old = StaleLabels(graph, 10);
+  auto repartitioner = Make();
+  const RepartitionResult a = repartitioner->Repartition(graph, old, 10);
+  const RepartitionResult b = repartitioner->Repartition(graph, old, 10);
+  const RepartitionResult c = Make()->Repartition(graph, old, 10);
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.labels, c.labels);
+}
+
+TEST_P(RepartitionerTest, BalanceToleranceHoldsAndTheCutImproves) {
+  const Adjacency graph = GridAdjacency(10);
+  const std::vector<PartId> old = StaleLabels(graph, 10);
+  const RepartitionResult r = Make()->Repartition(graph, old, 10);
+  EXPECT_NE(r.backend, "kept");
+  EXPECT_LE(MaxPartOverAverage(r.labels, 10), 1.03 + 1e-9);
+  EXPECT_GT(MaxPartOverAverage(old, 10), 1.5);  // the input was far from balanced
+  EXPECT_EQ(r.cut_pairs, ComputeMetrics(graph, Partition(10, r.labels)).cut_pairs);
+  EXPECT_EQ(r.migrated, Partition(10, r.labels).CountMigrations(Partition(10, old)));
+}
+
+TEST_P(RepartitionerTest, InputsWithFewOrNoOldPartsArePartitionedByTheBackendItself) {
+  // Scotch 7.0.3's graphRepart crashes when most vertices have no old part; the wrapper must not.
+  const Adjacency graph = GridAdjacency(8);
+  const std::size_t n = NumVertices(graph);
+  std::vector<PartId> old(n, kNoPart);
+  const RepartitionResult none = Make()->Repartition(graph, old, 10);
+  for (std::size_t v = 0; v < n / 20; ++v) old[v] = static_cast<PartId>(v % 10);
+  const RepartitionResult few = Make()->Repartition(graph, old, 10);
+  for (const RepartitionResult* r : {&none, &few}) {
+    EXPECT_EQ(r->backend, std::string(ToString(GetParam())));  // no fallback was needed
+    EXPECT_LE(MaxPartOverAverage(r->labels, 10), 1.03 + 1e-9);
+  }
+  EXPECT_EQ(none.migrated, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends,
+                         RepartitionerTest,
+                         ::testing::Values(RepartitionBackend::kScotch,
+                                           RepartitionBackend::kMetis,
+                                           RepartitionBackend::kUraPick),
+                         [](const ::testing::TestParamInfo<RepartitionBackend>& param_info) {
+                           std::string name = ToString(param_info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(ScotchRepartitionerTest, MigrationsFallAsTheMigrationCostRises) {
+  const Adjacency graph = GridAdjacency(12);
+  const std::vector<PartId> old = StaleLabels(graph, 10);
+  std::vector<double> migrated;
+  for (double em : {0.01, 0.1, 1.0}) {
+    double total = 0.0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      RepartitionOptions options;
+      options.migration_cost = em;
+      options.seed = seed;
+      const RepartitionResult r = CreateRepartitioner(options)->Repartition(graph, old, 10);
+      EXPECT_EQ(r.backend, "scotch") << "em " << em << " seed " << seed;
+      total += static_cast<double>(r.migrated);
+    }
+    migrated.push_back(total / 3.0);
+  }
+  EXPECT_LE(migrated[1], migrated[0]);
+  EXPECT_LT(migrated[2], migrated[0]);
+}
+
+TEST(RepartitionOptionsTest, DefaultsAreValidAndRangesAreNamed) {
+  EXPECT_TRUE(RepartitionOptions{}.Validate().ok());
+  RepartitionOptions options;
+  options.migration_cost = 0.004;
+  EXPECT_NE(options.Validate().message().find("migration_cost"), std::string::npos);
+  options = {};
+  options.imbalance_tolerance = -0.1;
+  EXPECT_NE(options.Validate().message().find("imbalance_tolerance"), std::string::npos);
+  for (const std::string& name : RepartitionBackendNames()) {
+    RepartitionBackend backend;
+    ASSERT_TRUE(FromString(name, &backend));
+    EXPECT_EQ(ToString(backend), name);
+  }
+}
+
+}  // namespace
+}  // namespace bdpgo::partition
