@@ -11,7 +11,8 @@ bdpgo_add_module(io
   DEPS bdpgo::core spdlog::spdlog)
 
 bdpgo_add_module(partition
-  SOURCES partition/contract.cpp partition/fennel.cpp partition/metis_backend.cpp
+  SOURCES partition/connectivity_fixer.cpp partition/contract.cpp partition/fennel.cpp
+          partition/metis_backend.cpp
           partition/metrics.cpp partition/partition.cpp partition/repartitioner.cpp
           partition/scotch_backend.cpp partition/ura_pick_backend.cpp
   DEPS bdpgo::core)

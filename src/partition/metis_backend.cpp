@@ -1,9 +1,8 @@
 // METIS k-way from scratch, then the new labels are matched to the old ones so that most vertices
 // stay in place (the scratch-remap half of URA).
-#include <metis.h>
-
 #include <algorithm>
 #include <cmath>
+#include <metis.h>
 
 #include "partition/backend.hpp"
 
@@ -21,7 +20,9 @@ std::vector<PartId> MatchToOldLabels(std::span<const PartId> fresh,
   }
   std::vector<std::size_t> cells(overlap.size());
   for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = c;
-  std::stable_sort(cells.begin(), cells.end(), [&](std::size_t a, std::size_t b) { return overlap[a] > overlap[b]; });
+  std::stable_sort(cells.begin(), cells.end(), [&](std::size_t a, std::size_t b) {
+    return overlap[a] > overlap[b];
+  });
   std::vector<PartId> to_old(num_parts, kNoPart);
   std::vector<bool> old_taken(num_parts, false);
   for (std::size_t c : cells) {
@@ -66,11 +67,22 @@ class MetisBackend final : public Backend {
     // METIS 5.1 thrashes when 1.03·n/k < ⌈n/k⌉ on small graphs; widen its own tolerance there.
     const double average = static_cast<double>(n) / static_cast<double>(num_parts);
     const double granularity = std::ceil(average) / average - 1.0;
-    options[METIS_OPTION_UFACTOR] =
-        static_cast<idx_t>(std::max(1000.0 * options_.imbalance_tolerance, 1000.0 * granularity + 10.0));
+    options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(
+        std::max(1000.0 * options_.imbalance_tolerance, 1000.0 * granularity + 10.0));
     idx_t cut = 0;
-    const int status = METIS_PartGraphKway(&n, &constraints, xadj.data(), adjacency.data(), nullptr, nullptr,
-                                           nullptr, &parts, nullptr, nullptr, options, &cut, result.data());
+    const int status = METIS_PartGraphKway(&n,
+                                           &constraints,
+                                           xadj.data(),
+                                           adjacency.data(),
+                                           nullptr,
+                                           nullptr,
+                                           nullptr,
+                                           &parts,
+                                           nullptr,
+                                           nullptr,
+                                           options,
+                                           &cut,
+                                           result.data());
     if (status != METIS_OK) return std::nullopt;
     std::vector<PartId> fresh(result.begin(), result.end());
     return MatchToOldLabels(fresh, old_labels, num_parts);

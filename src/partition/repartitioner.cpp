@@ -1,11 +1,10 @@
-#include <bdpgo/partition/repartitioner.hpp>
-
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include <bdpgo/core/enum_names.hpp>
+#include <bdpgo/partition/repartitioner.hpp>
 
 #include "partition/backend.hpp"
 
@@ -57,7 +56,9 @@ std::vector<PartId> KeepOldLabels(std::span<const PartId> old_labels, std::size_
 class CheckedRepartitioner final : public Repartitioner {
  public:
   CheckedRepartitioner(const RepartitionOptions& options, std::unique_ptr<detail::Backend> primary)
-      : options_(options), primary_(std::move(primary)), fallback_(detail::CreateMetisBackend(options)) {}
+      : options_(options),
+        primary_(std::move(primary)),
+        fallback_(detail::CreateMetisBackend(options)) {}
 
   [[nodiscard]] const char* name() const override { return primary_->name(); }
 
@@ -81,7 +82,10 @@ class CheckedRepartitioner final : public Repartitioner {
   }
 
  private:
-  void Solve(const Adjacency& graph, const std::vector<PartId>& old, std::size_t num_parts, RepartitionResult* result) {
+  void Solve(const Adjacency& graph,
+             const std::vector<PartId>& old,
+             std::size_t num_parts,
+             RepartitionResult* result) {
     for (detail::Backend* backend : {primary_.get(), fallback_.get()}) {
       std::optional<std::vector<PartId>> labels = backend->Compute(graph, old, num_parts);
       if (labels && detail::IsAcceptable(*labels, num_parts, options_.imbalance_tolerance)) {

@@ -1,12 +1,12 @@
 // SCOTCH_graphRepart, following the recipe measured in docs (partitioning.md §2): an explicit
 // multilevel strategy with a final exactifying pass, and a deterministic one-thread context that
 // is reseeded before every call (a bound context otherwise keeps its random stream between calls).
-#include <cstdio>  // scotch.h needs FILE
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>  // scotch.h needs FILE
+#include <scotch.h>
 
 #include <fmt/format.h>
-#include <scotch.h>
 
 #include "partition/backend.hpp"
 
@@ -20,12 +20,14 @@ static_assert(sizeof(SCOTCH_Num) == sizeof(std::int32_t), "bdpgo links the int32
 std::string MultilevelStrategy(std::size_t num_parts, double balance) {
   const std::size_t vert = 20 * num_parts;
   const std::string b = fmt::format("{:g}", balance);
-  const std::string band =
-      fmt::format("m{{vert=120,low=h{{pass=10}}f{{bal={0},move=120}},asc=b{{bnd=(d{{pass=40}}|)f{{bal={0},move=120}},"
-                  "org=f{{bal={0},move=120}}}}}}",
-                  b);
+  const std::string band = fmt::format(
+      "m{{vert=120,low=h{{pass=10}}f{{bal={0},move=120}},asc=b{{bnd=(d{{pass=40}}|)f{{bal={0},move="
+      "120}},"
+      "org=f{{bal={0},move=120}}}}}}",
+      b);
   return fmt::format(
-      "m{{vert={1},low=r{{job=t,map=t,poli=S,bal={0},sep={2}|{2}}},asc=b{{bnd=d{{pass=40}}f{{bal={0},move=200}},"
+      "m{{vert={1},low=r{{job=t,map=t,poli=S,bal={0},sep={2}|{2}}},asc=b{{bnd=d{{pass=40}}f{{bal={"
+      "0},move=200}},"
       "org=f{{bal={0},move=200}}}}}}x{{bal={0}}}f{{bal={0},move=200}}",
       b,
       vert,
@@ -98,15 +100,30 @@ class ScotchBackend final : public Backend {
     SCOTCH_graphInit(&plain);
     SCOTCH_graphInit(&bound);
     SCOTCH_stratInit(&strategy);
-    bool ok = SCOTCH_graphBuild(&plain, 0, n, xadj.data(), nullptr, nullptr, nullptr, xadj.back(),
-                                adjacency.data(), nullptr) == 0 &&
-              SCOTCH_graphCheck(&plain) == 0 && SCOTCH_contextBindGraph(&context_, &plain, &bound) == 0 &&
-              SCOTCH_stratGraphMap(&strategy, MultilevelStrategy(num_parts, options_.imbalance_tolerance).c_str()) == 0;
+    bool ok =
+        SCOTCH_graphBuild(&plain,
+                          0,
+                          n,
+                          xadj.data(),
+                          nullptr,
+                          nullptr,
+                          nullptr,
+                          xadj.back(),
+                          adjacency.data(),
+                          nullptr) == 0 &&
+        SCOTCH_graphCheck(&plain) == 0 && SCOTCH_contextBindGraph(&context_, &plain, &bound) == 0 &&
+        SCOTCH_stratGraphMap(
+            &strategy, MultilevelStrategy(num_parts, options_.imbalance_tolerance).c_str()) == 0;
     if (ok) {
       SCOTCH_contextRandomSeed(&context_, static_cast<SCOTCH_Num>(options_.seed));
       const auto k = static_cast<SCOTCH_Num>(num_parts);
-      ok = has_old_parts ? SCOTCH_graphRepart(&bound, k, input.old.data(), options_.migration_cost,
-                                              input.move_cost.data(), &strategy, parts.data()) == 0
+      ok = has_old_parts ? SCOTCH_graphRepart(&bound,
+                                              k,
+                                              input.old.data(),
+                                              options_.migration_cost,
+                                              input.move_cost.data(),
+                                              &strategy,
+                                              parts.data()) == 0
                          : SCOTCH_graphPart(&bound, k, &strategy, parts.data()) == 0;
     }
     SCOTCH_stratExit(&strategy);

@@ -6,7 +6,9 @@ namespace {
 class UraPickBackend final : public Backend {
  public:
   explicit UraPickBackend(const RepartitionOptions& options)
-      : options_(options), scotch_(CreateScotchBackend(options)), metis_(CreateMetisBackend(options)) {}
+      : options_(options),
+        scotch_(CreateScotchBackend(options)),
+        metis_(CreateMetisBackend(options)) {}
 
   [[nodiscard]] const char* name() const override { return "ura-pick"; }
 
@@ -18,8 +20,9 @@ class UraPickBackend final : public Backend {
     for (Backend* candidate : {scotch_.get(), metis_.get()}) {
       std::optional<std::vector<PartId>> labels = candidate->Compute(graph, old_labels, num_parts);
       if (!labels || !IsAcceptable(*labels, num_parts, options_.imbalance_tolerance)) continue;
-      const double score = static_cast<double>(CountCutPairs(graph, *labels)) +
-                           options_.migration_cost * static_cast<double>(CountMigrated(old_labels, *labels));
+      const double score =
+          static_cast<double>(CountCutPairs(graph, *labels)) +
+          options_.migration_cost * static_cast<double>(CountMigrated(old_labels, *labels));
       if (!best || score < best_score) {
         best = std::move(labels);
         best_score = score;

@@ -1,5 +1,3 @@
-#include <bdpgo/partition/repartitioner.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -7,6 +5,7 @@
 
 #include <bdpgo/io/generators.hpp>
 #include <bdpgo/partition/metrics.hpp>
+#include <bdpgo/partition/repartitioner.hpp>
 
 #include "testing/testing.hpp"
 
@@ -81,7 +80,8 @@ TEST_P(RepartitionerTest, DisconnectedInputAndStaleLabelsAreHandled) {
   const Adjacency one = GridAdjacency(5);
   Adjacency two = one;
   const auto n = static_cast<std::uint32_t>(NumVertices(one));
-  for (std::size_t k = 1; k < one.offsets.size(); ++k) two.offsets.push_back(one.offsets[k] + one.offsets.back());
+  for (std::size_t k = 1; k < one.offsets.size(); ++k)
+    two.offsets.push_back(one.offsets[k] + one.offsets.back());
   for (VertexIndex t : one.targets) two.targets.push_back(t + n);
   std::vector<PartId> old(2 * n, 15);  // a robot that left: labels ≥ k
   const RepartitionResult r = Make()->Repartition(two, old, 4);

@@ -10,7 +10,8 @@
 // ≥ k or kNoPart mean "no old part". n = 0 gives no labels, k = 1 labels everything 0, n ≤ k gives
 // one vertex per part. Results are checked (labels < k, balance within the tolerance, no empty
 // part when n ≥ k); a failed check falls back to METIS, and if that fails too the old labels are
-// kept, with unlabelled vertices given to the smallest parts. Identical calls give identical labels.
+// kept, with unlabelled vertices given to the smallest parts. Identical calls give identical
+// labels.
 #pragma once
 
 #include <memory>
