@@ -23,3 +23,7 @@ bdpgo_add_module(solver
           solver/pose_problem.cpp solver/summary.cpp solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)
 target_link_libraries(bdpgo_solver PRIVATE METIS::METIS)
+
+bdpgo_add_module(sim
+  SOURCES sim/scenario.cpp
+  DEPS bdpgo::core)

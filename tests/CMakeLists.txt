@@ -32,3 +32,6 @@ bdpgo_add_test(endtoend_test
   SOURCES endtoend/cli_test.cpp
   DEPS bdpgo::io nlohmann_json::nlohmann_json)
 add_dependencies(endtoend_test bdpgo)
+bdpgo_add_test(sim_test
+  SOURCES sim/scenario_test.cpp
+  DEPS bdpgo::sim)

@@ -1,10 +1,10 @@
-#include <bdpgo/partition/connectivity_fixer.hpp>
-
 #include <algorithm>
 #include <limits>
 #include <optional>
 
 #include <Eigen/LU>
+
+#include <bdpgo/partition/connectivity_fixer.hpp>
 
 namespace bdpgo::partition {
 namespace {

@@ -1,8 +1,7 @@
-#include <bdpgo/partition/connectivity_fixer.hpp>
-
 #include <gtest/gtest.h>
 
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/connectivity_fixer.hpp>
 
 #include "testing/testing.hpp"
 
@@ -27,7 +26,8 @@ std::vector<std::uint32_t> ComponentsPerPart(PoseGraph<2> graph,
     PoseGraph<2> part;
     std::vector<VertexIndex> index(graph.num_vertices(), kInvalidVertex);
     for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
-      if (partition.part(v) == p) index[v] = *part.AddVertex(graph.vertex(v).id, graph.vertex(v).pose);
+      if (partition.part(v) == p)
+        index[v] = *part.AddVertex(graph.vertex(v).id, graph.vertex(v).pose);
     }
     for (const Edge<2>& e : graph.edges()) {
       if (index[e.from] == kInvalidVertex || index[e.to] == kInvalidVertex) continue;
@@ -51,7 +51,8 @@ TEST(ConnectivityFixerTest, JoinsTheComponentsOfAPartThroughTheOtherPart) {
   EXPECT_EQ(e.from, 1u);
   EXPECT_EQ(e.to, 4u);
   // The composition of the path 1 → 2 → 3 → 4.
-  const Pose<2> expected = graph.edge(1).measurement * graph.edge(2).measurement * graph.edge(3).measurement;
+  const Pose<2> expected =
+      graph.edge(1).measurement * graph.edge(2).measurement * graph.edge(3).measurement;
   EXPECT_TRUE(IsApprox(e.measurement, expected, 1e-12));
   // Three equal covariances add up: the information is a third.
   EXPECT_LT((e.information - graph.edge(1).information / 3.0).cwiseAbs().maxCoeff(), 1e-9);
@@ -95,7 +96,8 @@ TEST(ConnectivityFixerTest, ManyComponentsAllJoinTheFirst) {
 
 TEST(ConnectivityFixerTest, ConnectedPartsNeedNothing) {
   const PoseGraph<2> graph = Chain(10);
-  EXPECT_TRUE(ConnectParts(graph, Partition(2, std::vector<PartId>{0, 0, 0, 0, 0, 1, 1, 1, 1, 1})).empty());
+  EXPECT_TRUE(
+      ConnectParts(graph, Partition(2, std::vector<PartId>{0, 0, 0, 0, 0, 1, 1, 1, 1, 1})).empty());
   EXPECT_TRUE(ConnectParts(graph, Partition(3, std::vector<PartId>(10, kNoPart))).empty());
 }
 

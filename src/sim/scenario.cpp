@@ -1,0 +1,183 @@
+#include <bdpgo/sim/scenario.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include <bdpgo/core/rng.hpp>
+
+namespace bdpgo::sim {
+namespace {
+
+// Depth-first preorder from vertex 0, every component in turn, neighbours in a seeded random order.
+std::vector<VertexIndex> TraversalOrder(const Adjacency& adjacency, Rng* rng) {
+  const std::size_t n = adjacency.offsets.size() - 1;
+  std::vector<bool> visited(n, false);
+  std::vector<VertexIndex> order;
+  order.reserve(n);
+  std::vector<VertexIndex> stack;
+  for (VertexIndex root = 0; root < n; ++root) {
+    if (visited[root]) continue;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const VertexIndex v = stack.back();
+      stack.pop_back();
+      if (visited[v]) continue;
+      visited[v] = true;
+      order.push_back(v);
+      std::vector<VertexIndex> next(adjacency.targets.begin() + adjacency.offsets[v],
+                                    adjacency.targets.begin() + adjacency.offsets[v + 1]);
+      for (std::size_t i = next.size(); i > 1; --i) std::swap(next[i - 1], next[rng->UniformIndex(i)]);
+      for (VertexIndex w : next) {
+        if (!visited[w]) stack.push_back(w);
+      }
+    }
+  }
+  return order;
+}
+
+// Path lengths summing to n: log-uniform weights in [1, ratio] with both ends present, each at
+// least min_length, assigned to robots in a seeded random order.
+std::vector<std::size_t> PathLengths(std::size_t n, const ScenarioOptions& options, Rng* rng) {
+  const auto robots = static_cast<std::size_t>(options.robots);
+  std::vector<double> weights(robots);
+  for (std::size_t r = 0; r < robots; ++r) {
+    const double u = r == 0 ? 0.0 : (r == 1 ? 1.0 : rng->Uniform());
+    weights[r] = std::pow(options.length_ratio, u);
+  }
+  for (std::size_t i = robots; i > 1; --i) std::swap(weights[i - 1], weights[rng->UniformIndex(i)]);
+  const auto min_length = static_cast<std::size_t>(options.min_path_length);
+  const std::size_t spare = n - robots * min_length;
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  std::vector<std::size_t> lengths(robots);
+  std::size_t assigned = 0;
+  for (std::size_t r = 0; r < robots; ++r) {
+    lengths[r] = min_length + static_cast<std::size_t>(std::floor(spare * weights[r] / total));
+    assigned += lengths[r];
+  }
+  // The rounding remainder goes to the longest path.
+  lengths[std::max_element(weights.begin(), weights.end()) - weights.begin()] += n - assigned;
+  return lengths;
+}
+
+template <int D>
+Information<D> MeanOdometryInformation(const PoseGraph<D>& dataset) {
+  Information<D> sum = Information<D>::Zero();
+  std::size_t count = 0;
+  for (const Edge<D>& e : dataset.edges()) {
+    if (e.kind != EdgeKind::kOdometry) continue;
+    sum += e.information;
+    ++count;
+  }
+  return count == 0 ? Information<D>::Identity() : Information<D>(sum / static_cast<double>(count));
+}
+
+}  // namespace
+
+Status ScenarioOptions::Validate() const {
+  if (robots < 1 || robots > static_cast<int>(KeyframeId::kMaxRobot) + 1) {
+    return Status::InvalidArgument(fmt::format("robots = {} must be in [1, 256]", robots));
+  }
+  if (!(rate > 0.0) || !std::isfinite(rate)) return Status::InvalidArgument(fmt::format("rate = {:g} must be > 0", rate));
+  if (!(length_ratio >= 1.0) || !std::isfinite(length_ratio)) {
+    return Status::InvalidArgument(fmt::format("length_ratio = {:g} must be >= 1", length_ratio));
+  }
+  if (min_path_length < 1) {
+    return Status::InvalidArgument(fmt::format("min_path_length = {} must be >= 1", min_path_length));
+  }
+  return Status::Ok();
+}
+
+template <int D>
+Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
+                                 const ScenarioOptions& options,
+                                 const PoseGraph<D>* ground_truth) {
+  BDPGO_RETURN_IF_ERROR(options.Validate());
+  const std::size_t n = dataset.num_vertices();
+  const std::size_t needed = static_cast<std::size_t>(options.robots) * options.min_path_length;
+  if (n < needed) {
+    return Status::InvalidArgument(fmt::format(
+        "the dataset has {} vertices; {} robots with paths of at least {} need {}", n, options.robots,
+        options.min_path_length, needed));
+  }
+  if (ground_truth != nullptr && ground_truth->num_vertices() != n) {
+    return Status::InvalidArgument(fmt::format("the ground truth has {} vertices, the dataset {}",
+                                               ground_truth->num_vertices(), n));
+  }
+  Rng rng(options.seed);
+  const Adjacency adjacency = BuildAdjacency(dataset);
+  const std::vector<VertexIndex> order = TraversalOrder(adjacency, &rng);
+  Scenario<D> scenario;
+  scenario.options = options;
+  scenario.path_lengths = PathLengths(n, options, &rng);
+
+  // Vertices, robot by robot along the traversal order.
+  std::vector<VertexIndex> scenario_index(n);
+  std::vector<double> time(n);
+  const double span = static_cast<double>(*std::max_element(scenario.path_lengths.begin(),
+                                                            scenario.path_lengths.end())) / options.rate;
+  std::size_t position = 0;
+  for (RobotId robot = 0; robot < scenario.path_lengths.size(); ++robot) {
+    const std::size_t length = scenario.path_lengths[robot];
+    for (std::size_t k = 0; k < length; ++k, ++position) {
+      const VertexIndex source = order[position];
+      const VertexIndex v = *scenario.graph.AddVertex(KeyframeId(robot, k), dataset.vertex(source).pose);
+      scenario_index[source] = v;
+      scenario.source_vertex.push_back(source);
+      time[v] = static_cast<double>(k + 1) * span / static_cast<double>(length);
+    }
+  }
+  // Dataset edges, then the odometry of path steps that have none.
+  for (const Edge<D>& e : dataset.edges()) {
+    Edge<D> renamed = e;
+    renamed.from = scenario_index[e.from];
+    renamed.to = scenario_index[e.to];
+    renamed.kind = ClassifyEdge(scenario.graph.vertex(renamed.from).id, scenario.graph.vertex(renamed.to).id);
+    BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(renamed).status());
+  }
+  const PoseGraph<D>& poses = ground_truth != nullptr ? *ground_truth : dataset;
+  const Information<D> odometry_information = MeanOdometryInformation(dataset);
+  position = 0;
+  for (std::size_t length : scenario.path_lengths) {
+    for (std::size_t k = 0; k + 1 < length; ++k, ++position) {
+      const VertexIndex a = order[position];
+      const VertexIndex b = order[position + 1];
+      if (std::binary_search(adjacency.targets.begin() + adjacency.offsets[a],
+                             adjacency.targets.begin() + adjacency.offsets[a + 1], b)) {
+        continue;
+      }
+      Edge<D> step;
+      step.from = scenario_index[a];
+      step.to = scenario_index[b];
+      step.measurement = poses.vertex(a).pose.Between(poses.vertex(b).pose);
+      step.information = odometry_information;
+      step.kind = EdgeKind::kOdometry;
+      BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(step).status());
+      ++scenario.added_odometry_edges;
+    }
+    ++position;  // the step from one robot's last keyframe to the next robot's first is no step
+  }
+  // The merged stream, and each edge with the later of its keyframes.
+  std::vector<VertexIndex> by_time(n);
+  std::iota(by_time.begin(), by_time.end(), VertexIndex{0});
+  std::stable_sort(by_time.begin(), by_time.end(), [&](VertexIndex a, VertexIndex b) {
+    if (time[a] != time[b]) return time[a] < time[b];
+    return scenario.graph.vertex(a).id < scenario.graph.vertex(b).id;
+  });
+  std::vector<std::size_t> stream_position(n);
+  for (std::size_t i = 0; i < n; ++i) stream_position[by_time[i]] = i;
+  scenario.stream.resize(n);
+  for (std::size_t i = 0; i < n; ++i) scenario.stream[i] = {time[by_time[i]], by_time[i], {}};
+  for (EdgeIndex e = 0; e < scenario.graph.num_edges(); ++e) {
+    const Edge<D>& edge = scenario.graph.edge(e);
+    scenario.stream[std::max(stream_position[edge.from], stream_position[edge.to])].edges.push_back(e);
+  }
+  return scenario;
+}
+
+template Result<Scenario<2>> MakeScenario<2>(const PoseGraph<2>&, const ScenarioOptions&, const PoseGraph<2>*);
+template Result<Scenario<3>> MakeScenario<3>(const PoseGraph<3>&, const ScenarioOptions&, const PoseGraph<3>*);
+
+}  // namespace bdpgo::sim

@@ -1,0 +1,124 @@
+#include <bdpgo/sim/scenario.hpp>
+
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include <bdpgo/io/generators.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo::sim {
+namespace {
+
+using testing::ValueOrDie;
+
+io::GeneratedDataset<2> City() {
+  io::ManhattanOptions options;
+  options.poses = 1500;
+  return ValueOrDie(io::GenerateManhattan(options));
+}
+
+TEST(ScenarioTest, PathsCoverEveryVertexExactlyOnce) {
+  const PoseGraph<2> dataset = City().noisy;
+  const Scenario<2> s = ValueOrDie(MakeScenario(dataset, ScenarioOptions{}));
+  ASSERT_EQ(s.graph.num_vertices(), dataset.num_vertices());
+  std::vector<VertexIndex> sources = s.source_vertex;
+  std::sort(sources.begin(), sources.end());
+  for (VertexIndex v = 0; v < sources.size(); ++v) ASSERT_EQ(sources[v], v);
+  // Each robot's keyframes are numbered 0..L−1 and carry the pose of their source vertex.
+  std::vector<std::size_t> per_robot(10, 0);
+  for (VertexIndex v = 0; v < s.graph.num_vertices(); ++v) {
+    const KeyframeId id = s.graph.vertex(v).id;
+    EXPECT_EQ(id.sequence(), per_robot[id.robot()]++);
+    EXPECT_TRUE(IsApprox(s.graph.vertex(v).pose, dataset.vertex(s.source_vertex[v]).pose, 0.0));
+  }
+  EXPECT_EQ(per_robot, s.path_lengths);
+}
+
+TEST(ScenarioTest, PathLengthsAreUnevenAsInThePaper) {
+  const Scenario<2> s = ValueOrDie(MakeScenario(City().noisy, ScenarioOptions{}));
+  const auto [shortest, longest] = std::minmax_element(s.path_lengths.begin(), s.path_lengths.end());
+  EXPECT_GE(*shortest, 3u);
+  const double ratio = static_cast<double>(*longest) / static_cast<double>(*shortest);
+  EXPECT_GT(ratio, 6.0);
+  EXPECT_LT(ratio, 83.0);
+}
+
+TEST(ScenarioTest, EveryPathStepHasAnEdgeAndAddedOnesAreOdometry) {
+  const io::GeneratedDataset<2> data = City();
+  const Scenario<2> s = ValueOrDie(MakeScenario(data.noisy, ScenarioOptions{}, &data.ground_truth));
+  EXPECT_EQ(s.graph.num_edges(), data.noisy.num_edges() + s.added_odometry_edges);
+  std::set<std::pair<VertexIndex, VertexIndex>> pairs;
+  for (const Edge<2>& e : s.graph.edges()) pairs.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+  for (VertexIndex v = 0; v + 1 < s.graph.num_vertices(); ++v) {
+    if (s.graph.vertex(v).id.robot() != s.graph.vertex(v + 1).id.robot()) continue;
+    EXPECT_TRUE(pairs.contains({v, v + 1})) << "step " << v;
+  }
+  // Added edges are measured from the ground truth.
+  for (EdgeIndex e = data.noisy.num_edges(); e < s.graph.num_edges(); ++e) {
+    const Edge<2>& edge = s.graph.edge(e);
+    EXPECT_EQ(edge.kind, EdgeKind::kOdometry);
+    const Pose<2> expected = data.ground_truth.vertex(s.source_vertex[edge.from])
+                                 .pose.Between(data.ground_truth.vertex(s.source_vertex[edge.to]).pose);
+    EXPECT_TRUE(IsApprox(edge.measurement, expected, 1e-12));
+  }
+}
+
+TEST(ScenarioTest, StreamIsMergedByTimeAndEdgesArriveWithTheirLaterKeyframe) {
+  const Scenario<2> s = ValueOrDie(MakeScenario(City().noisy, ScenarioOptions{}));
+  ASSERT_EQ(s.stream.size(), s.graph.num_vertices());
+  std::vector<std::size_t> position(s.graph.num_vertices());
+  for (std::size_t i = 0; i < s.stream.size(); ++i) {
+    position[s.stream[i].vertex] = i;
+    if (i > 0) {
+      EXPECT_LE(s.stream[i - 1].time, s.stream[i].time);
+    }
+  }
+  std::vector<int> delivered(s.graph.num_edges(), 0);
+  for (std::size_t i = 0; i < s.stream.size(); ++i) {
+    for (EdgeIndex e : s.stream[i].edges) {
+      ++delivered[e];
+      const Edge<2>& edge = s.graph.edge(e);
+      EXPECT_EQ(std::max(position[edge.from], position[edge.to]), i);
+    }
+  }
+  EXPECT_TRUE(std::all_of(delivered.begin(), delivered.end(), [](int d) { return d == 1; }));
+  // The longest path makes one keyframe per second, and every path ends at the same time.
+  const std::size_t longest = *std::max_element(s.path_lengths.begin(), s.path_lengths.end());
+  EXPECT_DOUBLE_EQ(s.stream.back().time, static_cast<double>(longest));
+}
+
+TEST(ScenarioTest, SameSeedSameScenario) {
+  const PoseGraph<2> dataset = City().noisy;
+  ScenarioOptions options;
+  const Scenario<2> a = ValueOrDie(MakeScenario(dataset, options));
+  const Scenario<2> b = ValueOrDie(MakeScenario(dataset, options));
+  options.seed = 2;
+  const Scenario<2> c = ValueOrDie(MakeScenario(dataset, options));
+  EXPECT_EQ(a.source_vertex, b.source_vertex);
+  EXPECT_EQ(a.path_lengths, b.path_lengths);
+  EXPECT_NE(a.source_vertex, c.source_vertex);
+}
+
+TEST(ScenarioTest, BadOptionsAndTooSmallDatasetsAreErrors) {
+  const PoseGraph<2> dataset = City().noisy;
+  ScenarioOptions options;
+  options.robots = 0;
+  EXPECT_NE(MakeScenario(dataset, options).status().message().find("robots"), std::string::npos);
+  options = {};
+  options.rate = 0.0;
+  EXPECT_FALSE(MakeScenario(dataset, options).ok());
+  options = {};
+  options.robots = 600;
+  EXPECT_FALSE(MakeScenario(dataset, options).ok());
+  io::ManhattanOptions tiny;
+  tiny.poses = 20;
+  const auto small = MakeScenario(ValueOrDie(io::GenerateManhattan(tiny)).noisy, ScenarioOptions{});
+  ASSERT_FALSE(small.ok());
+  EXPECT_NE(small.status().message().find("20 vertices"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bdpgo::sim
