@@ -12,7 +12,7 @@ bdpgo_add_module(io
 
 bdpgo_add_module(partition
   SOURCES partition/connectivity_fixer.cpp partition/contract.cpp partition/fennel.cpp
-          partition/metis_backend.cpp
+          partition/incremental_partitioner.cpp partition/metis_backend.cpp
           partition/metrics.cpp partition/partition.cpp partition/repartitioner.cpp
           partition/scotch_backend.cpp partition/ura_pick_backend.cpp
   DEPS bdpgo::core)

@@ -11,5 +11,6 @@ void AddGenerateCommand(CLI::App* app, int* exit_code);
 void AddSolveCommand(CLI::App* app, int* exit_code);
 void AddDemoCommand(CLI::App* app, int* exit_code);
 void AddBenchCommand(CLI::App* app, int* exit_code);
+void AddPartitionCommand(CLI::App* app, int* exit_code);
 
 }  // namespace bdpgo::cli

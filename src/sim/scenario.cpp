@@ -1,5 +1,3 @@
-#include <bdpgo/sim/scenario.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -7,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <bdpgo/core/rng.hpp>
+#include <bdpgo/sim/scenario.hpp>
 
 namespace bdpgo::sim {
 namespace {
@@ -29,7 +28,8 @@ std::vector<VertexIndex> TraversalOrder(const Adjacency& adjacency, Rng* rng) {
       order.push_back(v);
       std::vector<VertexIndex> next(adjacency.targets.begin() + adjacency.offsets[v],
                                     adjacency.targets.begin() + adjacency.offsets[v + 1]);
-      for (std::size_t i = next.size(); i > 1; --i) std::swap(next[i - 1], next[rng->UniformIndex(i)]);
+      for (std::size_t i = next.size(); i > 1; --i)
+        std::swap(next[i - 1], next[rng->UniformIndex(i)]);
       for (VertexIndex w : next) {
         if (!visited[w]) stack.push_back(w);
       }
@@ -80,12 +80,14 @@ Status ScenarioOptions::Validate() const {
   if (robots < 1 || robots > static_cast<int>(KeyframeId::kMaxRobot) + 1) {
     return Status::InvalidArgument(fmt::format("robots = {} must be in [1, 256]", robots));
   }
-  if (!(rate > 0.0) || !std::isfinite(rate)) return Status::InvalidArgument(fmt::format("rate = {:g} must be > 0", rate));
+  if (!(rate > 0.0) || !std::isfinite(rate))
+    return Status::InvalidArgument(fmt::format("rate = {:g} must be > 0", rate));
   if (!(length_ratio >= 1.0) || !std::isfinite(length_ratio)) {
     return Status::InvalidArgument(fmt::format("length_ratio = {:g} must be >= 1", length_ratio));
   }
   if (min_path_length < 1) {
-    return Status::InvalidArgument(fmt::format("min_path_length = {} must be >= 1", min_path_length));
+    return Status::InvalidArgument(
+        fmt::format("min_path_length = {} must be >= 1", min_path_length));
   }
   return Status::Ok();
 }
@@ -98,13 +100,16 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
   const std::size_t n = dataset.num_vertices();
   const std::size_t needed = static_cast<std::size_t>(options.robots) * options.min_path_length;
   if (n < needed) {
-    return Status::InvalidArgument(fmt::format(
-        "the dataset has {} vertices; {} robots with paths of at least {} need {}", n, options.robots,
-        options.min_path_length, needed));
+    return Status::InvalidArgument(
+        fmt::format("the dataset has {} vertices; {} robots with paths of at least {} need {}",
+                    n,
+                    options.robots,
+                    options.min_path_length,
+                    needed));
   }
   if (ground_truth != nullptr && ground_truth->num_vertices() != n) {
-    return Status::InvalidArgument(fmt::format("the ground truth has {} vertices, the dataset {}",
-                                               ground_truth->num_vertices(), n));
+    return Status::InvalidArgument(fmt::format(
+        "the ground truth has {} vertices, the dataset {}", ground_truth->num_vertices(), n));
   }
   Rng rng(options.seed);
   const Adjacency adjacency = BuildAdjacency(dataset);
@@ -117,13 +122,15 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
   std::vector<VertexIndex> scenario_index(n);
   std::vector<double> time(n);
   const double span = static_cast<double>(*std::max_element(scenario.path_lengths.begin(),
-                                                            scenario.path_lengths.end())) / options.rate;
+                                                            scenario.path_lengths.end())) /
+                      options.rate;
   std::size_t position = 0;
   for (RobotId robot = 0; robot < scenario.path_lengths.size(); ++robot) {
     const std::size_t length = scenario.path_lengths[robot];
     for (std::size_t k = 0; k < length; ++k, ++position) {
       const VertexIndex source = order[position];
-      const VertexIndex v = *scenario.graph.AddVertex(KeyframeId(robot, k), dataset.vertex(source).pose);
+      const VertexIndex v =
+          *scenario.graph.AddVertex(KeyframeId(robot, k), dataset.vertex(source).pose);
       scenario_index[source] = v;
       scenario.source_vertex.push_back(source);
       time[v] = static_cast<double>(k + 1) * span / static_cast<double>(length);
@@ -134,7 +141,8 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
     Edge<D> renamed = e;
     renamed.from = scenario_index[e.from];
     renamed.to = scenario_index[e.to];
-    renamed.kind = ClassifyEdge(scenario.graph.vertex(renamed.from).id, scenario.graph.vertex(renamed.to).id);
+    renamed.kind =
+        ClassifyEdge(scenario.graph.vertex(renamed.from).id, scenario.graph.vertex(renamed.to).id);
     BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(renamed).status());
   }
   const PoseGraph<D>& poses = ground_truth != nullptr ? *ground_truth : dataset;
@@ -145,7 +153,8 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
       const VertexIndex a = order[position];
       const VertexIndex b = order[position + 1];
       if (std::binary_search(adjacency.targets.begin() + adjacency.offsets[a],
-                             adjacency.targets.begin() + adjacency.offsets[a + 1], b)) {
+                             adjacency.targets.begin() + adjacency.offsets[a + 1],
+                             b)) {
         continue;
       }
       Edge<D> step;
@@ -172,12 +181,17 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
   for (std::size_t i = 0; i < n; ++i) scenario.stream[i] = {time[by_time[i]], by_time[i], {}};
   for (EdgeIndex e = 0; e < scenario.graph.num_edges(); ++e) {
     const Edge<D>& edge = scenario.graph.edge(e);
-    scenario.stream[std::max(stream_position[edge.from], stream_position[edge.to])].edges.push_back(e);
+    scenario.stream[std::max(stream_position[edge.from], stream_position[edge.to])].edges.push_back(
+        e);
   }
   return scenario;
 }
 
-template Result<Scenario<2>> MakeScenario<2>(const PoseGraph<2>&, const ScenarioOptions&, const PoseGraph<2>*);
-template Result<Scenario<3>> MakeScenario<3>(const PoseGraph<3>&, const ScenarioOptions&, const PoseGraph<3>*);
+template Result<Scenario<2>> MakeScenario<2>(const PoseGraph<2>&,
+                                             const ScenarioOptions&,
+                                             const PoseGraph<2>*);
+template Result<Scenario<3>> MakeScenario<3>(const PoseGraph<3>&,
+                                             const ScenarioOptions&,
+                                             const PoseGraph<3>*);
 
 }  // namespace bdpgo::sim

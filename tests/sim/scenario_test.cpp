@@ -1,11 +1,10 @@
-#include <bdpgo/sim/scenario.hpp>
-
 #include <algorithm>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/sim/scenario.hpp>
 
 #include "testing/testing.hpp"
 
@@ -39,7 +38,8 @@ TEST(ScenarioTest, PathsCoverEveryVertexExactlyOnce) {
 
 TEST(ScenarioTest, PathLengthsAreUnevenAsInThePaper) {
   const Scenario<2> s = ValueOrDie(MakeScenario(City().noisy, ScenarioOptions{}));
-  const auto [shortest, longest] = std::minmax_element(s.path_lengths.begin(), s.path_lengths.end());
+  const auto [shortest, longest] =
+      std::minmax_element(s.path_lengths.begin(), s.path_lengths.end());
   EXPECT_GE(*shortest, 3u);
   const double ratio = static_cast<double>(*longest) / static_cast<double>(*shortest);
   EXPECT_GT(ratio, 6.0);
@@ -51,7 +51,8 @@ TEST(ScenarioTest, EveryPathStepHasAnEdgeAndAddedOnesAreOdometry) {
   const Scenario<2> s = ValueOrDie(MakeScenario(data.noisy, ScenarioOptions{}, &data.ground_truth));
   EXPECT_EQ(s.graph.num_edges(), data.noisy.num_edges() + s.added_odometry_edges);
   std::set<std::pair<VertexIndex, VertexIndex>> pairs;
-  for (const Edge<2>& e : s.graph.edges()) pairs.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
+  for (const Edge<2>& e : s.graph.edges())
+    pairs.insert({std::min(e.from, e.to), std::max(e.from, e.to)});
   for (VertexIndex v = 0; v + 1 < s.graph.num_vertices(); ++v) {
     if (s.graph.vertex(v).id.robot() != s.graph.vertex(v + 1).id.robot()) continue;
     EXPECT_TRUE(pairs.contains({v, v + 1})) << "step " << v;
@@ -60,8 +61,9 @@ TEST(ScenarioTest, EveryPathStepHasAnEdgeAndAddedOnesAreOdometry) {
   for (EdgeIndex e = data.noisy.num_edges(); e < s.graph.num_edges(); ++e) {
     const Edge<2>& edge = s.graph.edge(e);
     EXPECT_EQ(edge.kind, EdgeKind::kOdometry);
-    const Pose<2> expected = data.ground_truth.vertex(s.source_vertex[edge.from])
-                                 .pose.Between(data.ground_truth.vertex(s.source_vertex[edge.to]).pose);
+    const Pose<2> expected =
+        data.ground_truth.vertex(s.source_vertex[edge.from])
+            .pose.Between(data.ground_truth.vertex(s.source_vertex[edge.to]).pose);
     EXPECT_TRUE(IsApprox(edge.measurement, expected, 1e-12));
   }
 }

@@ -27,7 +27,7 @@
 namespace bdpgo::sim {
 
 struct ScenarioOptions {
-  int robots = 10;             // ≥ 1, ≤ 256
+  int robots = 10;  // ≥ 1, ≤ 256
   std::uint64_t seed = 1;
   double rate = 1.0;           // keyframes per second of the longest path, > 0
   double length_ratio = 40.0;  // longest over shortest path, ≥ 1
@@ -36,7 +36,7 @@ struct ScenarioOptions {
 };
 
 struct KeyframeEvent {
-  double time = 0.0;  // seconds
+  double time = 0.0;                    // seconds
   VertexIndex vertex = kInvalidVertex;  // in Scenario::graph
   std::vector<EdgeIndex> edges;         // delivered with this keyframe
 };
@@ -45,9 +45,9 @@ template <int D>
 struct Scenario {
   // The dataset with vertices renamed KeyframeId(robot, sequence) and the added odometry edges.
   PoseGraph<D> graph;
-  std::vector<KeyframeEvent> stream;           // merged by time
-  std::vector<VertexIndex> source_vertex;      // dataset index of each scenario vertex
-  std::vector<std::size_t> path_lengths;       // keyframes per robot
+  std::vector<KeyframeEvent> stream;       // merged by time
+  std::vector<VertexIndex> source_vertex;  // dataset index of each scenario vertex
+  std::vector<std::size_t> path_lengths;   // keyframes per robot
   std::size_t added_odometry_edges = 0;
   ScenarioOptions options;
 };

@@ -1,0 +1,80 @@
+// The two-stage incremental partitioner of BDPGO: every new keyframe is placed at once (FENNEL in
+// the proposed method), and every dn keyframes the whole graph seen so far is repartitioned.
+//
+// Methods:
+//  - baseline: a keyframe belongs to the robot that made it, forever;
+//  - nofennel: new keyframes go to their own robot's part; repartition every dn;
+//  - proposed: FENNEL places new keyframes; repartition every dn (the paper's BDPGO);
+//  - metis:    FENNEL places new keyframes; every dn, METIS from scratch with the labels matched
+//              to the old ones (a reference for what a full re-partition achieves).
+// FENNEL uses the counts seen so far until the first repartition, then the expected counts of
+// UpdateFENNELParam (never fewer than those seen).
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/partition/fennel.hpp>
+#include <bdpgo/partition/partition.hpp>
+#include <bdpgo/partition/repartitioner.hpp>
+
+namespace bdpgo::partition {
+
+enum class PartitionMethod { kBaseline, kNoFennel, kProposed, kMetis };
+const char* ToString(PartitionMethod method);
+bool FromString(std::string_view name, PartitionMethod* method);
+std::vector<std::string> PartitionMethodNames();
+
+struct IncrementalOptions {
+  PartitionMethod method = PartitionMethod::kProposed;
+  std::size_t num_parts = 10;              // robots, ≥ 1
+  std::size_t repartition_interval = 100;  // dn, keyframes between repartitions, ≥ 1
+  FennelOptions fennel;
+  RepartitionOptions repartition;          // its backend is ignored by the metis method
+  [[nodiscard]] Status Validate() const;
+};
+
+// Wall time and work of the partitioner, for the overhead figures.
+struct IncrementalStatistics {
+  std::size_t keyframes = 0;
+  std::size_t edges = 0;
+  std::size_t repartitions = 0;
+  std::size_t migrations = 0;          // summed over repartitions
+  double placement_time_s = 0.0;       // FENNEL (or the baseline rule), all keyframes
+  double repartition_time_s = 0.0;     // all repartitions
+};
+
+class IncrementalPartitioner {
+ public:
+  explicit IncrementalPartitioner(const IncrementalOptions& options);  // options must be valid
+
+  // Adds the next keyframe (its vertex index is the number of keyframes so far) made by `robot`
+  // (< num_parts), together with the edges that arrive with it: `neighbours` are the vertices
+  // (already added, or the keyframe itself, which is ignored) at their other ends.
+  void AddKeyframe(RobotId robot, std::span<const VertexIndex> neighbours);
+
+  [[nodiscard]] const Partition& partition() const { return partition_; }
+  [[nodiscard]] const IncrementalStatistics& statistics() const { return statistics_; }
+  // The graph seen so far (distinct neighbours).
+  [[nodiscard]] Adjacency CurrentAdjacency() const;
+  [[nodiscard]] const Fennel& fennel() const { return fennel_; }
+
+ private:
+  PartId Place(RobotId robot, VertexIndex v);
+  void Repartition();
+
+  IncrementalOptions options_;
+  Partition partition_;
+  Fennel fennel_;
+  std::unique_ptr<Repartitioner> repartitioner_;
+  std::vector<std::vector<VertexIndex>> neighbours_;
+  std::size_t since_repartition_ = 0;
+  bool repartitioned_ = false;
+  IncrementalStatistics statistics_;
+};
+
+}  // namespace bdpgo::partition

@@ -1,0 +1,115 @@
+#include <bdpgo/partition/incremental_partitioner.hpp>
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include <bdpgo/core/clock.hpp>
+#include <bdpgo/core/enum_names.hpp>
+
+namespace bdpgo::partition {
+namespace {
+
+constexpr EnumNames<PartitionMethod, 4> kMethodNames = {{
+    {PartitionMethod::kBaseline, "baseline"},
+    {PartitionMethod::kNoFennel, "nofennel"},
+    {PartitionMethod::kProposed, "proposed"},
+    {PartitionMethod::kMetis, "metis"},
+}};
+
+RepartitionOptions RepartitionOptionsFor(const IncrementalOptions& options) {
+  RepartitionOptions repartition = options.repartition;
+  if (options.method == PartitionMethod::kMetis) repartition.backend = RepartitionBackend::kMetis;
+  return repartition;
+}
+
+}  // namespace
+
+const char* ToString(PartitionMethod method) { return NameOf(kMethodNames, method); }
+bool FromString(std::string_view name, PartitionMethod* method) { return ValueOf(kMethodNames, name, method); }
+std::vector<std::string> PartitionMethodNames() { return AllNames(kMethodNames); }
+
+Status IncrementalOptions::Validate() const {
+  if (num_parts < 1 || num_parts > KeyframeId::kMaxRobot + 1) {
+    return Status::InvalidArgument(fmt::format("num_parts = {} must be in [1, 256]", num_parts));
+  }
+  if (repartition_interval < 1) return Status::InvalidArgument("repartition_interval must be >= 1");
+  BDPGO_RETURN_IF_ERROR(fennel.Validate());
+  return repartition.Validate();
+}
+
+IncrementalPartitioner::IncrementalPartitioner(const IncrementalOptions& options)
+    : options_(options),
+      partition_(options.num_parts, 0),
+      fennel_(options.num_parts, options.fennel),
+      repartitioner_(CreateRepartitioner(RepartitionOptionsFor(options))) {
+  BDPGO_ASSERT(options.Validate().ok(), "validate IncrementalOptions first");
+}
+
+void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIndex> neighbours) {
+  BDPGO_ASSERT(robot < options_.num_parts, "robot out of range");
+  const auto v = static_cast<VertexIndex>(neighbours_.size());
+  neighbours_.emplace_back();
+  for (VertexIndex w : neighbours) {
+    BDPGO_ASSERT(w <= v, "edges arrive with their later keyframe");
+    if (w == v) continue;
+    auto& mine = neighbours_[v];
+    if (std::find(mine.begin(), mine.end(), w) != mine.end()) continue;
+    mine.push_back(w);
+    neighbours_[w].push_back(v);
+  }
+  statistics_.edges += neighbours.size();
+  ++statistics_.keyframes;
+
+  const Stopwatch placement;
+  partition_.AddVertex();
+  partition_.Assign(v, Place(robot, v));
+  statistics_.placement_time_s += placement.ElapsedSeconds();
+
+  if (options_.method == PartitionMethod::kBaseline) return;
+  if (++since_repartition_ >= options_.repartition_interval) Repartition();
+}
+
+PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
+  if (options_.method == PartitionMethod::kBaseline || options_.method == PartitionMethod::kNoFennel) {
+    return robot;
+  }
+  const double seen_vertices = static_cast<double>(statistics_.keyframes);
+  const double seen_edges = static_cast<double>(statistics_.edges);
+  if (!repartitioned_ || fennel_.expected_vertices() < seen_vertices) {
+    fennel_.SetExpectedSize(seen_vertices, std::max(seen_edges, fennel_.expected_edges()));
+  }
+  std::vector<PartId> neighbour_parts;
+  neighbour_parts.reserve(neighbours_[v].size());
+  for (VertexIndex w : neighbours_[v]) neighbour_parts.push_back(partition_.part(w));
+  return fennel_.Choose(neighbour_parts, partition_.sizes());
+}
+
+void IncrementalPartitioner::Repartition() {
+  const Stopwatch watch;
+  const Adjacency adjacency = CurrentAdjacency();
+  const RepartitionResult result =
+      repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
+  partition_ = Partition(options_.num_parts, result.labels);
+  fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);
+  statistics_.repartition_time_s += watch.ElapsedSeconds();
+  statistics_.migrations += result.migrated;
+  ++statistics_.repartitions;
+  since_repartition_ = 0;
+  repartitioned_ = true;
+}
+
+Adjacency IncrementalPartitioner::CurrentAdjacency() const {
+  Adjacency adjacency;
+  adjacency.offsets.reserve(neighbours_.size() + 1);
+  adjacency.offsets.push_back(0);
+  for (const auto& list : neighbours_) {
+    std::vector<VertexIndex> sorted = list;
+    std::sort(sorted.begin(), sorted.end());
+    adjacency.targets.insert(adjacency.targets.end(), sorted.begin(), sorted.end());
+    adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
+  }
+  return adjacency;
+}
+
+}  // namespace bdpgo::partition
