@@ -1,11 +1,10 @@
-#include <bdpgo/partition/incremental_partitioner.hpp>
-
 #include <algorithm>
 
 #include <fmt/format.h>
 
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/enum_names.hpp>
+#include <bdpgo/partition/incremental_partitioner.hpp>
 
 namespace bdpgo::partition {
 namespace {
@@ -26,7 +25,9 @@ RepartitionOptions RepartitionOptionsFor(const IncrementalOptions& options) {
 }  // namespace
 
 const char* ToString(PartitionMethod method) { return NameOf(kMethodNames, method); }
-bool FromString(std::string_view name, PartitionMethod* method) { return ValueOf(kMethodNames, name, method); }
+bool FromString(std::string_view name, PartitionMethod* method) {
+  return ValueOf(kMethodNames, name, method);
+}
 std::vector<std::string> PartitionMethodNames() { return AllNames(kMethodNames); }
 
 Status IncrementalOptions::Validate() const {
@@ -71,7 +72,8 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
 }
 
 PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
-  if (options_.method == PartitionMethod::kBaseline || options_.method == PartitionMethod::kNoFennel) {
+  if (options_.method == PartitionMethod::kBaseline ||
+      options_.method == PartitionMethod::kNoFennel) {
     return robot;
   }
   const double seen_vertices = static_cast<double>(statistics_.keyframes);

@@ -213,5 +213,31 @@ TEST_F(CliTest, BenchCentralWritesTheSameRowsAsMarkdownCsvAndJson) {
   EXPECT_EQ(Run(common + " --repeat 0").exit_code, 2);
 }
 
+TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 800 -o " + graph).exit_code, 0);
+  const CliRun baseline = Run("partition " + graph + " --method baseline --json");
+  const CliRun proposed = Run("partition " + graph + " --method proposed --json");
+  ASSERT_EQ(baseline.exit_code, 0) << baseline.err;
+  ASSERT_EQ(proposed.exit_code, 0) << proposed.err;
+  const auto b = nlohmann::json::parse(baseline.out);
+  const auto p = nlohmann::json::parse(proposed.out);
+  for (const char* key : {"imbalance",
+                          "cut",
+                          "volume",
+                          "overhead_ms_per_keyframe",
+                          "metis_full_ms",
+                          "additional_edges",
+                          "keyframes"}) {
+    EXPECT_TRUE(p.contains(key)) << key;
+  }
+  EXPECT_EQ(p["keyframes"], 800);
+  EXPECT_GT(b["imbalance"].get<double>(), 5.0);
+  EXPECT_LT(p["imbalance"].get<double>(), b["imbalance"].get<double>());
+  EXPECT_EQ(p["repartitions"], 8);
+  EXPECT_EQ(Run("partition " + graph + " --method magic").exit_code, 2);
+  EXPECT_EQ(Run("partition " + graph + " --robots 0").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace bdpgo

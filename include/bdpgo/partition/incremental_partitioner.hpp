@@ -34,7 +34,7 @@ struct IncrementalOptions {
   std::size_t num_parts = 10;              // robots, ≥ 1
   std::size_t repartition_interval = 100;  // dn, keyframes between repartitions, ≥ 1
   FennelOptions fennel;
-  RepartitionOptions repartition;          // its backend is ignored by the metis method
+  RepartitionOptions repartition;  // its backend is ignored by the metis method
   [[nodiscard]] Status Validate() const;
 };
 
@@ -43,9 +43,9 @@ struct IncrementalStatistics {
   std::size_t keyframes = 0;
   std::size_t edges = 0;
   std::size_t repartitions = 0;
-  std::size_t migrations = 0;          // summed over repartitions
-  double placement_time_s = 0.0;       // FENNEL (or the baseline rule), all keyframes
-  double repartition_time_s = 0.0;     // all repartitions
+  std::size_t migrations = 0;       // summed over repartitions
+  double placement_time_s = 0.0;    // FENNEL (or the baseline rule), all keyframes
+  double repartition_time_s = 0.0;  // all repartitions
 };
 
 class IncrementalPartitioner {

@@ -1,0 +1,108 @@
+#include <bdpgo/partition/incremental_partitioner.hpp>
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/metrics.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo::partition {
+namespace {
+
+// A 10³ grid streamed in trajectory order, keyframe v made by robot v % 4 (interleaved robots),
+// each keyframe arriving with its edges to earlier ones.
+struct Stream {
+  std::vector<std::vector<VertexIndex>> neighbours;
+  std::size_t robots = 4;
+};
+
+Stream GridStream() {
+  io::Grid3dOptions options;
+  options.side = 10;
+  const PoseGraph<3> graph = testing::ValueOrDie(io::GenerateGrid3d(options)).noisy;
+  Stream s;
+  s.neighbours.resize(graph.num_vertices());
+  for (const Edge<3>& e : graph.edges()) s.neighbours[std::max(e.from, e.to)].push_back(std::min(e.from, e.to));
+  return s;
+}
+
+IncrementalPartitioner StreamThrough(const Stream& stream, PartitionMethod method, std::vector<RobotId> robot_of = {}) {
+  IncrementalOptions options;
+  options.method = method;
+  options.num_parts = stream.robots;
+  IncrementalPartitioner partitioner(options);
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
+    const RobotId robot = robot_of.empty() ? v % stream.robots : robot_of[v];
+    partitioner.AddKeyframe(robot, stream.neighbours[v]);
+  }
+  return partitioner;
+}
+
+TEST(IncrementalPartitionerTest, BaselineKeepsEveryKeyframeWithItsRobot) {
+  const Stream stream = GridStream();
+  const IncrementalPartitioner p = StreamThrough(stream, PartitionMethod::kBaseline);
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) EXPECT_EQ(p.partition().part(v), v % 4);
+  EXPECT_EQ(p.statistics().repartitions, 0u);
+  EXPECT_EQ(p.statistics().keyframes, 1000u);
+}
+
+TEST(IncrementalPartitionerTest, RepartitionsEveryDnKeyframes) {
+  const Stream stream = GridStream();
+  for (PartitionMethod method : {PartitionMethod::kNoFennel, PartitionMethod::kProposed, PartitionMethod::kMetis}) {
+    const IncrementalPartitioner p = StreamThrough(stream, method);
+    EXPECT_EQ(p.statistics().repartitions, 10u) << ToString(method);
+    // The run ends on a repartition (1000 = 10 · 100): the tolerance of 3 % holds.
+    const PartitionMetrics m = ComputeMetrics(p.CurrentAdjacency(), p.partition());
+    EXPECT_LE(static_cast<double>(m.largest_part), 1.03 * 250 + 1) << ToString(method);
+  }
+}
+
+TEST(IncrementalPartitionerTest, ProposedBeatsBaselineOnUnevenRobots) {
+  const Stream stream = GridStream();
+  // Robot 0 makes 85 % of the keyframes.
+  std::vector<RobotId> robot_of;
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) robot_of.push_back(v % 20 < 17 ? 0 : 1 + v % 3);
+  const IncrementalPartitioner baseline = StreamThrough(stream, PartitionMethod::kBaseline, robot_of);
+  const IncrementalPartitioner proposed = StreamThrough(stream, PartitionMethod::kProposed, robot_of);
+  const PartitionMetrics b = ComputeMetrics(baseline.CurrentAdjacency(), baseline.partition());
+  const PartitionMetrics p = ComputeMetrics(proposed.CurrentAdjacency(), proposed.partition());
+  EXPECT_GT(b.imbalance, 5.0);
+  EXPECT_LT(p.imbalance, 1.1);
+  EXPECT_LT(p.cut, b.cut);
+  EXPECT_GT(proposed.statistics().placement_time_s, 0.0);
+}
+
+TEST(IncrementalPartitionerTest, FennelKeepsPartsUnderTheCapBetweenRepartitions) {
+  const Stream stream = GridStream();
+  IncrementalOptions options;
+  options.num_parts = 4;
+  options.repartition_interval = 1000000;  // never: FENNEL alone
+  IncrementalPartitioner p(options);
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
+    p.AddKeyframe(0, stream.neighbours[v]);  // one robot makes everything
+    const auto sizes = p.partition().sizes();
+    ASSERT_LE(*std::max_element(sizes.begin(), sizes.end()), p.fennel().capacity()) << "keyframe " << v;
+  }
+  EXPECT_EQ(p.statistics().repartitions, 0u);
+}
+
+TEST(IncrementalPartitionerTest, OptionsAreValidated) {
+  EXPECT_TRUE(IncrementalOptions{}.Validate().ok());
+  IncrementalOptions options;
+  options.num_parts = 0;
+  EXPECT_FALSE(options.Validate().ok());
+  options = {};
+  options.repartition_interval = 0;
+  EXPECT_FALSE(options.Validate().ok());
+  for (const std::string& name : PartitionMethodNames()) {
+    PartitionMethod method;
+    ASSERT_TRUE(FromString(name, &method));
+    EXPECT_EQ(ToString(method), name);
+  }
+}
+
+}  // namespace
+}  // namespace bdpgo::partition
