@@ -197,6 +197,16 @@ void AddPartitionCommand(CLI::App* app, int* exit_code) {
                    "Keyframes between repartitions (dn)")
       ->capture_default_str();
   command
+      ->add_option("--fennel-nu",
+                   options->incremental.fennel.nu,
+                   "FENNEL load limit: parts fill up at nu*n/k")
+      ->capture_default_str();
+  command
+      ->add_option("--growth-trigger",
+                   options->incremental.growth_trigger,
+                   "Also repartition when the graph grew by this fraction (0: off)")
+      ->capture_default_str();
+  command
       ->add_option("--migration-cost",
                    options->incremental.repartition.migration_cost,
                    "em, in cut edges per move")

@@ -35,6 +35,10 @@ Status IncrementalOptions::Validate() const {
     return Status::InvalidArgument(fmt::format("num_parts = {} must be in [1, 256]", num_parts));
   }
   if (repartition_interval < 1) return Status::InvalidArgument("repartition_interval must be >= 1");
+  if (!(growth_trigger >= 0.0 && growth_trigger <= 10.0)) {
+    return Status::InvalidArgument(
+        fmt::format("growth_trigger = {:g} must be in [0, 10]", growth_trigger));
+  }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
   return repartition.Validate();
 }
@@ -68,7 +72,13 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
   statistics_.placement_time_s += placement.ElapsedSeconds();
 
   if (options_.method == PartitionMethod::kBaseline) return;
-  if (++since_repartition_ >= options_.repartition_interval) Repartition();
+  ++since_repartition_;
+  const bool interval_reached = since_repartition_ >= options_.repartition_interval;
+  const bool grown =
+      options_.growth_trigger > 0.0 && since_repartition_ >= options_.num_parts &&
+      static_cast<double>(since_repartition_) >=
+          options_.growth_trigger * static_cast<double>(statistics_.keyframes - since_repartition_);
+  if (interval_reached || grown) Repartition();
 }
 
 PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {

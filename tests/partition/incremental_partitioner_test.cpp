@@ -1,10 +1,9 @@
-#include <bdpgo/partition/incremental_partitioner.hpp>
-
 #include <algorithm>
 
 #include <gtest/gtest.h>
 
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/incremental_partitioner.hpp>
 #include <bdpgo/partition/metrics.hpp>
 
 #include "testing/testing.hpp"
@@ -25,11 +24,14 @@ Stream GridStream() {
   const PoseGraph<3> graph = testing::ValueOrDie(io::GenerateGrid3d(options)).noisy;
   Stream s;
   s.neighbours.resize(graph.num_vertices());
-  for (const Edge<3>& e : graph.edges()) s.neighbours[std::max(e.from, e.to)].push_back(std::min(e.from, e.to));
+  for (const Edge<3>& e : graph.edges())
+    s.neighbours[std::max(e.from, e.to)].push_back(std::min(e.from, e.to));
   return s;
 }
 
-IncrementalPartitioner StreamThrough(const Stream& stream, PartitionMethod method, std::vector<RobotId> robot_of = {}) {
+IncrementalPartitioner StreamThrough(const Stream& stream,
+                                     PartitionMethod method,
+                                     std::vector<RobotId> robot_of = {}) {
   IncrementalOptions options;
   options.method = method;
   options.num_parts = stream.robots;
@@ -44,14 +46,16 @@ IncrementalPartitioner StreamThrough(const Stream& stream, PartitionMethod metho
 TEST(IncrementalPartitionerTest, BaselineKeepsEveryKeyframeWithItsRobot) {
   const Stream stream = GridStream();
   const IncrementalPartitioner p = StreamThrough(stream, PartitionMethod::kBaseline);
-  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) EXPECT_EQ(p.partition().part(v), v % 4);
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v)
+    EXPECT_EQ(p.partition().part(v), v % 4);
   EXPECT_EQ(p.statistics().repartitions, 0u);
   EXPECT_EQ(p.statistics().keyframes, 1000u);
 }
 
 TEST(IncrementalPartitionerTest, RepartitionsEveryDnKeyframes) {
   const Stream stream = GridStream();
-  for (PartitionMethod method : {PartitionMethod::kNoFennel, PartitionMethod::kProposed, PartitionMethod::kMetis}) {
+  for (PartitionMethod method :
+       {PartitionMethod::kNoFennel, PartitionMethod::kProposed, PartitionMethod::kMetis}) {
     const IncrementalPartitioner p = StreamThrough(stream, method);
     EXPECT_EQ(p.statistics().repartitions, 10u) << ToString(method);
     // The run ends on a repartition (1000 = 10 · 100): the tolerance of 3 % holds.
@@ -64,9 +68,12 @@ TEST(IncrementalPartitionerTest, ProposedBeatsBaselineOnUnevenRobots) {
   const Stream stream = GridStream();
   // Robot 0 makes 85 % of the keyframes.
   std::vector<RobotId> robot_of;
-  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) robot_of.push_back(v % 20 < 17 ? 0 : 1 + v % 3);
-  const IncrementalPartitioner baseline = StreamThrough(stream, PartitionMethod::kBaseline, robot_of);
-  const IncrementalPartitioner proposed = StreamThrough(stream, PartitionMethod::kProposed, robot_of);
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v)
+    robot_of.push_back(v % 20 < 17 ? 0 : 1 + v % 3);
+  const IncrementalPartitioner baseline =
+      StreamThrough(stream, PartitionMethod::kBaseline, robot_of);
+  const IncrementalPartitioner proposed =
+      StreamThrough(stream, PartitionMethod::kProposed, robot_of);
   const PartitionMetrics b = ComputeMetrics(baseline.CurrentAdjacency(), baseline.partition());
   const PartitionMetrics p = ComputeMetrics(proposed.CurrentAdjacency(), proposed.partition());
   EXPECT_GT(b.imbalance, 5.0);
@@ -84,7 +91,8 @@ TEST(IncrementalPartitionerTest, FennelKeepsPartsUnderTheCapBetweenRepartitions)
   for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
     p.AddKeyframe(0, stream.neighbours[v]);  // one robot makes everything
     const auto sizes = p.partition().sizes();
-    ASSERT_LE(*std::max_element(sizes.begin(), sizes.end()), p.fennel().capacity()) << "keyframe " << v;
+    ASSERT_LE(*std::max_element(sizes.begin(), sizes.end()), p.fennel().capacity())
+        << "keyframe " << v;
   }
   EXPECT_EQ(p.statistics().repartitions, 0u);
 }

@@ -33,6 +33,10 @@ struct IncrementalOptions {
   PartitionMethod method = PartitionMethod::kProposed;
   std::size_t num_parts = 10;              // robots, ≥ 1
   std::size_t repartition_interval = 100;  // dn, keyframes between repartitions, ≥ 1
+  // Also repartition once the graph has grown by this fraction since the last repartition (and by
+  // at least num_parts keyframes). While the graph is small this comes long before dn keyframes,
+  // and the repartitions then cost little; 0 turns it off (the paper's fixed dn). In [0, 10].
+  double growth_trigger = 0.0;
   FennelOptions fennel;
   RepartitionOptions repartition;  // its backend is ignored by the metis method
   [[nodiscard]] Status Validate() const;
