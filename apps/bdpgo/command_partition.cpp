@@ -201,6 +201,9 @@ void AddPartitionCommand(CLI::App* app, int* exit_code) {
                    options->incremental.fennel.nu,
                    "FENNEL load limit: parts fill up at nu*n/k")
       ->capture_default_str();
+  command->add_flag("--current-capacity",
+                    options->incremental.fennel.capacity_from_current_size,
+                    "FENNEL load limit from the vertices placed so far, not the expected count");
   command
       ->add_option("--growth-trigger",
                    options->incremental.growth_trigger,

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 #include <fmt/format.h>
@@ -6,6 +7,16 @@
 #include <bdpgo/partition/fennel.hpp>
 
 namespace bdpgo::partition {
+namespace {
+
+// ⌈ν·vertices/k⌉, at least 1. The tolerance keeps 1.1·200/10 = 22.000000000000004 from rounding
+// up to 23.
+std::size_t LoadLimit(double nu, double vertices, std::size_t num_parts) {
+  const double cap = std::ceil(nu * vertices / static_cast<double>(num_parts) - 1e-9);
+  return std::max<std::size_t>(1, static_cast<std::size_t>(cap));
+}
+
+}  // namespace
 
 Status FennelOptions::Validate() const {
   if (!(gamma > 1.0) || !std::isfinite(gamma)) {
@@ -43,10 +54,7 @@ double Fennel::alpha() const {
 }
 
 std::size_t Fennel::capacity() const {
-  // The tolerance keeps 1.1·200/10 = 22.000000000000004 from rounding up to 23.
-  const double cap =
-      std::ceil(options_.nu * expected_vertices_ / static_cast<double>(num_parts_) - 1e-9);
-  return std::max<std::size_t>(1, static_cast<std::size_t>(cap));
+  return LoadLimit(options_.nu, expected_vertices_, num_parts_);
 }
 
 PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
@@ -59,7 +67,11 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
     if (p != kNoPart && p < num_parts_) ++neighbours_in[p];
   }
   const double a = alpha();
-  const std::size_t cap = capacity();
+  const double placed =
+      static_cast<double>(std::accumulate(sizes.begin(), sizes.end(), std::size_t{0}));
+  const std::size_t cap = options_.capacity_from_current_size
+                              ? LoadLimit(options_.nu, placed + 1.0, num_parts_)
+                              : capacity();
   PartId best = kNoPart;
   double best_score = 0.0;
   PartId smallest = kNoPart;  // the fallback when every eligible part is full

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -97,6 +98,46 @@ TEST(IncrementalPartitionerTest, FennelKeepsPartsUnderTheCapBetweenRepartitions)
   EXPECT_EQ(p.statistics().repartitions, 0u);
 }
 
+TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {
+  const Stream stream = GridStream();
+  IncrementalOptions options;
+  options.num_parts = 4;
+  options.growth_trigger = 0.1;
+  IncrementalPartitioner p(options);
+  std::vector<std::size_t> repartitioned_at;
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
+    const std::size_t before = p.statistics().repartitions;
+    p.AddKeyframe(v % 4, stream.neighbours[v]);
+    if (p.statistics().repartitions > before) repartitioned_at.push_back(v + 1);
+  }
+  // First at 4 keyframes (at least num_parts), then after 10 % growth, never more than dn apart.
+  ASSERT_GE(repartitioned_at.size(), 3u);
+  EXPECT_EQ(repartitioned_at[0], 4u);
+  for (std::size_t i = 1; i < repartitioned_at.size(); ++i) {
+    const double previous = static_cast<double>(repartitioned_at[i - 1]);
+    const auto expected = std::min<std::size_t>(
+        100, std::max<std::size_t>(4, static_cast<std::size_t>(std::ceil(0.1 * previous))));
+    EXPECT_EQ(repartitioned_at[i] - repartitioned_at[i - 1], expected) << "after " << previous;
+  }
+  EXPECT_GT(p.statistics().repartitions, 10u);
+}
+
+TEST(IncrementalPartitionerTest, CurrentSizeCapacityKeepsEveryPartNearTheMean) {
+  const Stream stream = GridStream();
+  IncrementalOptions options;
+  options.num_parts = 4;
+  options.repartition_interval = 1000000;
+  options.fennel.capacity_from_current_size = true;
+  IncrementalPartitioner p(options);
+  for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
+    p.AddKeyframe(0, stream.neighbours[v]);
+    const auto sizes = p.partition().sizes();
+    const double limit = std::ceil(1.1 * (v + 1) / 4.0 - 1e-9);
+    ASSERT_LE(static_cast<double>(*std::max_element(sizes.begin(), sizes.end())), limit)
+        << "keyframe " << v;
+  }
+}
+
 TEST(IncrementalPartitionerTest, OptionsAreValidated) {
   EXPECT_TRUE(IncrementalOptions{}.Validate().ok());
   IncrementalOptions options;
@@ -104,6 +145,9 @@ TEST(IncrementalPartitionerTest, OptionsAreValidated) {
   EXPECT_FALSE(options.Validate().ok());
   options = {};
   options.repartition_interval = 0;
+  EXPECT_FALSE(options.Validate().ok());
+  options = {};
+  options.growth_trigger = -1.0;
   EXPECT_FALSE(options.Validate().ok());
   for (const std::string& name : PartitionMethodNames()) {
     PartitionMethod method;

@@ -18,6 +18,10 @@ namespace bdpgo::partition {
 struct FennelOptions {
   double gamma = 1.5;  // size penalty exponent, > 1
   double nu = 1.1;     // load limit: a part is full at ⌈ν·n_v/k⌉ vertices, ≥ 1
+  // Count the load limit from the vertices placed so far (plus the new one) instead of the
+  // expected n_v. The paper uses the expected count, which lets parts drift up to ν·(|V| + dn)/k
+  // between repartitions; the current count keeps them within ν of the mean at every step.
+  bool capacity_from_current_size = false;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -32,6 +36,7 @@ class Fennel {
   void UpdateParameters(std::size_t vertices, std::size_t edges, std::size_t dn);
 
   [[nodiscard]] double alpha() const;
+  // The load limit for the expected size; see capacity_from_current_size for the other rule.
   [[nodiscard]] std::size_t capacity() const;
   [[nodiscard]] double expected_vertices() const { return expected_vertices_; }
   [[nodiscard]] double expected_edges() const { return expected_edges_; }
