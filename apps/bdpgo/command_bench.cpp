@@ -10,6 +10,7 @@
 #include "benchmark_datasets.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "table.hpp"
 
 namespace bdpgo::cli {
@@ -83,11 +84,10 @@ int RunBenchCentral(const BenchOptions& options) {
       LoadBenchmarkDatasets(options.data_dir, options.grid_side);
   if (!datasets.ok()) return ReportError(datasets.status());
   Table table = CentralTable();
-  const std::size_t total = 2 * datasets->size();
-  std::size_t done = 0;
+  Progress progress(2 * datasets->size());
   for (const BenchmarkDataset& dataset : *datasets) {
     for (solver::CostType cost : {solver::CostType::kChi2, solver::CostType::kChordal}) {
-      fmt::print(stderr, "[{}/{}] {} {}\n", ++done, total, dataset.name, solver::ToString(cost));
+      progress.Step(fmt::format("{} {}", dataset.name, solver::ToString(cost)));
       if (const Status s = TimeCentral(dataset, cost, options, &table); !s.ok())
         return ReportError(s);
     }
@@ -131,6 +131,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   central->add_option("--csv", options->csv, "Also write the table as CSV to this file");
   AddCommonOptions(central, &options->common);
   central->callback([options, exit_code] { *exit_code = RunBenchCentral(*options); });
+  AddBenchPartitionCommand(bench, exit_code);
 }
 
 }  // namespace bdpgo::cli

@@ -4,14 +4,12 @@
 
 #include <fmt/format.h>
 
-#include <bdpgo/core/clock.hpp>
-#include <bdpgo/partition/connectivity_fixer.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
-#include <bdpgo/partition/metrics.hpp>
 #include <bdpgo/sim/scenario.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "partition_run.hpp"
 
 namespace bdpgo::cli {
 namespace {
@@ -25,66 +23,6 @@ struct PartitionCommandOptions {
   io::ReadOptions read;
   CommonOptions common;
 };
-
-struct RunSummary {
-  double imbalance = 0.0;  // means over every keyframe
-  double cut = 0.0;
-  double volume = 0.0;
-  partition::IncrementalStatistics statistics;
-  partition::PartitionMetrics final_metrics;
-  std::size_t additional_edges = 0;
-  std::size_t added_odometry_edges = 0;
-  double metis_full_ms = 0.0;
-};
-
-template <int D>
-RunSummary RunScenario(const sim::Scenario<D>& scenario,
-                       const partition::IncrementalOptions& options) {
-  partition::IncrementalPartitioner partitioner(options);
-  std::vector<VertexIndex> arrival(scenario.graph.num_vertices(), kInvalidVertex);
-  RunSummary run;
-  std::vector<VertexIndex> neighbours;
-  for (std::size_t k = 0; k < scenario.stream.size(); ++k) {
-    const sim::KeyframeEvent& event = scenario.stream[k];
-    arrival[event.vertex] = static_cast<VertexIndex>(k);
-    neighbours.clear();
-    for (EdgeIndex e : event.edges) {
-      const Edge<D>& edge = scenario.graph.edge(e);
-      neighbours.push_back(arrival[edge.from == event.vertex ? edge.to : edge.from]);
-    }
-    partitioner.AddKeyframe(scenario.graph.vertex(event.vertex).id.robot(), neighbours);
-    const partition::PartitionMetrics m =
-        partition::ComputeMetrics(partitioner.CurrentAdjacency(), partitioner.partition());
-    run.imbalance += m.imbalance;
-    run.cut += m.cut;
-    run.volume += m.volume;
-  }
-  const auto steps = static_cast<double>(scenario.stream.size());
-  run.imbalance /= steps;
-  run.cut /= steps;
-  run.volume /= steps;
-  run.statistics = partitioner.statistics();
-  const Adjacency final_graph = partitioner.CurrentAdjacency();
-  run.final_metrics = partition::ComputeMetrics(final_graph, partitioner.partition());
-  // The connectivity fix works on the scenario graph's own vertex order.
-  std::vector<partition::PartId> labels(scenario.graph.num_vertices());
-  for (VertexIndex v = 0; v < labels.size(); ++v)
-    labels[v] = partitioner.partition().part(arrival[v]);
-  run.additional_edges =
-      partition::ConnectParts(scenario.graph, partition::Partition(options.num_parts, labels))
-          .size();
-  run.added_odometry_edges = scenario.added_odometry_edges;
-  // The yardstick: one METIS partition of the final graph from scratch.
-  partition::RepartitionOptions metis;
-  metis.backend = partition::RepartitionBackend::kMetis;
-  const Stopwatch watch;
-  [[maybe_unused]] const auto scratch = partition::CreateRepartitioner(metis)->Repartition(
-      final_graph,
-      std::vector<partition::PartId>(labels.size(), partition::kNoPart),
-      options.num_parts);
-  run.metis_full_ms = 1e3 * watch.ElapsedSeconds();
-  return run;
-}
 
 nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& options) {
   const auto& s = run.statistics;
@@ -103,7 +41,7 @@ nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& opti
           {"final_imbalance", run.final_metrics.imbalance},
           {"final_cut", run.final_metrics.cut},
           {"final_volume", run.final_metrics.volume},
-          {"overhead_ms_per_keyframe", (s.placement_time_s + s.repartition_time_s) * per_keyframe},
+          {"overhead_ms_per_keyframe", run.OverheadMsPerKeyframe()},
           {"fennel_ms_per_keyframe", s.placement_time_s * per_keyframe},
           {"repartition_ms_per_keyframe", s.repartition_time_s * per_keyframe},
           {"repartitions", s.repartitions},
@@ -163,7 +101,8 @@ int RunPartition(PartitionCommandOptions options) {
       [&](const auto& g) {
         auto scenario = sim::MakeScenario(g, options.scenario);
         if (!scenario.ok()) return ReportError(scenario.status());
-        const nlohmann::json result = ToJson(RunScenario(*scenario, options.incremental), options);
+        const nlohmann::json result =
+            ToJson(RunPartitionScenario(*scenario, options.incremental), options);
         if (options.common.json) {
           PrintJson(result);
         } else {

@@ -239,5 +239,21 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   EXPECT_EQ(Run("partition " + graph + " --robots 0").exit_code, 2);
 }
 
+TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
+  const CliRun run = Run("bench partition --grid-side 6 --json --csv " +
+                         (dir_ / "t1.csv").string() + " --data-dir " + dir_.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json["rows"].size(), 4u);  // the Grid with four methods
+  EXPECT_EQ(json["rows"][0]["method"], "baseline");
+  EXPECT_EQ(json["rows"][2]["method"], "proposed");
+  EXPECT_DOUBLE_EQ(json["rows"][2]["paper_imbalance"].get<double>(), 1.21);
+  EXPECT_EQ(json["rows"][3]["paper_imbalance"], "-");  // the paper has no METIS row
+  EXPECT_LT(json["rows"][2]["imbalance"].get<double>(), json["rows"][0]["imbalance"].get<double>());
+  const std::string csv = ReadAll(dir_ / "t1.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_NE(run.err.find("[4/4] Grid metis"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace bdpgo

@@ -1,0 +1,66 @@
+#include "partition_run.hpp"
+
+#include <bdpgo/core/clock.hpp>
+#include <bdpgo/partition/connectivity_fixer.hpp>
+
+namespace bdpgo::cli {
+
+double RunSummary::OverheadMsPerKeyframe() const {
+  return 1e3 * (statistics.placement_time_s + statistics.repartition_time_s) /
+         static_cast<double>(std::max<std::size_t>(1, statistics.keyframes));
+}
+
+template <int D>
+RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
+                       const partition::IncrementalOptions& options) {
+  partition::IncrementalPartitioner partitioner(options);
+  std::vector<VertexIndex> arrival(scenario.graph.num_vertices(), kInvalidVertex);
+  RunSummary run;
+  std::vector<VertexIndex> neighbours;
+  for (std::size_t k = 0; k < scenario.stream.size(); ++k) {
+    const sim::KeyframeEvent& event = scenario.stream[k];
+    arrival[event.vertex] = static_cast<VertexIndex>(k);
+    neighbours.clear();
+    for (EdgeIndex e : event.edges) {
+      const Edge<D>& edge = scenario.graph.edge(e);
+      neighbours.push_back(arrival[edge.from == event.vertex ? edge.to : edge.from]);
+    }
+    partitioner.AddKeyframe(scenario.graph.vertex(event.vertex).id.robot(), neighbours);
+    const partition::PartitionMetrics m =
+        partition::ComputeMetrics(partitioner.CurrentAdjacency(), partitioner.partition());
+    run.imbalance += m.imbalance;
+    run.cut += m.cut;
+    run.volume += m.volume;
+  }
+  const auto steps = static_cast<double>(scenario.stream.size());
+  run.imbalance /= steps;
+  run.cut /= steps;
+  run.volume /= steps;
+  run.statistics = partitioner.statistics();
+  const Adjacency final_graph = partitioner.CurrentAdjacency();
+  run.final_metrics = partition::ComputeMetrics(final_graph, partitioner.partition());
+  // The connectivity fix works on the scenario graph's own vertex order.
+  std::vector<partition::PartId> labels(scenario.graph.num_vertices());
+  for (VertexIndex v = 0; v < labels.size(); ++v)
+    labels[v] = partitioner.partition().part(arrival[v]);
+  run.additional_edges =
+      partition::ConnectParts(scenario.graph, partition::Partition(options.num_parts, labels))
+          .size();
+  run.added_odometry_edges = scenario.added_odometry_edges;
+  // The yardstick: one METIS partition of the final graph from scratch.
+  partition::RepartitionOptions metis;
+  metis.backend = partition::RepartitionBackend::kMetis;
+  const Stopwatch watch;
+  [[maybe_unused]] const auto scratch = partition::CreateRepartitioner(metis)->Repartition(
+      final_graph,
+      std::vector<partition::PartId>(labels.size(), partition::kNoPart),
+      options.num_parts);
+  run.metis_full_ms = 1e3 * watch.ElapsedSeconds();
+  return run;
+}
+
+
+template RunSummary RunPartitionScenario<2>(const sim::Scenario<2>&, const partition::IncrementalOptions&);
+template RunSummary RunPartitionScenario<3>(const sim::Scenario<3>&, const partition::IncrementalOptions&);
+
+}  // namespace bdpgo::cli
