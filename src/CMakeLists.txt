@@ -25,5 +25,5 @@ bdpgo_add_module(solver
 target_link_libraries(bdpgo_solver PRIVATE METIS::METIS)
 
 bdpgo_add_module(sim
-  SOURCES sim/scenario.cpp
-  DEPS bdpgo::core)
+  SOURCES sim/scenario.cpp sim/scenario_io.cpp
+  DEPS bdpgo::io)

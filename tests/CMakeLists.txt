@@ -33,5 +33,5 @@ bdpgo_add_test(endtoend_test
   DEPS bdpgo::io nlohmann_json::nlohmann_json)
 add_dependencies(endtoend_test bdpgo)
 bdpgo_add_test(sim_test
-  SOURCES sim/scenario_test.cpp
+  SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp
   DEPS bdpgo::sim)

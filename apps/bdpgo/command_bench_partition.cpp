@@ -51,37 +51,45 @@ Table TableI() {
                 {"paper PC ms/kf", "paper_pc_ms_per_keyframe", 1}});
 }
 
-void AddRow(const std::string& dataset, partition::PartitionMethod method, const RunSummary& run, Table* table) {
+void AddRow(const std::string& dataset,
+            partition::PartitionMethod method,
+            const RunSummary& run,
+            Table* table) {
   const std::string name = partition::ToString(method);
   const auto paper = PaperTableI(dataset, name);
   const auto& s = run.statistics;
   const double per_keyframe = 1e3 / static_cast<double>(std::max<std::size_t>(1, s.keyframes));
   const nlohmann::json none = "-";
-  table->AddRow({dataset,
-                 name,
-                 run.imbalance,
-                 run.cut,
-                 run.volume,
-                 run.OverheadMsPerKeyframe(),
-                 s.placement_time_s * per_keyframe,
-                 s.repartition_time_s * per_keyframe,
-                 run.metis_full_ms,
-                 s.repartitions == 0 ? 0.0 : static_cast<double>(s.migrations) / static_cast<double>(s.repartitions),
-                 run.additional_edges,
-                 paper ? nlohmann::json(paper->imbalance) : none,
-                 paper ? nlohmann::json(paper->cut) : none,
-                 paper ? nlohmann::json(paper->volume) : none,
-                 paper && paper->pc_ms_per_keyframe ? nlohmann::json(*paper->pc_ms_per_keyframe) : none});
+  table->AddRow(
+      {dataset,
+       name,
+       run.imbalance,
+       run.cut,
+       run.volume,
+       run.OverheadMsPerKeyframe(),
+       s.placement_time_s * per_keyframe,
+       s.repartition_time_s * per_keyframe,
+       run.metis_full_ms,
+       s.repartitions == 0
+           ? 0.0
+           : static_cast<double>(s.migrations) / static_cast<double>(s.repartitions),
+       run.additional_edges,
+       paper ? nlohmann::json(paper->imbalance) : none,
+       paper ? nlohmann::json(paper->cut) : none,
+       paper ? nlohmann::json(paper->volume) : none,
+       paper && paper->pc_ms_per_keyframe ? nlohmann::json(*paper->pc_ms_per_keyframe) : none});
 }
 
 int RunBenchPartition(BenchPartitionOptions options) {
-  const bool known = partition::FromString(options.backend, &options.incremental.repartition.backend);
+  const bool known =
+      partition::FromString(options.backend, &options.incremental.repartition.backend);
   BDPGO_ASSERT(known, "the parser checks the choices");
   options.incremental.num_parts = static_cast<std::size_t>(options.scenario.robots);
   options.incremental.repartition.seed = options.scenario.seed;
   if (const Status s = options.incremental.Validate(); !s.ok()) return ReportError(s);
   if (const Status s = options.scenario.Validate(); !s.ok()) return ReportError(s);
-  Result<std::vector<BenchmarkDataset>> datasets = LoadBenchmarkDatasets(options.data_dir, options.grid_side);
+  Result<std::vector<BenchmarkDataset>> datasets =
+      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
   if (!datasets.ok()) return ReportError(datasets.status());
   Table table = TableI();
   Progress progress(datasets->size() * std::size(kMethods));
@@ -105,13 +113,22 @@ int RunBenchPartition(BenchPartitionOptions options) {
     if (const Status s = table.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   if (options.common.json) {
-    PrintJson({{"machine", DescribeMachine()}, {"robots", options.scenario.robots}, {"seed", options.scenario.seed},
+    PrintJson({{"machine", DescribeMachine()},
+               {"robots", options.scenario.robots},
+               {"seed", options.scenario.seed},
                {"rows", table.ToJson()}});
   } else {
-    fmt::print("Table I: incremental partitioning, {} robots, seed {}, dn = {}, backend {}, growth trigger {:g}\n"
-               "Machine: {}\n\n{}",
-               options.scenario.robots, options.scenario.seed, options.incremental.repartition_interval, options.backend,
-               options.incremental.growth_trigger, DescribeMachine(), table.ToMarkdown());
+    fmt::print(
+        "Table I: incremental partitioning, {} robots, seed {}, dn = {}, backend {}, growth "
+        "trigger {:g}\n"
+        "Machine: {}\n\n{}",
+        options.scenario.robots,
+        options.scenario.seed,
+        options.incremental.repartition_interval,
+        options.backend,
+        options.incremental.growth_trigger,
+        DescribeMachine(),
+        table.ToMarkdown());
   }
   return kExitOk;
 }
@@ -120,20 +137,33 @@ int RunBenchPartition(BenchPartitionOptions options) {
 
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code) {
   auto options = std::make_shared<BenchPartitionOptions>();
-  CLI::App* command = bench->add_subcommand("partition", "The paper's Table I: partition quality and overhead");
-  command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")->capture_default_str();
-  command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")->capture_default_str();
-  command->add_option("--robots", options->scenario.robots, "Robots of the swarm")->capture_default_str();
-  command->add_option("--seed", options->scenario.seed, "Seed of the scenarios and partitioners")->capture_default_str();
+  CLI::App* command =
+      bench->add_subcommand("partition", "The paper's Table I: partition quality and overhead");
+  command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
+      ->capture_default_str();
+  command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
+      ->capture_default_str();
+  command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
+      ->capture_default_str();
+  command->add_option("--seed", options->scenario.seed, "Seed of the scenarios and partitioners")
+      ->capture_default_str();
   command->add_option("--backend", options->backend, "Repartitioning backend")
       ->check(CLI::IsMember(partition::RepartitionBackendNames()))
       ->capture_default_str();
-  command->add_option("--interval", options->incremental.repartition_interval, "Keyframes between repartitions (dn)")
+  command
+      ->add_option("--interval",
+                   options->incremental.repartition_interval,
+                   "Keyframes between repartitions (dn)")
       ->capture_default_str();
-  command->add_option("--growth-trigger", options->incremental.growth_trigger, "Also repartition after this growth (0: off)")
+  command
+      ->add_option("--growth-trigger",
+                   options->incremental.growth_trigger,
+                   "Also repartition after this growth (0: off)")
       ->capture_default_str();
-  command->add_option("--fennel-nu", options->incremental.fennel.nu, "FENNEL load limit")->capture_default_str();
-  command->add_flag("--current-capacity", options->incremental.fennel.capacity_from_current_size,
+  command->add_option("--fennel-nu", options->incremental.fennel.nu, "FENNEL load limit")
+      ->capture_default_str();
+  command->add_flag("--current-capacity",
+                    options->incremental.fennel.capacity_from_current_size,
                     "FENNEL load limit from the vertices placed so far");
   command->add_option("--csv", options->csv, "Also write the table as CSV to this file");
   AddCommonOptions(command, &options->common);

@@ -6,6 +6,7 @@
 
 #include <bdpgo/partition/incremental_partitioner.hpp>
 #include <bdpgo/sim/scenario.hpp>
+#include <bdpgo/sim/scenario_io.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -95,20 +96,41 @@ int RunPartition(PartitionCommandOptions options) {
   options.incremental.repartition.seed = options.scenario.seed;
   if (const Status s = options.incremental.Validate(); !s.ok()) return ReportError(s);
   if (const Status s = options.scenario.Validate(); !s.ok()) return ReportError(s);
+  const auto report = [&](const auto& scenario) {
+    const nlohmann::json result =
+        ToJson(RunPartitionScenario(scenario, options.incremental), options);
+    if (options.common.json) {
+      PrintJson(result);
+    } else {
+      PrintHuman(result);
+    }
+    return kExitOk;
+  };
+  // A scenario file replays its own stream; a dataset gets a fresh scenario.
+  if (sim::IsScenarioFile(options.path)) {
+    Result<sim::AnyScenario> scenario = sim::ReadScenarioFile(options.path);
+    if (!scenario.ok()) return ReportError(scenario.status());
+    const sim::ScenarioOptions& recorded = std::visit(
+        [](const auto& sc) -> const sim::ScenarioOptions& { return sc.options; }, *scenario);
+    if (static_cast<std::size_t>(recorded.robots) != options.incremental.num_parts) {
+      return ReportError(
+          Status::InvalidArgument(fmt::format("{}: the scenario has {} robots, not --robots {}",
+                                              options.path,
+                                              recorded.robots,
+                                              options.incremental.num_parts)));
+    }
+    // The partitioners take the seed the scenario was made with, so a replay matches the original.
+    options.incremental.repartition.seed = recorded.seed;
+    options.scenario = recorded;
+    return std::visit(report, *scenario);
+  }
   Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
   if (!graph.ok()) return ReportError(graph.status());
   return std::visit(
       [&](const auto& g) {
         auto scenario = sim::MakeScenario(g, options.scenario);
         if (!scenario.ok()) return ReportError(scenario.status());
-        const nlohmann::json result =
-            ToJson(RunPartitionScenario(*scenario, options.incremental), options);
-        if (options.common.json) {
-          PrintJson(result);
-        } else {
-          PrintHuman(result);
-        }
-        return kExitOk;
+        return report(*scenario);
       },
       *graph);
 }

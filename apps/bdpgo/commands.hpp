@@ -12,6 +12,7 @@ void AddSolveCommand(CLI::App* app, int* exit_code);
 void AddDemoCommand(CLI::App* app, int* exit_code);
 void AddBenchCommand(CLI::App* app, int* exit_code);
 void AddPartitionCommand(CLI::App* app, int* exit_code);
+void AddScenarioCommand(CLI::App* app, int* exit_code);
 // Registers `partition` under the `bench` command.
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code);
 

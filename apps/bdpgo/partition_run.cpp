@@ -12,7 +12,7 @@ double RunSummary::OverheadMsPerKeyframe() const {
 
 template <int D>
 RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
-                       const partition::IncrementalOptions& options) {
+                                const partition::IncrementalOptions& options) {
   partition::IncrementalPartitioner partitioner(options);
   std::vector<VertexIndex> arrival(scenario.graph.num_vertices(), kInvalidVertex);
   RunSummary run;
@@ -59,8 +59,9 @@ RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
   return run;
 }
 
-
-template RunSummary RunPartitionScenario<2>(const sim::Scenario<2>&, const partition::IncrementalOptions&);
-template RunSummary RunPartitionScenario<3>(const sim::Scenario<3>&, const partition::IncrementalOptions&);
+template RunSummary RunPartitionScenario<2>(const sim::Scenario<2>&,
+                                            const partition::IncrementalOptions&);
+template RunSummary RunPartitionScenario<3>(const sim::Scenario<3>&,
+                                            const partition::IncrementalOptions&);
 
 }  // namespace bdpgo::cli

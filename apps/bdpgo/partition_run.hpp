@@ -22,6 +22,7 @@ struct RunSummary {
 };
 
 template <int D>
-RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario, const partition::IncrementalOptions& options);
+RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
+                                const partition::IncrementalOptions& options);
 
 }  // namespace bdpgo::cli

@@ -1,8 +1,7 @@
 #include "progress.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -22,8 +21,13 @@ void Progress::Step(const std::string& label) {
   }
   constexpr std::size_t kWidth = 30;
   const std::size_t filled = total_ == 0 ? kWidth : kWidth * (done_ - 1) / total_;
-  fmt::print(stderr, "\r[{}{}] {}/{} {:<40}", std::string(filled, '#'), std::string(kWidth - filled, '.'), done_,
-             total_, label);
+  fmt::print(stderr,
+             "\r[{}{}] {}/{} {:<40}",
+             std::string(filled, '#'),
+             std::string(kWidth - filled, '.'),
+             done_,
+             total_,
+             label);
   std::fflush(stderr);
 }
 

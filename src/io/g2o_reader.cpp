@@ -265,6 +265,9 @@ Status ParseLine(const Tokens& tokens,
                : ParseEdge<3>(tokens, where, options, report, &records->spatial);
   }
   if (tag == "FIX") return ParseFix(tokens, where, &records->fixes);
+  // Scenario files are g2o files with their keyframe stream in SCENARIO_* records; as a dataset
+  // they are their graph.
+  if (tag.starts_with(kScenarioTagPrefix)) return Status::Ok();
   ++report->unknown_tag_lines;
   if (std::find(report->unknown_tags.begin(), report->unknown_tags.end(), tag) ==
       report->unknown_tags.end()) {

@@ -7,6 +7,8 @@
 #include <bdpgo/core/rng.hpp>
 #include <bdpgo/sim/scenario.hpp>
 
+#include "sim/delivery.hpp"
+
 namespace bdpgo::sim {
 namespace {
 
@@ -175,17 +177,32 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
     if (time[a] != time[b]) return time[a] < time[b];
     return scenario.graph.vertex(a).id < scenario.graph.vertex(b).id;
   });
-  std::vector<std::size_t> stream_position(n);
-  for (std::size_t i = 0; i < n; ++i) stream_position[by_time[i]] = i;
   scenario.stream.resize(n);
   for (std::size_t i = 0; i < n; ++i) scenario.stream[i] = {time[by_time[i]], by_time[i], {}};
-  for (EdgeIndex e = 0; e < scenario.graph.num_edges(); ++e) {
-    const Edge<D>& edge = scenario.graph.edge(e);
-    scenario.stream[std::max(stream_position[edge.from], stream_position[edge.to])].edges.push_back(
-        e);
-  }
+  detail::DeliverEdges(&scenario);
   return scenario;
 }
+
+namespace detail {
+
+template <int D>
+void DeliverEdges(Scenario<D>* scenario) {
+  std::vector<std::size_t> stream_position(scenario->graph.num_vertices());
+  for (std::size_t i = 0; i < scenario->stream.size(); ++i) {
+    stream_position[scenario->stream[i].vertex] = i;
+    scenario->stream[i].edges.clear();
+  }
+  for (EdgeIndex e = 0; e < scenario->graph.num_edges(); ++e) {
+    const Edge<D>& edge = scenario->graph.edge(e);
+    scenario->stream[std::max(stream_position[edge.from], stream_position[edge.to])]
+        .edges.push_back(e);
+  }
+}
+
+template void DeliverEdges<2>(Scenario<2>*);
+template void DeliverEdges<3>(Scenario<3>*);
+
+}  // namespace detail
 
 template Result<Scenario<2>> MakeScenario<2>(const PoseGraph<2>&,
                                              const ScenarioOptions&,

@@ -255,5 +255,28 @@ TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
   EXPECT_NE(run.err.find("[4/4] Grid metis"), std::string::npos) << run.err;
 }
 
+TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  const std::string scenario = (dir_ / "city.scen").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
+  const CliRun made = Run("scenario " + graph + " --robots 5 --seed 4 --json -o " + scenario);
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const auto description = nlohmann::json::parse(made.out);
+  EXPECT_EQ(description["robots"], 5);
+  EXPECT_EQ(description["keyframes"], 600);
+  EXPECT_GT(description["baseline_imbalance"].get<double>(), 5.0);
+  // Every dataset command takes the scenario; partition replays its stream exactly.
+  const CliRun info = Run("info --json " + scenario);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["robots"], 5);
+  EXPECT_TRUE(info.err.empty()) << info.err;
+  const auto from_file = nlohmann::json::parse(Run("partition --robots 5 --json " + scenario).out);
+  const auto from_dataset =
+      nlohmann::json::parse(Run("partition --robots 5 --seed 4 --json " + graph).out);
+  EXPECT_EQ(from_file["imbalance"], from_dataset["imbalance"]);
+  EXPECT_EQ(from_file["cut"], from_dataset["cut"]);
+  EXPECT_EQ(Run("partition --robots 6 " + scenario).exit_code, 2);
+}
+
 }  // namespace
 }  // namespace bdpgo

@@ -7,7 +7,8 @@
 //
 // What the reader does with imperfect input:
 //  - blank lines and '#' comments are skipped;
-//  - a record with an unknown tag is skipped, and one warning gives the count;
+//  - a record with an unknown tag is skipped, and one warning gives the count (SCENARIO_* records
+//    of scenario files are skipped silently);
 //  - a quaternion within 1e-3 of unit norm is renormalized; further off, it is an error;
 //  - a symmetric information matrix that is not positive definite but whose translation and
 //    rotation blocks are is repaired by dropping the cross blocks (one warning with the count),
@@ -29,6 +30,10 @@
 #include <bdpgo/core/status.hpp>
 
 namespace bdpgo::io {
+
+// Records whose tag starts with this carry a swarm scenario's stream (sim/scenario_io.hpp); the
+// g2o reader skips them without a warning.
+inline constexpr std::string_view kScenarioTagPrefix = "SCENARIO_";
 
 struct ReadOptions {
   // Reject, rather than repair, information matrices that are not positive definite.
