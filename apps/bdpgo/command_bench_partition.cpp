@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "paper_tables.hpp"
 #include "partition_run.hpp"
+#include "partitioner_options.hpp"
 #include "progress.hpp"
 #include "table.hpp"
 
@@ -19,9 +20,7 @@ namespace {
 struct BenchPartitionOptions {
   std::string data_dir = io::DefaultDataDir().string();
   int grid_side = 20;
-  sim::ScenarioOptions scenario;
-  partition::IncrementalOptions incremental;  // for every method but baseline
-  std::string backend = "scotch";
+  PartitionerOptions partitioner;  // the method is set per row
   std::string csv;
   CommonOptions common;
 };
@@ -81,52 +80,52 @@ void AddRow(const std::string& dataset,
 }
 
 int RunBenchPartition(BenchPartitionOptions options) {
-  const bool known =
-      partition::FromString(options.backend, &options.incremental.repartition.backend);
+  const bool known = partition::FromString(options.partitioner.backend,
+                                           &options.partitioner.incremental.repartition.backend);
   BDPGO_ASSERT(known, "the parser checks the choices");
-  options.incremental.num_parts = static_cast<std::size_t>(options.scenario.robots);
-  options.incremental.repartition.seed = options.scenario.seed;
-  if (const Status s = options.incremental.Validate(); !s.ok()) return ReportError(s);
-  if (const Status s = options.scenario.Validate(); !s.ok()) return ReportError(s);
+  options.partitioner.incremental.num_parts =
+      static_cast<std::size_t>(options.partitioner.scenario.robots);
+  options.partitioner.incremental.repartition.seed = options.partitioner.scenario.seed;
+  if (const Status s = options.partitioner.incremental.Validate(); !s.ok()) return ReportError(s);
+  if (const Status s = options.partitioner.scenario.Validate(); !s.ok()) return ReportError(s);
   Result<std::vector<BenchmarkDataset>> datasets =
       LoadBenchmarkDatasets(options.data_dir, options.grid_side);
   if (!datasets.ok()) return ReportError(datasets.status());
   Table table = TableI();
   Progress progress(datasets->size() * std::size(kMethods));
   for (const BenchmarkDataset& dataset : *datasets) {
-    const Status status = std::visit(
-        [&](const auto& graph) -> Status {
-          auto scenario = sim::MakeScenario(graph, options.scenario);
-          if (!scenario.ok()) return scenario.status();
+    Result<sim::AnyScenario> scenario =
+        sim::MakeAnyScenario(dataset.graph, options.partitioner.scenario);
+    if (!scenario.ok()) return ReportError(scenario.status());
+    std::visit(
+        [&](const auto& sc) {
           for (partition::PartitionMethod method : kMethods) {
             progress.Step(fmt::format("{} {}", dataset.name, partition::ToString(method)));
-            partition::IncrementalOptions incremental = options.incremental;
+            partition::IncrementalOptions incremental = options.partitioner.incremental;
             incremental.method = method;
-            AddRow(dataset.name, method, RunPartitionScenario(*scenario, incremental), &table);
+            AddRow(dataset.name, method, RunPartitionScenario(sc, incremental), &table);
           }
-          return Status::Ok();
         },
-        dataset.graph);
-    if (!status.ok()) return ReportError(status);
+        *scenario);
   }
   if (!options.csv.empty()) {
     if (const Status s = table.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   if (options.common.json) {
     PrintJson({{"machine", DescribeMachine()},
-               {"robots", options.scenario.robots},
-               {"seed", options.scenario.seed},
+               {"robots", options.partitioner.scenario.robots},
+               {"seed", options.partitioner.scenario.seed},
                {"rows", table.ToJson()}});
   } else {
     fmt::print(
         "Table I: incremental partitioning, {} robots, seed {}, dn = {}, backend {}, growth "
         "trigger {:g}\n"
         "Machine: {}\n\n{}",
-        options.scenario.robots,
-        options.scenario.seed,
-        options.incremental.repartition_interval,
-        options.backend,
-        options.incremental.growth_trigger,
+        options.partitioner.scenario.robots,
+        options.partitioner.scenario.seed,
+        options.partitioner.incremental.repartition_interval,
+        options.partitioner.backend,
+        options.partitioner.incremental.growth_trigger,
         DescribeMachine(),
         table.ToMarkdown());
   }
@@ -143,28 +142,7 @@ void AddBenchPartitionCommand(CLI::App* bench, int* exit_code) {
       ->capture_default_str();
   command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
       ->capture_default_str();
-  command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
-      ->capture_default_str();
-  command->add_option("--seed", options->scenario.seed, "Seed of the scenarios and partitioners")
-      ->capture_default_str();
-  command->add_option("--backend", options->backend, "Repartitioning backend")
-      ->check(CLI::IsMember(partition::RepartitionBackendNames()))
-      ->capture_default_str();
-  command
-      ->add_option("--interval",
-                   options->incremental.repartition_interval,
-                   "Keyframes between repartitions (dn)")
-      ->capture_default_str();
-  command
-      ->add_option("--growth-trigger",
-                   options->incremental.growth_trigger,
-                   "Also repartition after this growth (0: off)")
-      ->capture_default_str();
-  command->add_option("--fennel-nu", options->incremental.fennel.nu, "FENNEL load limit")
-      ->capture_default_str();
-  command->add_flag("--current-capacity",
-                    options->incremental.fennel.capacity_from_current_size,
-                    "FENNEL load limit from the vertices placed so far");
+  AddPartitionerOptions(command, &options->partitioner);
   command->add_option("--csv", options->csv, "Also write the table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchPartition(*options); });

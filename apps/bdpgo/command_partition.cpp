@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "partition_run.hpp"
+#include "partitioner_options.hpp"
 
 namespace bdpgo::cli {
 namespace {
@@ -18,9 +19,7 @@ namespace {
 struct PartitionCommandOptions {
   std::string path;
   std::string method = "proposed";
-  std::string backend = "scotch";
-  sim::ScenarioOptions scenario;
-  partition::IncrementalOptions incremental;
+  PartitionerOptions partitioner;
   io::ReadOptions read;
   CommonOptions common;
 };
@@ -31,10 +30,11 @@ nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& opti
   return {{"path", options.path},
           {"method", options.method},
           {"backend",
-           options.incremental.method == partition::PartitionMethod::kMetis ? "metis"
-                                                                            : options.backend},
-          {"robots", options.incremental.num_parts},
-          {"seed", options.scenario.seed},
+           options.partitioner.incremental.method == partition::PartitionMethod::kMetis
+               ? "metis"
+               : options.partitioner.backend},
+          {"robots", options.partitioner.incremental.num_parts},
+          {"seed", options.partitioner.scenario.seed},
           {"keyframes", s.keyframes},
           {"imbalance", run.imbalance},
           {"cut", run.cut},
@@ -88,17 +88,13 @@ void PrintHuman(const nlohmann::json& j) {
 }
 
 int RunPartition(PartitionCommandOptions options) {
-  const bool known =
-      partition::FromString(options.method, &options.incremental.method) &&
-      partition::FromString(options.backend, &options.incremental.repartition.backend);
+  const bool known = partition::FromString(options.method, &options.partitioner.incremental.method);
   BDPGO_ASSERT(known, "the parser checks the choices");
-  options.incremental.num_parts = static_cast<std::size_t>(options.scenario.robots);
-  options.incremental.repartition.seed = options.scenario.seed;
-  if (const Status s = options.incremental.Validate(); !s.ok()) return ReportError(s);
-  if (const Status s = options.scenario.Validate(); !s.ok()) return ReportError(s);
+  if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
+    return ReportError(s);
   const auto report = [&](const auto& scenario) {
     const nlohmann::json result =
-        ToJson(RunPartitionScenario(scenario, options.incremental), options);
+        ToJson(RunPartitionScenario(scenario, options.partitioner.incremental), options);
     if (options.common.json) {
       PrintJson(result);
     } else {
@@ -112,27 +108,23 @@ int RunPartition(PartitionCommandOptions options) {
     if (!scenario.ok()) return ReportError(scenario.status());
     const sim::ScenarioOptions& recorded = std::visit(
         [](const auto& sc) -> const sim::ScenarioOptions& { return sc.options; }, *scenario);
-    if (static_cast<std::size_t>(recorded.robots) != options.incremental.num_parts) {
+    if (static_cast<std::size_t>(recorded.robots) != options.partitioner.incremental.num_parts) {
       return ReportError(
           Status::InvalidArgument(fmt::format("{}: the scenario has {} robots, not --robots {}",
                                               options.path,
                                               recorded.robots,
-                                              options.incremental.num_parts)));
+                                              options.partitioner.incremental.num_parts)));
     }
     // The partitioners take the seed the scenario was made with, so a replay matches the original.
-    options.incremental.repartition.seed = recorded.seed;
-    options.scenario = recorded;
+    options.partitioner.incremental.repartition.seed = recorded.seed;
+    options.partitioner.scenario = recorded;
     return std::visit(report, *scenario);
   }
   Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
   if (!graph.ok()) return ReportError(graph.status());
-  return std::visit(
-      [&](const auto& g) {
-        auto scenario = sim::MakeScenario(g, options.scenario);
-        if (!scenario.ok()) return ReportError(scenario.status());
-        return report(*scenario);
-      },
-      *graph);
+  Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(*graph, options.partitioner.scenario);
+  if (!scenario.ok()) return ReportError(scenario.status());
+  return std::visit(report, *scenario);
 }
 
 }  // namespace
@@ -142,47 +134,14 @@ void AddPartitionCommand(CLI::App* app, int* exit_code) {
   CLI::App* command = app->add_subcommand(
       "partition", "Run the incremental partitioner on a swarm scenario of a dataset");
   command->add_option("path", options->path, "g2o file or multi-robot folder")->required();
-  command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
-      ->capture_default_str();
   command->add_option("--method", options->method, "baseline, nofennel, proposed or metis")
       ->check(CLI::IsMember(partition::PartitionMethodNames()))
       ->capture_default_str();
-  command->add_option("--backend", options->backend, "Repartitioning backend")
-      ->check(CLI::IsMember(partition::RepartitionBackendNames()))
-      ->capture_default_str();
-  command->add_option("--seed", options->scenario.seed, "Seed of the scenario and the partitioners")
-      ->capture_default_str();
+  AddPartitionerOptions(command, &options->partitioner);
   command
-      ->add_option("--interval",
-                   options->incremental.repartition_interval,
-                   "Keyframes between repartitions (dn)")
-      ->capture_default_str();
-  command
-      ->add_option("--fennel-nu",
-                   options->incremental.fennel.nu,
-                   "FENNEL load limit: parts fill up at nu*n/k")
-      ->capture_default_str();
-  command->add_flag("--current-capacity",
-                    options->incremental.fennel.capacity_from_current_size,
-                    "FENNEL load limit from the vertices placed so far, not the expected count");
-  command
-      ->add_option("--growth-trigger",
-                   options->incremental.growth_trigger,
-                   "Also repartition when the graph grew by this fraction (0: off)")
-      ->capture_default_str();
-  command
-      ->add_option("--migration-cost",
-                   options->incremental.repartition.migration_cost,
-                   "em, in cut edges per move")
-      ->capture_default_str();
-  command
-      ->add_option("--tolerance",
-                   options->incremental.repartition.imbalance_tolerance,
-                   "Repartition imbalance tolerance")
-      ->capture_default_str();
-  command
-      ->add_option(
-          "--length-ratio", options->scenario.length_ratio, "Longest over shortest robot path")
+      ->add_option("--length-ratio",
+                   options->partitioner.scenario.length_ratio,
+                   "Longest over shortest robot path")
       ->capture_default_str();
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunPartition(*options); });

@@ -22,7 +22,8 @@ struct ScenarioCommandOptions {
 
 template <int D>
 nlohmann::json Describe(const sim::Scenario<D>& s) {
-  const auto [shortest, longest] = std::minmax_element(s.path_lengths.begin(), s.path_lengths.end());
+  const auto [shortest, longest] =
+      std::minmax_element(s.path_lengths.begin(), s.path_lengths.end());
   return {{"robots", s.path_lengths.size()},
           {"keyframes", s.stream.size()},
           {"edges", s.graph.num_edges()},
@@ -39,12 +40,13 @@ int RunScenarioCommand(const ScenarioCommandOptions& options) {
   if (const Status s = options.scenario.Validate(); !s.ok()) return ReportError(s);
   Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
   if (!graph.ok()) return ReportError(graph.status());
+  Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(*graph, options.scenario);
+  if (!scenario.ok()) return ReportError(scenario.status());
   return std::visit(
-      [&](const auto& g) {
-        auto scenario = sim::MakeScenario(g, options.scenario);
-        if (!scenario.ok()) return ReportError(scenario.status());
-        if (const Status s = sim::WriteScenarioFile(*scenario, options.output); !s.ok()) return ReportError(s);
-        nlohmann::json d = Describe(*scenario);
+      [&](const auto& sc) {
+        if (const Status s = sim::WriteScenarioFile(sc, options.output); !s.ok())
+          return ReportError(s);
+        nlohmann::json d = Describe(sc);
         d["path"] = options.path;
         d["output"] = options.output;
         d["seed"] = options.scenario.seed;
@@ -52,29 +54,40 @@ int RunScenarioCommand(const ScenarioCommandOptions& options) {
           PrintJson(d);
           return kExitOk;
         }
-        fmt::print("{}: {} robots, {} keyframes over {:.0f} s, {} edges\n", options.path, d["robots"].get<std::size_t>(),
-                   d["keyframes"].get<std::size_t>(), d["duration_s"].get<double>(), d["edges"].get<std::size_t>());
+        fmt::print("{}: {} robots, {} keyframes over {:.0f} s, {} edges\n",
+                   options.path,
+                   d["robots"].get<std::size_t>(),
+                   d["keyframes"].get<std::size_t>(),
+                   d["duration_s"].get<double>(),
+                   d["edges"].get<std::size_t>());
         fmt::print("  path lengths {} (shortest {}, longest {}: Baseline imbalance {:.2f})\n",
-                   fmt::join(scenario->path_lengths, " "), d["shortest_path"].get<std::size_t>(),
-                   d["longest_path"].get<std::size_t>(), d["baseline_imbalance"].get<double>());
+                   fmt::join(sc.path_lengths, " "),
+                   d["shortest_path"].get<std::size_t>(),
+                   d["longest_path"].get<std::size_t>(),
+                   d["baseline_imbalance"].get<double>());
         fmt::print("  {} odometry edges added for path steps without one\n  wrote {}\n",
-                   scenario->added_odometry_edges, options.output);
+                   sc.added_odometry_edges,
+                   options.output);
         return kExitOk;
       },
-      *graph);
+      *scenario);
 }
 
 }  // namespace
 
 void AddScenarioCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<ScenarioCommandOptions>();
-  CLI::App* command = app->add_subcommand("scenario", "Split a dataset into robot paths with a keyframe stream");
+  CLI::App* command =
+      app->add_subcommand("scenario", "Split a dataset into robot paths with a keyframe stream");
   command->add_option("path", options->path, "g2o file or multi-robot folder")->required();
   command->add_option("-o,--output", options->output, "The scenario file to write")->required();
-  command->add_option("--robots", options->scenario.robots, "Robots of the swarm")->capture_default_str();
+  command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
+      ->capture_default_str();
   command->add_option("--seed", options->scenario.seed, "Seed of the paths")->capture_default_str();
-  command->add_option("--rate", options->scenario.rate, "Keyframes per second of the longest path")->capture_default_str();
-  command->add_option("--length-ratio", options->scenario.length_ratio, "Longest over shortest path")
+  command->add_option("--rate", options->scenario.rate, "Keyframes per second of the longest path")
+      ->capture_default_str();
+  command
+      ->add_option("--length-ratio", options->scenario.length_ratio, "Longest over shortest path")
       ->capture_default_str();
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunScenarioCommand(*options); });

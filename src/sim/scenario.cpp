@@ -204,6 +204,16 @@ template void DeliverEdges<3>(Scenario<3>*);
 
 }  // namespace detail
 
+Result<AnyScenario> MakeAnyScenario(const AnyPoseGraph& dataset, const ScenarioOptions& options) {
+  return std::visit(
+      [&](const auto& graph) -> Result<AnyScenario> {
+        auto scenario = MakeScenario(graph, options);
+        if (!scenario.ok()) return scenario.status();
+        return AnyScenario(std::move(scenario).value());
+      },
+      dataset);
+}
+
 template Result<Scenario<2>> MakeScenario<2>(const PoseGraph<2>&,
                                              const ScenarioOptions&,
                                              const PoseGraph<2>*);

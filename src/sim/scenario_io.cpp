@@ -1,14 +1,13 @@
-#include <bdpgo/sim/scenario_io.hpp>
-
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include <bdpgo/io/g2o.hpp>
+#include <bdpgo/sim/scenario_io.hpp>
 
 #include "sim/delivery.hpp"
 
@@ -51,8 +50,11 @@ struct StreamRecords {
   std::vector<KeyframeRecord> keyframes;
 };
 
-Status ParseInfo(const std::vector<std::string_view>& tokens, const std::string& where, StreamRecords* records) {
-  if (tokens.size() % 2 != 1) return Status::ParseError(where + ": SCENARIO_INFO needs key value pairs");
+Status ParseInfo(const std::vector<std::string_view>& tokens,
+                 const std::string& where,
+                 StreamRecords* records) {
+  if (tokens.size() % 2 != 1)
+    return Status::ParseError(where + ": SCENARIO_INFO needs key value pairs");
   for (std::size_t k = 1; k + 1 < tokens.size(); k += 2) {
     const std::string_view key = tokens[k];
     const std::string_view value = tokens[k + 1];
@@ -70,7 +72,9 @@ Status ParseInfo(const std::vector<std::string_view>& tokens, const std::string&
     } else if (key == "added_odometry_edges") {
       ok = ParseNumber(value, &records->added_odometry_edges);
     }  // other keys: written by a newer version, ignored
-    if (!ok) return Status::ParseError(fmt::format("{}: SCENARIO_INFO {} = '{}' is not a number", where, key, value));
+    if (!ok)
+      return Status::ParseError(
+          fmt::format("{}: SCENARIO_INFO {} = '{}' is not a number", where, key, value));
   }
   return Status::Ok();
 }
@@ -92,7 +96,8 @@ Result<StreamRecords> ParseStreamRecords(const std::filesystem::path& path) {
       KeyframeRecord r{number, 0.0, 0, 0};
       if (tokens.size() != 4 || !ParseNumber(tokens[1], &r.time) || !std::isfinite(r.time) ||
           !ParseNumber(tokens[2], &r.id) || !ParseNumber(tokens[3], &r.source)) {
-        return Status::ParseError(where + ": SCENARIO_KEYFRAME needs <time> <vertex id> <dataset index>");
+        return Status::ParseError(where +
+                                  ": SCENARIO_KEYFRAME needs <time> <vertex id> <dataset index>");
       }
       records.keyframes.push_back(r);
     }
@@ -101,7 +106,9 @@ Result<StreamRecords> ParseStreamRecords(const std::filesystem::path& path) {
 }
 
 template <int D>
-Result<AnyScenario> Assemble(PoseGraph<D> graph, const StreamRecords& records, const std::string& file) {
+Result<AnyScenario> Assemble(PoseGraph<D> graph,
+                             const StreamRecords& records,
+                             const std::string& file) {
   Scenario<D> scenario;
   scenario.options = records.options;
   BDPGO_RETURN_IF_ERROR(scenario.options.Validate());
@@ -113,13 +120,20 @@ Result<AnyScenario> Assemble(PoseGraph<D> graph, const StreamRecords& records, c
   for (const KeyframeRecord& r : records.keyframes) {
     const std::string where = fmt::format("{}:{}", file, r.line);
     const std::optional<VertexIndex> v = graph.FindVertex(KeyframeId::FromRaw(r.id));
-    if (!v) return Status::ParseError(fmt::format("{}: keyframe {} is not a vertex of the graph", where, r.id));
-    if (seen[*v]) return Status::ParseError(fmt::format("{}: keyframe {} appears twice", where, r.id));
+    if (!v)
+      return Status::ParseError(
+          fmt::format("{}: keyframe {} is not a vertex of the graph", where, r.id));
+    if (seen[*v])
+      return Status::ParseError(fmt::format("{}: keyframe {} appears twice", where, r.id));
     if (r.time < last_time) return Status::ParseError(where + ": keyframes are not in time order");
     const RobotId robot = graph.vertex(*v).id.robot();
     if (robot >= scenario.path_lengths.size()) {
-      return Status::ParseError(fmt::format("{}: keyframe {} is made by robot {}, but the scenario has {} robots",
-                                            where, r.id, robot, scenario.path_lengths.size()));
+      return Status::ParseError(
+          fmt::format("{}: keyframe {} is made by robot {}, but the scenario has {} robots",
+                      where,
+                      r.id,
+                      robot,
+                      scenario.path_lengths.size()));
     }
     seen[*v] = true;
     last_time = r.time;
@@ -128,8 +142,10 @@ Result<AnyScenario> Assemble(PoseGraph<D> graph, const StreamRecords& records, c
     scenario.stream.push_back({r.time, *v, {}});
   }
   if (scenario.stream.size() != graph.num_vertices()) {
-    return Status::ParseError(fmt::format("{}: {} vertices but {} SCENARIO_KEYFRAME records", file,
-                                          graph.num_vertices(), scenario.stream.size()));
+    return Status::ParseError(fmt::format("{}: {} vertices but {} SCENARIO_KEYFRAME records",
+                                          file,
+                                          graph.num_vertices(),
+                                          scenario.stream.size()));
   }
   scenario.graph = std::move(graph);
   detail::DeliverEdges(&scenario);
@@ -150,11 +166,21 @@ Status WriteScenarioFile(const Scenario<D>& scenario, const std::filesystem::pat
   if (!out) return Status::IoError(fmt::format("{}: cannot open for writing", path.string()));
   const ScenarioOptions& o = scenario.options;
   out << kHeader << '\n'
-      << fmt::format("{} robots {} seed {} rate {:.17g} length_ratio {:.17g} min_path_length {} added_odometry_edges {}\n",
-                     kInfoTag, o.robots, o.seed, o.rate, o.length_ratio, o.min_path_length,
-                     scenario.added_odometry_edges);
+      << fmt::format(
+             "{} robots {} seed {} rate {:.17g} length_ratio {:.17g} min_path_length {} "
+             "added_odometry_edges {}\n",
+             kInfoTag,
+             o.robots,
+             o.seed,
+             o.rate,
+             o.length_ratio,
+             o.min_path_length,
+             scenario.added_odometry_edges);
   for (const KeyframeEvent& event : scenario.stream) {
-    out << fmt::format("{} {:.17g} {} {}\n", kKeyframeTag, event.time, scenario.graph.vertex(event.vertex).id.raw(),
+    out << fmt::format("{} {:.17g} {} {}\n",
+                       kKeyframeTag,
+                       event.time,
+                       scenario.graph.vertex(event.vertex).id.raw(),
                        scenario.source_vertex[event.vertex]);
   }
   io::WriteG2o(scenario.graph, out);
@@ -165,13 +191,15 @@ Status WriteScenarioFile(const Scenario<D>& scenario, const std::filesystem::pat
 
 Result<AnyScenario> ReadScenarioFile(const std::filesystem::path& path) {
   if (!IsScenarioFile(path)) {
-    return Status::ParseError(fmt::format("{}:1: not a scenario file (expected '{}')", path.string(), kHeader));
+    return Status::ParseError(
+        fmt::format("{}:1: not a scenario file (expected '{}')", path.string(), kHeader));
   }
   Result<AnyPoseGraph> graph = io::ReadG2oFile(path);
   if (!graph.ok()) return graph.status();
   Result<StreamRecords> records = ParseStreamRecords(path);
   if (!records.ok()) return records.status();
-  return std::visit([&](auto& g) { return Assemble(std::move(g), *records, path.string()); }, *graph);
+  return std::visit([&](auto& g) { return Assemble(std::move(g), *records, path.string()); },
+                    *graph);
 }
 
 template Status WriteScenarioFile<2>(const Scenario<2>&, const std::filesystem::path&);

@@ -1,11 +1,10 @@
-#include <bdpgo/sim/scenario_io.hpp>
-
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include <bdpgo/io/dataset.hpp>
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/sim/scenario_io.hpp>
 
 #include "testing/testing.hpp"
 
@@ -17,12 +16,15 @@ using testing::ValueOrDie;
 class ScenarioFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ = std::filesystem::temp_directory_path() /
-            ("bdpgo_scenario_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".scen");
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("bdpgo_scenario_" +
+         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".scen");
     io::TorusOptions options;
     options.rings = 10;
     options.poses_per_ring = 20;
-    scenario_ = ValueOrDie(MakeScenario(ValueOrDie(io::GenerateTorus(options)).noisy, ScenarioOptions{}));
+    scenario_ =
+        ValueOrDie(MakeScenario(ValueOrDie(io::GenerateTorus(options)).noisy, ScenarioOptions{}));
   }
   void TearDown() override { std::filesystem::remove(path_); }
 
@@ -48,7 +50,8 @@ TEST_F(ScenarioFileTest, RoundTripKeepsTheStreamAndTheGraph) {
   ASSERT_EQ(s.stream.size(), scenario_.stream.size());
   for (std::size_t i = 0; i < s.stream.size(); ++i) {
     EXPECT_EQ(s.stream[i].time, scenario_.stream[i].time);
-    EXPECT_EQ(s.graph.vertex(s.stream[i].vertex).id, scenario_.graph.vertex(scenario_.stream[i].vertex).id);
+    EXPECT_EQ(s.graph.vertex(s.stream[i].vertex).id,
+              scenario_.graph.vertex(scenario_.stream[i].vertex).id);
     EXPECT_EQ(s.stream[i].edges.size(), scenario_.stream[i].edges.size());
   }
   EXPECT_EQ(s.path_lengths, scenario_.path_lengths);
@@ -71,7 +74,8 @@ TEST_F(ScenarioFileTest, BadStreamsNameFileAndLine) {
   Corrupt(3, "SCENARIO_KEYFRAME 0.5 999999 0");  // line 3 is the first keyframe
   auto unknown = ReadScenarioFile(path_);
   ASSERT_FALSE(unknown.ok());
-  EXPECT_NE(unknown.status().message().find(path_.string() + ":3: keyframe 999999 is not a vertex"), std::string::npos)
+  EXPECT_NE(unknown.status().message().find(path_.string() + ":3: keyframe 999999 is not a vertex"),
+            std::string::npos)
       << unknown.status().message();
 
   ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
@@ -82,7 +86,8 @@ TEST_F(ScenarioFileTest, BadStreamsNameFileAndLine) {
 
   ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
   Corrupt(2, "SCENARIO_INFO robots ten");
-  EXPECT_NE(ReadScenarioFile(path_).status().message().find(":2: SCENARIO_INFO robots = 'ten'"), std::string::npos);
+  EXPECT_NE(ReadScenarioFile(path_).status().message().find(":2: SCENARIO_INFO robots = 'ten'"),
+            std::string::npos);
 
   ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
   Corrupt(1, "# something else");
@@ -94,7 +99,8 @@ TEST_F(ScenarioFileTest, AMissingKeyframeIsAnError) {
   Corrupt(5, "# a keyframe record removed");
   const auto read = ReadScenarioFile(path_);
   ASSERT_FALSE(read.ok());
-  EXPECT_NE(read.status().message().find("vertices but"), std::string::npos) << read.status().message();
+  EXPECT_NE(read.status().message().find("vertices but"), std::string::npos)
+      << read.status().message();
 }
 
 }  // namespace

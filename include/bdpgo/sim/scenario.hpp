@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <variant>
 #include <vector>
 
 #include <bdpgo/core/pose_graph.hpp>
@@ -57,5 +58,10 @@ template <int D>
 Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
                                  const ScenarioOptions& options,
                                  const PoseGraph<D>* ground_truth = nullptr);
+
+using AnyScenario = std::variant<Scenario<2>, Scenario<3>>;
+
+// MakeScenario for a graph whose dimension is known at run time.
+Result<AnyScenario> MakeAnyScenario(const AnyPoseGraph& dataset, const ScenarioOptions& options);
 
 }  // namespace bdpgo::sim

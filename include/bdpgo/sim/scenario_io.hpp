@@ -3,9 +3,9 @@
 // scenario as its graph, and the partitioner replays exactly the same stream.
 //
 //   # bdpgo scenario 1
-//   SCENARIO_INFO robots 10 seed 1 rate 1 length_ratio 40 min_path_length 3 added_odometry_edges 583
-//   SCENARIO_KEYFRAME <time s> <vertex id> <dataset vertex index>      (one per keyframe, by time)
-//   VERTEX_… / EDGE_… / FIX records of the scenario graph
+//   SCENARIO_INFO robots 10 seed 1 rate 1 length_ratio 40 min_path_length 3 added_odometry_edges
+//   583 SCENARIO_KEYFRAME <time s> <vertex id> <dataset vertex index>      (one per keyframe, by
+//   time) VERTEX_… / EDGE_… / FIX records of the scenario graph
 //
 // Edges are delivered with the later of their keyframes, as when the scenario was made.
 #pragma once
@@ -22,8 +22,6 @@ bool IsScenarioFile(const std::filesystem::path& path);
 
 template <int D>
 Status WriteScenarioFile(const Scenario<D>& scenario, const std::filesystem::path& path);
-
-using AnyScenario = std::variant<Scenario<2>, Scenario<3>>;
 
 // Errors name file:line: a keyframe naming an unknown vertex, a vertex without a keyframe or with
 // two, times out of order, a malformed record.
