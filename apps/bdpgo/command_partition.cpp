@@ -133,7 +133,8 @@ void AddPartitionCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<PartitionCommandOptions>();
   CLI::App* command = app->add_subcommand(
       "partition", "Run the incremental partitioner on a swarm scenario of a dataset");
-  command->add_option("path", options->path, "g2o file or multi-robot folder")->required();
+  command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
+      ->required();
   command->add_option("--method", options->method, "baseline, nofennel, proposed or metis")
       ->check(CLI::IsMember(partition::PartitionMethodNames()))
       ->capture_default_str();
