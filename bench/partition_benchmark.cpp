@@ -25,11 +25,13 @@ void BM_Repartition(benchmark::State& state) {
   const std::size_t n = graph.offsets.size() - 1;
   // A stale input: blocks of the trajectory, the last tenth piled into part 0.
   std::vector<partition::PartId> old(n);
-  for (std::size_t v = 0; v < n; ++v) old[v] = v >= n - n / 10 ? 0 : static_cast<partition::PartId>(10 * v / n);
+  for (std::size_t v = 0; v < n; ++v)
+    old[v] = v >= n - n / 10 ? 0 : static_cast<partition::PartId>(10 * v / n);
   partition::RepartitionOptions options;
   options.backend = static_cast<partition::RepartitionBackend>(state.range(0));
   auto repartitioner = partition::CreateRepartitioner(options);
-  for (auto _ : state) benchmark::DoNotOptimize(repartitioner->Repartition(graph, old, 10).cut_pairs);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(repartitioner->Repartition(graph, old, 10).cut_pairs);
   state.SetLabel(partition::ToString(options.backend));
 }
 BENCHMARK(BM_Repartition)

@@ -56,8 +56,6 @@ void AddRow(const std::string& dataset,
             Table* table) {
   const std::string name = partition::ToString(method);
   const auto paper = PaperTableI(dataset, name);
-  const auto& s = run.statistics;
-  const double per_keyframe = 1e3 / static_cast<double>(std::max<std::size_t>(1, s.keyframes));
   const nlohmann::json none = "-";
   table->AddRow(
       {dataset,
@@ -66,12 +64,10 @@ void AddRow(const std::string& dataset,
        run.cut,
        run.volume,
        run.OverheadMsPerKeyframe(),
-       s.placement_time_s * per_keyframe,
-       s.repartition_time_s * per_keyframe,
+       run.PlacementMsPerKeyframe(),
+       run.RepartitionMsPerKeyframe(),
        run.metis_full_ms,
-       s.repartitions == 0
-           ? 0.0
-           : static_cast<double>(s.migrations) / static_cast<double>(s.repartitions),
+       run.MigrationsPerRepartition(),
        run.additional_edges,
        paper ? nlohmann::json(paper->imbalance) : none,
        paper ? nlohmann::json(paper->cut) : none,

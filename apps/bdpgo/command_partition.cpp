@@ -26,7 +26,6 @@ struct PartitionCommandOptions {
 
 nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& options) {
   const auto& s = run.statistics;
-  const double per_keyframe = 1e3 / static_cast<double>(s.keyframes);
   return {{"path", options.path},
           {"method", options.method},
           {"backend",
@@ -43,13 +42,10 @@ nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& opti
           {"final_cut", run.final_metrics.cut},
           {"final_volume", run.final_metrics.volume},
           {"overhead_ms_per_keyframe", run.OverheadMsPerKeyframe()},
-          {"fennel_ms_per_keyframe", s.placement_time_s * per_keyframe},
-          {"repartition_ms_per_keyframe", s.repartition_time_s * per_keyframe},
+          {"fennel_ms_per_keyframe", run.PlacementMsPerKeyframe()},
+          {"repartition_ms_per_keyframe", run.RepartitionMsPerKeyframe()},
           {"repartitions", s.repartitions},
-          {"migrations_per_repartition",
-           s.repartitions == 0
-               ? 0.0
-               : static_cast<double>(s.migrations) / static_cast<double>(s.repartitions)},
+          {"migrations_per_repartition", run.MigrationsPerRepartition()},
           {"metis_full_ms", run.metis_full_ms},
           {"additional_edges", run.additional_edges},
           {"added_odometry_edges", run.added_odometry_edges}};

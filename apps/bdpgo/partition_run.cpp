@@ -1,13 +1,36 @@
 #include "partition_run.hpp"
 
+#include <algorithm>
+
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/partition/connectivity_fixer.hpp>
 
 namespace bdpgo::cli {
 
+namespace {
+
+double MsPerKeyframe(double seconds, std::size_t keyframes) {
+  return 1e3 * seconds / static_cast<double>(std::max<std::size_t>(1, keyframes));
+}
+
+}  // namespace
+
 double RunSummary::OverheadMsPerKeyframe() const {
-  return 1e3 * (statistics.placement_time_s + statistics.repartition_time_s) /
-         static_cast<double>(std::max<std::size_t>(1, statistics.keyframes));
+  return PlacementMsPerKeyframe() + RepartitionMsPerKeyframe();
+}
+
+double RunSummary::PlacementMsPerKeyframe() const {
+  return MsPerKeyframe(statistics.placement_time_s, statistics.keyframes);
+}
+
+double RunSummary::RepartitionMsPerKeyframe() const {
+  return MsPerKeyframe(statistics.repartition_time_s, statistics.keyframes);
+}
+
+double RunSummary::MigrationsPerRepartition() const {
+  return statistics.repartitions == 0 ? 0.0
+                                      : static_cast<double>(statistics.migrations) /
+                                            static_cast<double>(statistics.repartitions);
 }
 
 template <int D>

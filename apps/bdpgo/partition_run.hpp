@@ -18,7 +18,10 @@ struct RunSummary {
   std::size_t added_odometry_edges = 0;  // by the scenario
   double metis_full_ms = 0.0;            // one METIS from scratch of the final graph, same run
 
-  [[nodiscard]] double OverheadMsPerKeyframe() const;
+  [[nodiscard]] double OverheadMsPerKeyframe() const;  // placement + repartition
+  [[nodiscard]] double PlacementMsPerKeyframe() const;
+  [[nodiscard]] double RepartitionMsPerKeyframe() const;
+  [[nodiscard]] double MigrationsPerRepartition() const;
 };
 
 template <int D>

@@ -33,7 +33,15 @@ std::vector<PartId> SanitizeLabels(std::span<const PartId> labels, std::size_t n
 // labels < k, no part above ⌈(1 + tolerance)·n/k⌉, and no empty part (n ≥ k here).
 bool IsAcceptable(std::span<const PartId> labels, std::size_t num_parts, double tolerance);
 
-std::size_t CountMigrated(std::span<const PartId> old_labels, std::span<const PartId> labels);
-std::size_t CountCutPairs(const Adjacency& graph, std::span<const PartId> labels);
+// Cut pairs and migrations of `labels` against `old_labels`, by the definitions of metrics.hpp
+// and Partition::CountMigrations.
+struct LabelCosts {
+  std::size_t cut_pairs = 0;
+  std::size_t migrated = 0;
+};
+LabelCosts EvaluateLabels(const Adjacency& graph,
+                          std::span<const PartId> old_labels,
+                          std::span<const PartId> labels,
+                          std::size_t num_parts);
 
 }  // namespace bdpgo::partition::detail

@@ -1,5 +1,7 @@
 #include <cmath>
 
+#include <bdpgo/partition/metrics.hpp>
+
 #include "partition/backend.hpp"
 
 namespace bdpgo::partition::detail {
@@ -26,23 +28,13 @@ bool IsAcceptable(std::span<const PartId> labels, std::size_t num_parts, double 
   return true;
 }
 
-std::size_t CountMigrated(std::span<const PartId> old_labels, std::span<const PartId> labels) {
-  std::size_t moved = 0;
-  for (std::size_t v = 0; v < labels.size(); ++v) {
-    if (old_labels[v] != kNoPart && old_labels[v] != labels[v]) ++moved;
-  }
-  return moved;
-}
-
-std::size_t CountCutPairs(const Adjacency& graph, std::span<const PartId> labels) {
-  std::size_t cut = 0;
-  for (VertexIndex v = 0; v < labels.size(); ++v) {
-    for (std::uint32_t k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k) {
-      const VertexIndex w = graph.targets[k];
-      if (v < w && labels[v] != labels[w]) ++cut;
-    }
-  }
-  return cut;
+LabelCosts EvaluateLabels(const Adjacency& graph,
+                          std::span<const PartId> old_labels,
+                          std::span<const PartId> labels,
+                          std::size_t num_parts) {
+  const Partition partition(num_parts, std::vector<PartId>(labels.begin(), labels.end()));
+  const Partition before(num_parts, std::vector<PartId>(old_labels.begin(), old_labels.end()));
+  return {ComputeMetrics(graph, partition).cut_pairs, partition.CountMigrations(before)};
 }
 
 }  // namespace bdpgo::partition::detail

@@ -76,8 +76,9 @@ class CheckedRepartitioner final : public Repartitioner {
     } else {
       Solve(graph, old, num_parts, &result);
     }
-    result.migrated = detail::CountMigrated(old, result.labels);
-    result.cut_pairs = detail::CountCutPairs(graph, result.labels);
+    const detail::LabelCosts costs = detail::EvaluateLabels(graph, old, result.labels, num_parts);
+    result.migrated = costs.migrated;
+    result.cut_pairs = costs.cut_pairs;
     return result;
   }
 

@@ -20,9 +20,9 @@ class UraPickBackend final : public Backend {
     for (Backend* candidate : {scotch_.get(), metis_.get()}) {
       std::optional<std::vector<PartId>> labels = candidate->Compute(graph, old_labels, num_parts);
       if (!labels || !IsAcceptable(*labels, num_parts, options_.imbalance_tolerance)) continue;
-      const double score =
-          static_cast<double>(CountCutPairs(graph, *labels)) +
-          options_.migration_cost * static_cast<double>(CountMigrated(old_labels, *labels));
+      const LabelCosts costs = EvaluateLabels(graph, old_labels, *labels, num_parts);
+      const double score = static_cast<double>(costs.cut_pairs) +
+                           options_.migration_cost * static_cast<double>(costs.migrated);
       if (!best || score < best_score) {
         best = std::move(labels);
         best_score = score;
