@@ -1,4 +1,5 @@
 // `bdpgo bench partition`: the paper's Table I on the six datasets, our numbers beside the paper's.
+#include <algorithm>
 #include <memory>
 
 #include <fmt/format.h>
@@ -20,6 +21,7 @@ namespace {
 struct BenchPartitionOptions {
   std::string data_dir = io::DefaultDataDir().string();
   int grid_side = 20;
+  int seeds = 5;                   // scenarios seed, seed + 1, …; the rows are their means
   PartitionerOptions partitioner;  // the method is set per row
   std::string csv;
   CommonOptions common;
@@ -32,10 +34,42 @@ constexpr partition::PartitionMethod kMethods[] = {
     partition::PartitionMethod::kMetis,
 };
 
+// One row of the table: the means of a dataset's runs over the seeds. The scenario decides much of
+// the cut (Sphere, seed 1 to 3: 0.236, 0.183, 0.192), so one seed is no measurement.
+struct SeedMeans {
+  std::size_t runs = 0;
+  double imbalance = 0.0;
+  double worst_imbalance = 0.0;  // the largest over the seeds
+  double cut = 0.0;
+  double volume = 0.0;
+  double overhead_ms = 0.0;  // per keyframe
+  double placement_ms = 0.0;
+  double repartition_ms = 0.0;
+  double metis_full_ms = 0.0;
+  double migrations_per_repartition = 0.0;
+  double additional_edges = 0.0;
+
+  void Add(const RunSummary& run) {
+    ++runs;
+    imbalance += run.imbalance;
+    worst_imbalance = std::max(worst_imbalance, run.imbalance);
+    cut += run.cut;
+    volume += run.volume;
+    overhead_ms += run.OverheadMsPerKeyframe();
+    placement_ms += run.PlacementMsPerKeyframe();
+    repartition_ms += run.RepartitionMsPerKeyframe();
+    metis_full_ms += run.metis_full_ms;
+    migrations_per_repartition += run.MigrationsPerRepartition();
+    additional_edges += static_cast<double>(run.additional_edges);
+  }
+  [[nodiscard]] double Mean(double sum) const { return sum / static_cast<double>(runs); }
+};
+
 Table TableI() {
   return Table({{"dataset", "dataset"},
                 {"method", "method"},
                 {"λ_imb", "imbalance", 3},
+                {"worst λ_imb", "worst_imbalance", 3},
                 {"λ_cut", "cut", 4},
                 {"λ_vol", "volume", 4},
                 {"ms/kf", "overhead_ms_per_keyframe", 4},
@@ -43,7 +77,7 @@ Table TableI() {
                 {"repart. ms/kf", "repartition_ms_per_keyframe", 4},
                 {"METIS full ms", "metis_full_ms", 2},
                 {"migr./repart.", "migrations_per_repartition", 1},
-                {"add. edges", "additional_edges"},
+                {"add. edges", "additional_edges", 1},
                 {"paper λ_imb", "paper_imbalance", 2},
                 {"paper λ_cut", "paper_cut", 2},
                 {"paper λ_vol", "paper_volume", 2},
@@ -52,7 +86,7 @@ Table TableI() {
 
 void AddRow(const std::string& dataset,
             partition::PartitionMethod method,
-            const RunSummary& run,
+            const SeedMeans& m,
             Table* table) {
   const std::string name = partition::ToString(method);
   const auto paper = PaperTableI(dataset, name);
@@ -60,68 +94,109 @@ void AddRow(const std::string& dataset,
   table->AddRow(
       {dataset,
        name,
-       run.imbalance,
-       run.cut,
-       run.volume,
-       run.OverheadMsPerKeyframe(),
-       run.PlacementMsPerKeyframe(),
-       run.RepartitionMsPerKeyframe(),
-       run.metis_full_ms,
-       run.MigrationsPerRepartition(),
-       run.additional_edges,
+       m.Mean(m.imbalance),
+       m.worst_imbalance,
+       m.Mean(m.cut),
+       m.Mean(m.volume),
+       m.Mean(m.overhead_ms),
+       m.Mean(m.placement_ms),
+       m.Mean(m.repartition_ms),
+       m.Mean(m.metis_full_ms),
+       m.Mean(m.migrations_per_repartition),
+       m.Mean(m.additional_edges),
        paper ? nlohmann::json(paper->imbalance) : none,
        paper ? nlohmann::json(paper->cut) : none,
        paper ? nlohmann::json(paper->volume) : none,
        paper && paper->pc_ms_per_keyframe ? nlohmann::json(*paper->pc_ms_per_keyframe) : none});
 }
 
-int RunBenchPartition(BenchPartitionOptions options) {
-  const bool known = partition::FromString(options.partitioner.backend,
-                                           &options.partitioner.incremental.repartition.backend);
-  BDPGO_ASSERT(known, "the parser checks the choices");
-  options.partitioner.incremental.num_parts =
-      static_cast<std::size_t>(options.partitioner.scenario.robots);
-  options.partitioner.incremental.repartition.seed = options.partitioner.scenario.seed;
-  if (const Status s = options.partitioner.incremental.Validate(); !s.ok()) return ReportError(s);
-  if (const Status s = options.partitioner.scenario.Validate(); !s.ok()) return ReportError(s);
-  Result<std::vector<BenchmarkDataset>> datasets =
-      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
-  if (!datasets.ok()) return ReportError(datasets.status());
-  Table table = TableI();
-  Progress progress(datasets->size() * std::size(kMethods));
-  for (const BenchmarkDataset& dataset : *datasets) {
-    Result<sim::AnyScenario> scenario =
-        sim::MakeAnyScenario(dataset.graph, options.partitioner.scenario);
-    if (!scenario.ok()) return ReportError(scenario.status());
+// Every method on every seed's scenario of one dataset; one mean per method.
+std::vector<SeedMeans> RunDataset(const BenchmarkDataset& dataset,
+                                  const BenchPartitionOptions& options,
+                                  Progress* progress,
+                                  Status* status) {
+  std::vector<SeedMeans> means(std::size(kMethods));
+  for (int i = 0; i < options.seeds; ++i) {
+    PartitionerOptions partitioner = options.partitioner;
+    partitioner.scenario.seed += static_cast<std::uint64_t>(i);
+    partitioner.incremental.repartition.seed = partitioner.scenario.seed;
+    Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(dataset.graph, partitioner.scenario);
+    if (!scenario.ok()) {
+      *status = scenario.status();
+      return {};
+    }
     std::visit(
         [&](const auto& sc) {
-          for (partition::PartitionMethod method : kMethods) {
-            progress.Step(fmt::format("{} {}", dataset.name, partition::ToString(method)));
-            partition::IncrementalOptions incremental = options.partitioner.incremental;
-            incremental.method = method;
-            AddRow(dataset.name, method, RunPartitionScenario(sc, incremental), &table);
+          for (std::size_t m = 0; m < std::size(kMethods); ++m) {
+            progress->Step(fmt::format("{} {} seed {}",
+                                       dataset.name,
+                                       partition::ToString(kMethods[m]),
+                                       partitioner.scenario.seed));
+            partition::IncrementalOptions incremental = partitioner.incremental;
+            incremental.method = kMethods[m];
+            means[m].Add(RunPartitionScenario(sc, incremental));
           }
         },
         *scenario);
   }
+  return means;
+}
+
+std::string DescribeRule(const BenchPartitionOptions& options) {
+  const partition::IncrementalOptions& o = options.partitioner.incremental;
+  return fmt::format(
+      "{}: dn = {}, growth trigger {:g}, FENNEL nu {:g} ({} count), max imbalance {:g}, backend "
+      "{}, tolerance {:g}, em {:g}",
+      options.partitioner.paper_rule ? "the paper's rule" : "bdpgo's rule",
+      o.repartition_interval,
+      o.growth_trigger,
+      o.fennel.nu,
+      o.fennel.capacity_from_current_size ? "current" : "expected",
+      o.fennel.max_imbalance,
+      BackendName(o),
+      o.repartition.imbalance_tolerance,
+      o.repartition.migration_cost);
+}
+
+int RunBenchPartition(BenchPartitionOptions options) {
+  if (options.seeds < 1) {
+    return ReportError(
+        Status::InvalidArgument(fmt::format("--seeds = {} must be at least 1", options.seeds)));
+  }
+  if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
+    return ReportError(s);
+  Result<std::vector<BenchmarkDataset>> datasets =
+      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
+  if (!datasets.ok()) return ReportError(datasets.status());
+  Table table = TableI();
+  Progress progress(datasets->size() * std::size(kMethods) *
+                    static_cast<std::size_t>(options.seeds));
+  for (const BenchmarkDataset& dataset : *datasets) {
+    Status status = Status::Ok();
+    const std::vector<SeedMeans> means = RunDataset(dataset, options, &progress, &status);
+    if (!status.ok()) return ReportError(status);
+    for (std::size_t m = 0; m < means.size(); ++m)
+      AddRow(dataset.name, kMethods[m], means[m], &table);
+  }
   if (!options.csv.empty()) {
     if (const Status s = table.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
+  const std::uint64_t first_seed = options.partitioner.scenario.seed;
+  const std::uint64_t last_seed = first_seed + static_cast<std::uint64_t>(options.seeds) - 1;
   if (options.common.json) {
     PrintJson({{"machine", DescribeMachine()},
                {"robots", options.partitioner.scenario.robots},
-               {"seed", options.partitioner.scenario.seed},
+               {"seeds", {first_seed, last_seed}},
+               {"rule", DescribeRule(options)},
                {"rows", table.ToJson()}});
   } else {
     fmt::print(
-        "Table I: incremental partitioning, {} robots, seed {}, dn = {}, backend {}, growth "
-        "trigger {:g}\n"
-        "Machine: {}\n\n{}",
+        "Table I: incremental partitioning, {} robots, means over seeds {}..{}\n{}\nMachine: "
+        "{}\n\n{}",
         options.partitioner.scenario.robots,
-        options.partitioner.scenario.seed,
-        options.partitioner.incremental.repartition_interval,
-        options.partitioner.backend,
-        options.partitioner.incremental.growth_trigger,
+        first_seed,
+        last_seed,
+        DescribeRule(options),
         DescribeMachine(),
         table.ToMarkdown());
   }
@@ -139,6 +214,11 @@ void AddBenchPartitionCommand(CLI::App* bench, int* exit_code) {
   command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
       ->capture_default_str();
   AddPartitionerOptions(command, &options->partitioner);
+  command
+      ->add_option("--seeds",
+                   options->seeds,
+                   "Scenarios per dataset (seeds --seed, --seed + 1, ...); rows are their means")
+      ->capture_default_str();
   command->add_option("--csv", options->csv, "Also write the table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchPartition(*options); });

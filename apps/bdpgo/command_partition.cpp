@@ -19,6 +19,7 @@ namespace {
 struct PartitionCommandOptions {
   std::string path;
   std::string method = "proposed";
+  std::string trace_path;  // empty: no trace
   PartitionerOptions partitioner;
   io::ReadOptions read;
   CommonOptions common;
@@ -28,10 +29,8 @@ nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& opti
   const auto& s = run.statistics;
   return {{"path", options.path},
           {"method", options.method},
-          {"backend",
-           options.partitioner.incremental.method == partition::PartitionMethod::kMetis
-               ? "metis"
-               : options.partitioner.backend},
+          {"backend", BackendName(options.partitioner.incremental)},
+          {"paper_rule", options.partitioner.paper_rule},
           {"robots", options.partitioner.incremental.num_parts},
           {"seed", options.partitioner.scenario.seed},
           {"keyframes", s.keyframes},
@@ -89,8 +88,11 @@ int RunPartition(PartitionCommandOptions options) {
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
   const auto report = [&](const auto& scenario) {
-    const nlohmann::json result =
-        ToJson(RunPartitionScenario(scenario, options.partitioner.incremental), options);
+    const RunSummary run = RunPartitionScenario(scenario, options.partitioner.incremental);
+    if (!options.trace_path.empty()) {
+      if (const Status s = WriteTraceCsv(run, options.trace_path); !s.ok()) return ReportError(s);
+    }
+    const nlohmann::json result = ToJson(run, options);
     if (options.common.json) {
       PrintJson(result);
     } else {
@@ -135,6 +137,8 @@ void AddPartitionCommand(CLI::App* app, int* exit_code) {
       ->check(CLI::IsMember(partition::PartitionMethodNames()))
       ->capture_default_str();
   AddPartitionerOptions(command, &options->partitioner);
+  command->add_option(
+      "--trace", options->trace_path, "Write the metrics after every keyframe to this CSV file");
   command
       ->add_option("--length-ratio",
                    options->partitioner.scenario.length_ratio,

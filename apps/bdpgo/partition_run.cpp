@@ -5,12 +5,31 @@
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/partition/connectivity_fixer.hpp>
 
+#include "table.hpp"
+
 namespace bdpgo::cli {
 
 namespace {
 
 double MsPerKeyframe(double seconds, std::size_t keyframes) {
   return 1e3 * seconds / static_cast<double>(std::max<std::size_t>(1, keyframes));
+}
+
+// The yardstick: METIS from scratch on the final graph, the median of five calls (one call on a
+// graph this small varies by up to 2× on a busy machine).
+double MetisFromScratchMs(const Adjacency& graph, std::size_t num_parts) {
+  partition::RepartitionOptions metis;
+  metis.backend = partition::RepartitionBackend::kMetis;
+  const auto repartitioner = partition::CreateRepartitioner(metis);
+  const std::vector<partition::PartId> no_labels(graph.offsets.size() - 1, partition::kNoPart);
+  std::vector<double> ms;
+  for (int i = 0; i < 5; ++i) {
+    const Stopwatch watch;
+    [[maybe_unused]] const auto scratch = repartitioner->Repartition(graph, no_labels, num_parts);
+    ms.push_back(1e3 * watch.ElapsedSeconds());
+  }
+  std::nth_element(ms.begin(), ms.begin() + 2, ms.end());
+  return ms[2];
 }
 
 }  // namespace
@@ -31,6 +50,26 @@ double RunSummary::MigrationsPerRepartition() const {
   return statistics.repartitions == 0 ? 0.0
                                       : static_cast<double>(statistics.migrations) /
                                             static_cast<double>(statistics.repartitions);
+}
+
+Status WriteTraceCsv(const RunSummary& run, const std::string& path) {
+  Table table({{"keyframes", "keyframes"},
+               {"repartitions", "repartitions"},
+               {"imbalance", "imbalance"},
+               {"cut", "cut"},
+               {"volume", "volume"},
+               {"largest part", "largest_part"},
+               {"smallest part", "smallest_part"}});
+  for (const TraceStep& step : run.trace) {
+    table.AddRow({step.keyframes,
+                  step.repartitions,
+                  step.metrics.imbalance,
+                  step.metrics.cut,
+                  step.metrics.volume,
+                  step.metrics.largest_part,
+                  step.metrics.smallest_part});
+  }
+  return table.WriteCsv(path);
 }
 
 template <int D>
@@ -54,6 +93,7 @@ RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
     run.imbalance += m.imbalance;
     run.cut += m.cut;
     run.volume += m.volume;
+    run.trace.push_back({k + 1, partitioner.statistics().repartitions, m});
   }
   const auto steps = static_cast<double>(scenario.stream.size());
   run.imbalance /= steps;
@@ -70,15 +110,7 @@ RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
       partition::ConnectParts(scenario.graph, partition::Partition(options.num_parts, labels))
           .size();
   run.added_odometry_edges = scenario.added_odometry_edges;
-  // The yardstick: one METIS partition of the final graph from scratch.
-  partition::RepartitionOptions metis;
-  metis.backend = partition::RepartitionBackend::kMetis;
-  const Stopwatch watch;
-  [[maybe_unused]] const auto scratch = partition::CreateRepartitioner(metis)->Repartition(
-      final_graph,
-      std::vector<partition::PartId>(labels.size(), partition::kNoPart),
-      options.num_parts);
-  run.metis_full_ms = 1e3 * watch.ElapsedSeconds();
+  run.metis_full_ms = MetisFromScratchMs(final_graph, options.num_parts);
   return run;
 }
 

@@ -1,53 +1,80 @@
 #include "partitioner_options.hpp"
 
-namespace bdpgo::cli {
+#include <fmt/format.h>
 
+namespace bdpgo::cli {
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
+  partition::IncrementalOptions& o = options->incremental;
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
       ->capture_default_str();
   command->add_option("--seed", options->scenario.seed, "Seed of the scenario and the partitioners")
       ->capture_default_str();
-  command->add_option("--backend", options->backend, "Repartitioning backend")
-      ->check(CLI::IsMember(partition::RepartitionBackendNames()))
+  CLI::Option* paper = command->add_flag(
+      "--paper-rule",
+      options->paper_rule,
+      "The paper's rule: repartition every 100 keyframes only, FENNEL nu 1.1 on the expected "
+      "count, Scotch");
+  command
+      ->add_option(
+          "--backend", options->backend, "Repartitioning backend [ura-pick; paper: scotch]")
+      ->check(CLI::IsMember(partition::RepartitionBackendNames()));
+  const std::vector<CLI::Option*> tuning = {
+      command
+          ->add_option("--interval", o.repartition_interval, "Keyframes between repartitions (dn)")
+          ->capture_default_str(),
+      command
+          ->add_option("--growth-trigger",
+                       o.growth_trigger,
+                       "Also repartition when the graph grew by this fraction (0: off)")
+          ->capture_default_str(),
+      command->add_option("--fennel-nu", o.fennel.nu, "FENNEL load limit: parts fill up at nu*n/k")
+          ->capture_default_str(),
+      command
+          ->add_option("--fennel-max-imbalance",
+                       o.fennel.max_imbalance,
+                       "FENNEL also fills a part up at this multiple of the smallest (0: off)")
+          ->capture_default_str(),
+      command
+          ->add_option("--fennel-capacity",
+                       options->fennel_capacity,
+                       "Count FENNEL's load limit from the vertices placed so far or the expected "
+                       "count [current]")
+          ->check(CLI::IsMember({"current", "expected"})),
+  };
+  for (CLI::Option* option : tuning) option->excludes(paper);
+  command->add_option("--migration-cost", o.repartition.migration_cost, "em, in cut edges per move")
       ->capture_default_str();
   command
-      ->add_option("--interval",
-                   options->incremental.repartition_interval,
-                   "Keyframes between repartitions (dn)")
-      ->capture_default_str();
-  command
-      ->add_option("--growth-trigger",
-                   options->incremental.growth_trigger,
-                   "Also repartition when the graph grew by this fraction (0: off)")
-      ->capture_default_str();
-  command
-      ->add_option("--fennel-nu",
-                   options->incremental.fennel.nu,
-                   "FENNEL load limit: parts fill up at nu*n/k")
-      ->capture_default_str();
-  command->add_flag("--current-capacity",
-                    options->incremental.fennel.capacity_from_current_size,
-                    "FENNEL load limit from the vertices placed so far, not the expected count");
-  command
-      ->add_option("--migration-cost",
-                   options->incremental.repartition.migration_cost,
-                   "em, in cut edges per move")
-      ->capture_default_str();
-  command
-      ->add_option("--tolerance",
-                   options->incremental.repartition.imbalance_tolerance,
-                   "Repartition imbalance tolerance")
+      ->add_option(
+          "--tolerance", o.repartition.imbalance_tolerance, "Repartition imbalance tolerance")
       ->capture_default_str();
 }
 
 Status FinishPartitionerOptions(PartitionerOptions* options) {
-  const bool known =
-      partition::FromString(options->backend, &options->incremental.repartition.backend);
-  BDPGO_ASSERT(known, "the parser checks the choices");
-  options->incremental.num_parts = static_cast<std::size_t>(std::max(options->scenario.robots, 0));
-  options->incremental.repartition.seed = options->scenario.seed;
+  partition::IncrementalOptions& o = options->incremental;
+  if (options->paper_rule) {
+    // Keep what the paper rule leaves open: the method and the repartition costs.
+    partition::IncrementalOptions rule = partition::IncrementalOptions::PaperRule(o.method);
+    rule.repartition.migration_cost = o.repartition.migration_cost;
+    rule.repartition.imbalance_tolerance = o.repartition.imbalance_tolerance;
+    o = rule;
+  }
+  if (!options->backend.empty()) {
+    const bool known = partition::FromString(options->backend, &o.repartition.backend);
+    BDPGO_ASSERT(known, "the parser checks the choices");
+  }
+  if (!options->fennel_capacity.empty())
+    o.fennel.capacity_from_current_size = options->fennel_capacity == "current";
+  o.num_parts = static_cast<std::size_t>(std::max(options->scenario.robots, 0));
+  o.repartition.seed = options->scenario.seed;
   BDPGO_RETURN_IF_ERROR(options->scenario.Validate());
-  return options->incremental.Validate();
+  return o.Validate();
+}
+
+std::string BackendName(const partition::IncrementalOptions& options) {
+  return options.method == partition::PartitionMethod::kMetis
+             ? "metis"
+             : partition::ToString(options.repartition.backend);
 }
 
 }  // namespace bdpgo::cli

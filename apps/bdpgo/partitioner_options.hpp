@@ -14,15 +14,21 @@ namespace bdpgo::cli {
 struct PartitionerOptions {
   sim::ScenarioOptions scenario;
   partition::IncrementalOptions incremental;
-  std::string backend = "scotch";
+  bool paper_rule = false;      // start from IncrementalOptions::PaperRule
+  std::string backend;          // empty: the default of the rule
+  std::string fennel_capacity;  // "current", "expected" or empty: the default of the rule
 };
 
-// --robots, --seed, --backend, --interval, --growth-trigger, --fennel-nu, --current-capacity,
-// --migration-cost, --tolerance.
+// --robots, --seed, --paper-rule, --backend, --interval, --growth-trigger, --fennel-nu,
+// --fennel-max-imbalance, --fennel-capacity, --migration-cost, --tolerance. --paper-rule
+// excludes the options that tune bdpgo's rule (interval, growth trigger, FENNEL).
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 
-// Completes the incremental options from the parsed ones (parts = robots, the backend, the seed)
-// and validates both sets.
+// Completes the incremental options from the parsed ones (the rule, parts = robots, the backend,
+// the seed) and validates both sets. The method must be set before.
 Status FinishPartitionerOptions(PartitionerOptions* options);
+
+// The backend that runs, by name ("metis" for the metis method).
+std::string BackendName(const partition::IncrementalOptions& options);
 
 }  // namespace bdpgo::cli

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -24,6 +25,10 @@ Status FennelOptions::Validate() const {
   }
   if (!(nu >= 1.0) || !std::isfinite(nu)) {
     return Status::InvalidArgument(fmt::format("fennel nu = {:g} must be >= 1", nu));
+  }
+  if (!(max_imbalance == 0.0 || (max_imbalance >= 1.0 && std::isfinite(max_imbalance)))) {
+    return Status::InvalidArgument(
+        fmt::format("fennel max_imbalance = {:g} must be 0 (off) or >= 1", max_imbalance));
   }
   return Status::Ok();
 }
@@ -72,6 +77,16 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
   const std::size_t cap = options_.capacity_from_current_size
                               ? LoadLimit(options_.nu, placed + 1.0, num_parts_)
                               : capacity();
+  std::size_t smallest_size = std::numeric_limits<std::size_t>::max();
+  for (PartId p = 0; p < num_parts_; ++p) {
+    if (eligible.empty() || eligible[p]) smallest_size = std::min(smallest_size, sizes[p]);
+  }
+  const auto full = [&](PartId p) {
+    if (sizes[p] >= cap) return true;
+    return options_.max_imbalance > 0.0 &&
+           static_cast<double>(sizes[p] + 1) >
+               options_.max_imbalance * static_cast<double>(smallest_size);
+  };
   PartId best = kNoPart;
   double best_score = 0.0;
   PartId smallest = kNoPart;  // the fallback when every eligible part is full
@@ -84,7 +99,7 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
   for (PartId p = 0; p < num_parts_; ++p) {
     if (!eligible.empty() && !eligible[p]) continue;
     if (smallest == kNoPart || sizes[p] < sizes[smallest]) smallest = p;
-    if (sizes[p] >= cap) continue;
+    if (full(p)) continue;
     const double penalty =
         a * options_.gamma * std::pow(static_cast<double>(sizes[p]), options_.gamma - 1.0);
     const double score = static_cast<double>(neighbours_in[p]) - penalty;

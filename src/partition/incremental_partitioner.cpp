@@ -30,6 +30,16 @@ bool FromString(std::string_view name, PartitionMethod* method) {
 }
 std::vector<std::string> PartitionMethodNames() { return AllNames(kMethodNames); }
 
+IncrementalOptions IncrementalOptions::PaperRule(PartitionMethod method) {
+  IncrementalOptions options;
+  options.method = method;
+  options.repartition_interval = 100;
+  options.growth_trigger = 0.0;
+  options.fennel = FennelOptions{};
+  options.repartition.backend = RepartitionBackend::kScotch;
+  return options;
+}
+
 Status IncrementalOptions::Validate() const {
   if (num_parts < 1 || num_parts > KeyframeId::kMaxRobot + 1) {
     return Status::InvalidArgument(fmt::format("num_parts = {} must be in [1, 256]", num_parts));
@@ -59,9 +69,10 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
     BDPGO_ASSERT(w <= v, "edges arrive with their later keyframe");
     if (w == v) continue;
     auto& mine = neighbours_[v];
-    if (std::find(mine.begin(), mine.end(), w) != mine.end()) continue;
-    mine.push_back(w);
-    neighbours_[w].push_back(v);
+    const auto at = std::lower_bound(mine.begin(), mine.end(), w);
+    if (at != mine.end() && *at == w) continue;
+    mine.insert(at, w);
+    neighbours_[w].push_back(v);  // v is the newest vertex: the list stays sorted
   }
   statistics_.edges += neighbours.size();
   ++statistics_.keyframes;
@@ -115,10 +126,9 @@ Adjacency IncrementalPartitioner::CurrentAdjacency() const {
   Adjacency adjacency;
   adjacency.offsets.reserve(neighbours_.size() + 1);
   adjacency.offsets.push_back(0);
+  adjacency.targets.reserve(2 * statistics_.edges);
   for (const auto& list : neighbours_) {
-    std::vector<VertexIndex> sorted = list;
-    std::sort(sorted.begin(), sorted.end());
-    adjacency.targets.insert(adjacency.targets.end(), sorted.begin(), sorted.end());
+    adjacency.targets.insert(adjacency.targets.end(), list.begin(), list.end());
     adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
   }
   return adjacency;

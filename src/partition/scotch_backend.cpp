@@ -16,7 +16,9 @@ namespace {
 static_assert(sizeof(SCOTCH_Num) == sizeof(std::int32_t), "bdpgo links the int32 Scotch");
 
 // Scotch's own QUALITY|BALANCE mapping template, coarsening to 20·k vertices, with the trailing
-// x{}f{} pass that makes the balance exact.
+// x{}f{} pass that makes the balance exact. The band diffusion while uncoarsening runs 10 passes
+// instead of the template's 40: on the six benchmark scenarios the cut and migrations were the
+// same and a repartition 25–30 % faster.
 std::string MultilevelStrategy(std::size_t num_parts, double balance) {
   const std::size_t vert = 20 * num_parts;
   const std::string b = fmt::format("{:g}", balance);
@@ -26,7 +28,7 @@ std::string MultilevelStrategy(std::size_t num_parts, double balance) {
       "org=f{{bal={0},move=120}}}}}}",
       b);
   return fmt::format(
-      "m{{vert={1},low=r{{job=t,map=t,poli=S,bal={0},sep={2}|{2}}},asc=b{{bnd=d{{pass=40}}f{{bal={"
+      "m{{vert={1},low=r{{job=t,map=t,poli=S,bal={0},sep={2}|{2}}},asc=b{{bnd=d{{pass=10}}f{{bal={"
       "0},move=200}},"
       "org=f{{bal={0},move=200}}}}}}x{{bal={0}}}f{{bal={0},move=200}}",
       b,

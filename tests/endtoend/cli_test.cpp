@@ -3,7 +3,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -234,13 +236,46 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   EXPECT_EQ(p["keyframes"], 800);
   EXPECT_GT(b["imbalance"].get<double>(), 5.0);
   EXPECT_LT(p["imbalance"].get<double>(), b["imbalance"].get<double>());
-  EXPECT_EQ(p["repartitions"], 8);
+  EXPECT_EQ(p["backend"], "ura-pick");
+  // The paper's rule repartitions every 100 keyframes only; bdpgo's rule more often, and more
+  // evenly balanced.
+  const CliRun paper_run = Run("partition " + graph + " --paper-rule --json");
+  ASSERT_EQ(paper_run.exit_code, 0) << paper_run.err;
+  const auto paper = nlohmann::json::parse(paper_run.out);
+  EXPECT_EQ(paper["repartitions"], 8);
+  EXPECT_EQ(paper["backend"], "scotch");
+  EXPECT_GT(p["repartitions"].get<int>(), 16);
+  EXPECT_LT(p["imbalance"].get<double>(), paper["imbalance"].get<double>());
+  EXPECT_EQ(Run("partition " + graph + " --paper-rule --interval 10").exit_code, 2);
+  // The trace: a header and one line per keyframe, whose mean imbalance is the reported one.
+  const std::string trace = (dir_ / "trace.csv").string();
+  ASSERT_EQ(Run("partition " + graph + " --trace " + trace).exit_code, 0);
+  std::istringstream lines(ReadAll(trace));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "keyframes,repartitions,imbalance,cut,volume,largest_part,smallest_part");
+  double imbalance_sum = 0.0;
+  int steps = 0;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 7u) << line;
+    EXPECT_EQ(std::stoi(cells[0]), ++steps);
+    imbalance_sum += std::stod(cells[2]);
+  }
+  EXPECT_EQ(steps, 800);
+  EXPECT_NEAR(imbalance_sum / steps, p["imbalance"].get<double>(), 1e-9);
+  const CliRun unwritable =
+      Run("partition " + graph + " --trace " + (dir_ / "no" / "t.csv").string());
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_NE(unwritable.err.find("cannot open"), std::string::npos) << unwritable.err;
   EXPECT_EQ(Run("partition " + graph + " --method magic").exit_code, 2);
   EXPECT_EQ(Run("partition " + graph + " --robots 0").exit_code, 2);
 }
 
 TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
-  const CliRun run = Run("bench partition --grid-side 6 --json --csv " +
+  const CliRun run = Run("bench partition --grid-side 6 --seeds 2 --json --csv " +
                          (dir_ / "t1.csv").string() + " --data-dir " + dir_.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
@@ -252,7 +287,11 @@ TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
   EXPECT_LT(json["rows"][2]["imbalance"].get<double>(), json["rows"][0]["imbalance"].get<double>());
   const std::string csv = ReadAll(dir_ / "t1.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
-  EXPECT_NE(run.err.find("[4/4] Grid metis"), std::string::npos) << run.err;
+  EXPECT_EQ(json["seeds"], nlohmann::json::array({1, 2}));
+  EXPECT_GE(json["rows"][2]["worst_imbalance"].get<double>(),
+            json["rows"][2]["imbalance"].get<double>());
+  EXPECT_NE(run.err.find("[8/8] Grid metis seed 2"), std::string::npos) << run.err;
+  EXPECT_EQ(Run("bench partition --seeds 0 --data-dir " + dir_.string()).exit_code, 2);
 }
 
 TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {

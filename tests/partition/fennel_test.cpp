@@ -40,6 +40,25 @@ TEST(FennelTest, FullPartsAreSkipped) {
   EXPECT_EQ(fennel.Choose(std::vector<PartId>{0}, std::vector<std::size_t>{7, 5, 6}), 1u);
 }
 
+TEST(FennelTest, MaxImbalanceFillsPartsUpRelativeToTheSmallest) {
+  FennelOptions options;
+  options.max_imbalance = 1.25;
+  Fennel fennel(3, options);
+  fennel.SetExpectedSize(12, 18);
+  // Sizes 5, 4, 4: part 0 is at the load limit, so part 1 (its neighbours) takes it.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 1}, std::vector<std::size_t>{5, 4, 4}), 1u);
+  // Sizes 4, 5, 4 with a limit of 5 not reached by part 0: 4 + 1 = 5 ≤ 1.25 · 4, part 0 may grow.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 0, 0}, std::vector<std::size_t>{4, 5, 4}), 0u);
+  // Sizes 4, 4, 3: 4 + 1 > 1.25 · 3, so parts 0 and 1 are full whatever their neighbours.
+  EXPECT_EQ(fennel.Choose(std::vector<PartId>{0, 0, 0, 1}, std::vector<std::size_t>{4, 4, 3}), 2u);
+  // Off (0), the same call follows the neighbours.
+  EXPECT_EQ(
+      SmallExample().Choose(std::vector<PartId>{0, 0, 0, 1}, std::vector<std::size_t>{4, 4, 3}),
+      0u);
+  options.max_imbalance = 0.5;
+  EXPECT_FALSE(options.Validate().ok());
+}
+
 TEST(FennelTest, TiesGoToTheSmallerPartThenTheLowerLabel) {
   const Fennel fennel = SmallExample();
   // Parts 1 and 2 both score 1 − 1.125 at equal sizes: the lower label.

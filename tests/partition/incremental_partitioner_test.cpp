@@ -31,10 +31,8 @@ Stream GridStream() {
 }
 
 IncrementalPartitioner StreamThrough(const Stream& stream,
-                                     PartitionMethod method,
+                                     IncrementalOptions options,
                                      std::vector<RobotId> robot_of = {}) {
-  IncrementalOptions options;
-  options.method = method;
   options.num_parts = stream.robots;
   IncrementalPartitioner partitioner(options);
   for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
@@ -46,7 +44,8 @@ IncrementalPartitioner StreamThrough(const Stream& stream,
 
 TEST(IncrementalPartitionerTest, BaselineKeepsEveryKeyframeWithItsRobot) {
   const Stream stream = GridStream();
-  const IncrementalPartitioner p = StreamThrough(stream, PartitionMethod::kBaseline);
+  const IncrementalPartitioner p =
+      StreamThrough(stream, IncrementalOptions::PaperRule(PartitionMethod::kBaseline));
   for (VertexIndex v = 0; v < stream.neighbours.size(); ++v)
     EXPECT_EQ(p.partition().part(v), v % 4);
   EXPECT_EQ(p.statistics().repartitions, 0u);
@@ -57,7 +56,7 @@ TEST(IncrementalPartitionerTest, RepartitionsEveryDnKeyframes) {
   const Stream stream = GridStream();
   for (PartitionMethod method :
        {PartitionMethod::kNoFennel, PartitionMethod::kProposed, PartitionMethod::kMetis}) {
-    const IncrementalPartitioner p = StreamThrough(stream, method);
+    const IncrementalPartitioner p = StreamThrough(stream, IncrementalOptions::PaperRule(method));
     EXPECT_EQ(p.statistics().repartitions, 10u) << ToString(method);
     // The run ends on a repartition (1000 = 10 · 100): the tolerance of 3 % holds.
     const PartitionMetrics m = ComputeMetrics(p.CurrentAdjacency(), p.partition());
@@ -72,9 +71,9 @@ TEST(IncrementalPartitionerTest, ProposedBeatsBaselineOnUnevenRobots) {
   for (VertexIndex v = 0; v < stream.neighbours.size(); ++v)
     robot_of.push_back(v % 20 < 17 ? 0 : 1 + v % 3);
   const IncrementalPartitioner baseline =
-      StreamThrough(stream, PartitionMethod::kBaseline, robot_of);
+      StreamThrough(stream, IncrementalOptions::PaperRule(PartitionMethod::kBaseline), robot_of);
   const IncrementalPartitioner proposed =
-      StreamThrough(stream, PartitionMethod::kProposed, robot_of);
+      StreamThrough(stream, IncrementalOptions::PaperRule(PartitionMethod::kProposed), robot_of);
   const PartitionMetrics b = ComputeMetrics(baseline.CurrentAdjacency(), baseline.partition());
   const PartitionMetrics p = ComputeMetrics(proposed.CurrentAdjacency(), proposed.partition());
   EXPECT_GT(b.imbalance, 5.0);
@@ -85,7 +84,7 @@ TEST(IncrementalPartitionerTest, ProposedBeatsBaselineOnUnevenRobots) {
 
 TEST(IncrementalPartitionerTest, FennelKeepsPartsUnderTheCapBetweenRepartitions) {
   const Stream stream = GridStream();
-  IncrementalOptions options;
+  IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);
   options.num_parts = 4;
   options.repartition_interval = 1000000;  // never: FENNEL alone
   IncrementalPartitioner p(options);
@@ -100,7 +99,7 @@ TEST(IncrementalPartitionerTest, FennelKeepsPartsUnderTheCapBetweenRepartitions)
 
 TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {
   const Stream stream = GridStream();
-  IncrementalOptions options;
+  IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);
   options.num_parts = 4;
   options.growth_trigger = 0.1;
   IncrementalPartitioner p(options);
@@ -124,7 +123,7 @@ TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSm
 
 TEST(IncrementalPartitionerTest, CurrentSizeCapacityKeepsEveryPartNearTheMean) {
   const Stream stream = GridStream();
-  IncrementalOptions options;
+  IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);
   options.num_parts = 4;
   options.repartition_interval = 1000000;
   options.fennel.capacity_from_current_size = true;
@@ -136,6 +135,39 @@ TEST(IncrementalPartitionerTest, CurrentSizeCapacityKeepsEveryPartNearTheMean) {
     ASSERT_LE(static_cast<double>(*std::max_element(sizes.begin(), sizes.end())), limit)
         << "keyframe " << v;
   }
+}
+
+TEST(IncrementalPartitionerTest, DefaultRuleKeepsTheImbalanceLowerThanThePapersRule) {
+  // One robot makes everything, so only the partitioner spreads the keyframes.
+  const Stream stream = GridStream();
+  const auto worst_imbalance_after_200 = [&](IncrementalOptions options) {
+    options.num_parts = 4;
+    IncrementalPartitioner p(options);
+    double worst = 0.0;
+    for (VertexIndex v = 0; v < stream.neighbours.size(); ++v) {
+      p.AddKeyframe(0, stream.neighbours[v]);
+      if (v >= 200)
+        worst = std::max(worst, ComputeMetrics(p.CurrentAdjacency(), p.partition()).imbalance);
+    }
+    return worst;
+  };
+  const double ours = worst_imbalance_after_200(IncrementalOptions{});
+  const double paper =
+      worst_imbalance_after_200(IncrementalOptions::PaperRule(PartitionMethod::kProposed));
+  EXPECT_LE(ours, 1.10);
+  EXPECT_LT(ours, paper);
+}
+
+TEST(IncrementalPartitionerTest, PaperRuleIsThePapersFixedInterval) {
+  const IncrementalOptions paper = IncrementalOptions::PaperRule(PartitionMethod::kNoFennel);
+  EXPECT_EQ(paper.method, PartitionMethod::kNoFennel);
+  EXPECT_EQ(paper.repartition_interval, 100u);
+  EXPECT_EQ(paper.growth_trigger, 0.0);
+  EXPECT_EQ(paper.fennel.nu, 1.1);
+  EXPECT_FALSE(paper.fennel.capacity_from_current_size);
+  EXPECT_EQ(paper.fennel.max_imbalance, 0.0);
+  EXPECT_EQ(paper.repartition.backend, RepartitionBackend::kScotch);
+  EXPECT_TRUE(paper.Validate().ok());
 }
 
 TEST(IncrementalPartitionerTest, OptionsAreValidated) {

@@ -22,6 +22,9 @@ struct FennelOptions {
   // expected n_v. The paper uses the expected count, which lets parts drift up to ν·(|V| + dn)/k
   // between repartitions; the current count keeps them within ν of the mean at every step.
   bool capacity_from_current_size = false;
+  // Also treat a part as full when one more vertex would take it beyond this multiple of the
+  // smallest part, which bounds λ_imb between repartitions; 0 turns it off, else ≥ 1.
+  double max_imbalance = 0.0;
   [[nodiscard]] Status Validate() const;
 };
 

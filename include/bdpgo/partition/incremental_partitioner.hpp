@@ -29,16 +29,23 @@ const char* ToString(PartitionMethod method);
 bool FromString(std::string_view name, PartitionMethod* method);
 std::vector<std::string> PartitionMethodNames();
 
+// The defaults are bdpgo's: chosen on the six benchmark datasets (docs/partition.md) to keep
+// λ_imb under 1.10 with a lower cut than the paper's rule, within 5 % of a METIS-from-scratch per
+// keyframe. PaperRule() gives the paper's exact rule.
 struct IncrementalOptions {
   PartitionMethod method = PartitionMethod::kProposed;
-  std::size_t num_parts = 10;              // robots, ≥ 1
-  std::size_t repartition_interval = 100;  // dn, keyframes between repartitions, ≥ 1
+  std::size_t num_parts = 10;             // robots, ≥ 1
+  std::size_t repartition_interval = 50;  // dn, keyframes between repartitions, ≥ 1
   // Also repartition once the graph has grown by this fraction since the last repartition (and by
   // at least num_parts keyframes). While the graph is small this comes long before dn keyframes,
   // and the repartitions then cost little; 0 turns it off (the paper's fixed dn). In [0, 10].
-  double growth_trigger = 0.0;
-  FennelOptions fennel;
-  RepartitionOptions repartition;  // its backend is ignored by the metis method
+  double growth_trigger = 0.05;
+  FennelOptions fennel = {.nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
+  RepartitionOptions repartition = {.backend = RepartitionBackend::kUraPick};  // metis: ignored
+
+  // The paper's rule: a repartition every dn = 100 keyframes only, FENNEL's load limit
+  // ⌈1.1·n_v/k⌉ from the expected count, Scotch graphRepart.
+  static IncrementalOptions PaperRule(PartitionMethod method);
   [[nodiscard]] Status Validate() const;
 };
 
@@ -75,7 +82,7 @@ class IncrementalPartitioner {
   Partition partition_;
   Fennel fennel_;
   std::unique_ptr<Repartitioner> repartitioner_;
-  std::vector<std::vector<VertexIndex>> neighbours_;
+  std::vector<std::vector<VertexIndex>> neighbours_;  // sorted, distinct
   std::size_t since_repartition_ = 0;
   bool repartitioned_ = false;
   IncrementalStatistics statistics_;
