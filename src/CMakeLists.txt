@@ -19,8 +19,10 @@ bdpgo_add_module(partition
 target_link_libraries(bdpgo_partition PRIVATE METIS::METIS SCOTCH::SCOTCH)
 
 bdpgo_add_module(solver
-  SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/fill_reducing_ordering.cpp
-          solver/pose_problem.cpp solver/summary.cpp solver/trajectory_error.cpp
+  SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/dgs.cpp
+          solver/dgs_robot.cpp solver/fill_reducing_ordering.cpp solver/pose_problem.cpp
+          solver/robot_problem.cpp solver/round_timer.cpp solver/summary.cpp
+          solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)
 target_link_libraries(bdpgo_solver PRIVATE METIS::METIS)
 

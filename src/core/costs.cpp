@@ -22,7 +22,19 @@ RotationMatrix<3> Generator<3>(int k) {
   return Hat(Eigen::Vector3d::Unit(k));
 }
 
+RotationMatrix<2> RotationExp(const Eigen::Matrix<double, 1, 1>& w) { return Rotation2(w(0)); }
+RotationMatrix<3> RotationExp(const Eigen::Vector3d& w) { return So3Exp(w); }
+
 }  // namespace
+
+template <int D>
+Pose<D> ApplyChordalIncrement(const Pose<D>& pose, const Tangent<D>& delta) {
+  const Eigen::Matrix<double, kRotationDim<D>, 1> w = delta.template tail<kRotationDim<D>>();
+  return Pose<D>(pose.rotation() * RotationExp(w), pose.translation() + delta.template head<D>());
+}
+
+template Pose<2> ApplyChordalIncrement<2>(const Pose<2>&, const Tangent<2>&);
+template Pose<3> ApplyChordalIncrement<3>(const Pose<3>&, const Tangent<3>&);
 
 template <>
 ChordalWeight SeSyncWeight<2>(const Information<2>& information) {

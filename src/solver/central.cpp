@@ -25,11 +25,6 @@ constexpr EnumNames<InitializationType, 2> kInitializationNames = {{
     {InitializationType::kFile, "file"},
 }};
 
-template <int D>
-Costs Evaluate(const PoseGraph<D>& graph, const std::vector<Pose<D>>& poses) {
-  return {Chi2Cost<D>(graph, poses), ChordalCost<D>(graph, poses, ChordalWeighting::kSeSync)};
-}
-
 TerminationType FromCeres(ceres::TerminationType type) {
   switch (type) {
     case ceres::CONVERGENCE:
@@ -119,7 +114,7 @@ Result<Summary> SolveCentral(PoseGraph<D>* graph, const CentralOptions& options)
   summary.cost = ToString(options.cost);
   summary.initialization = ToString(options.initialization);
   std::vector<Pose<D>> start = graph->Poses();
-  summary.input = Evaluate(*graph, start);
+  summary.input = EvaluateCosts<D>(*graph, start);
 
   if (options.initialization == InitializationType::kChordal) {
     const Stopwatch watch;
@@ -128,7 +123,7 @@ Result<Summary> SolveCentral(PoseGraph<D>* graph, const CentralOptions& options)
     start = std::move(initialized).value();
     summary.initialization_time_s = watch.ElapsedSeconds();
   }
-  summary.initial = Evaluate(*graph, start);
+  summary.initial = EvaluateCosts<D>(*graph, start);
 
   if (graph->num_edges() == 0) {
     summary.termination = TerminationType::kConverged;
@@ -142,7 +137,7 @@ Result<Summary> SolveCentral(PoseGraph<D>* graph, const CentralOptions& options)
   RunLevenbergMarquardt(options, BuildAdjacency(*graph), &problem, &summary);
   const std::vector<Pose<D>> solution = problem.Poses();
   if (!summary.IsSolutionUsable()) return summary;  // the graph keeps its input values
-  summary.final = Evaluate(*graph, solution);
+  summary.final = EvaluateCosts<D>(*graph, solution);
   graph->SetPoses(solution);
   return summary;
 }

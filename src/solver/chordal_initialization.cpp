@@ -3,11 +3,14 @@
 
 #include <bdpgo/solver/chordal_initialization.hpp>
 
+#include "solver/sparse_blocks.hpp"
+
 namespace bdpgo::solver {
 namespace {
 
-using SparseMatrix = Eigen::SparseMatrix<double>;
-using Triplets = std::vector<Eigen::Triplet<double>>;
+using detail::AddBlock;
+using detail::SparseMatrix;
+using detail::Triplets;
 
 // Dense positions of the free (non-anchor) vertices in the linear systems.
 struct Unknowns {
@@ -22,14 +25,6 @@ Unknowns NumberUnknowns(const std::vector<bool>& anchors) {
     if (!anchors[v]) u.slot[v] = u.count++;
   }
   return u;
-}
-
-void AddBlock(Triplets* triplets, int row, int col, const Eigen::MatrixXd& block) {
-  for (int r = 0; r < block.rows(); ++r) {
-    for (int c = 0; c < block.cols(); ++c) {
-      if (block(r, c) != 0.0) triplets->emplace_back(row + r, col + c, block(r, c));
-    }
-  }
 }
 
 Result<Eigen::MatrixXd> SolveNormalEquations(int size,
@@ -62,11 +57,11 @@ Result<std::vector<RotationMatrix<D>>> EstimateRotations(const PoseGraph<D>& gra
     const int si = unknowns.slot[e.from];
     const int sj = unknowns.slot[e.to];
     // Residual x_j − R̃ᵀ x_i.
-    if (si >= 0) AddBlock(&triplets, D * si, D * si, kappa * identity);
-    if (sj >= 0) AddBlock(&triplets, D * sj, D * sj, kappa * identity);
+    if (si >= 0) AddBlock(&triplets, D * si, D * si, (kappa * identity).eval());
+    if (sj >= 0) AddBlock(&triplets, D * sj, D * sj, (kappa * identity).eval());
     if (si >= 0 && sj >= 0) {
-      AddBlock(&triplets, D * si, D * sj, -kappa * rm);
-      AddBlock(&triplets, D * sj, D * si, -kappa * rm.transpose());
+      AddBlock(&triplets, D * si, D * sj, (-kappa * rm).eval());
+      AddBlock(&triplets, D * sj, D * si, (-kappa * rm.transpose()).eval());
     } else if (si >= 0) {
       rhs.middleRows<D>(D * si) += kappa * rm * graph.vertex(e.to).pose.rotation().transpose();
     } else if (sj >= 0) {

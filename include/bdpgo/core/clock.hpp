@@ -47,4 +47,16 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+// Measures the CPU time the calling thread spends in a scope of work: what a robot's processor
+// would spend on it, unaffected by other threads and processes sharing the machine.
+class ThreadCpuStopwatch {
+ public:
+  ThreadCpuStopwatch() : start_(ThreadCpuSeconds()) {}
+  [[nodiscard]] double ElapsedSeconds() const { return ThreadCpuSeconds() - start_; }
+  [[nodiscard]] static double ThreadCpuSeconds();
+
+ private:
+  double start_;
+};
+
 }  // namespace bdpgo

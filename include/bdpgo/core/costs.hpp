@@ -52,6 +52,11 @@ ChordalResidualVector<D> ChordalResidual(const Pose<D>& pose_i,
                                          ChordalJacobian<D>* jacobian_i = nullptr,
                                          ChordalJacobian<D>* jacobian_j = nullptr);
 
+// The perturbation of ChordalResidual's Jacobians applied to a pose: R·Exp(δθ), t + δt, with
+// δ = [δt; δθ].
+template <int D>
+Pose<D> ApplyChordalIncrement(const Pose<D>& pose, const Tangent<D>& delta);
+
 // g2o's error vector e for one edge (see the file comment).
 template <int D>
 Tangent<D> Chi2Error(const Pose<D>& pose_i, const Pose<D>& pose_j, const Pose<D>& measurement);

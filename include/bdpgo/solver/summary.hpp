@@ -1,8 +1,12 @@
 // What every solve reports. The CLI and the benchmarks print or serialize this and nothing else.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
 
 namespace bdpgo::solver {
 
@@ -13,10 +17,35 @@ enum class TerminationType {
 };
 const char* ToString(TerminationType type);
 
-// Both cost units of a set of poses (see core/costs.hpp).
+// The cost units of a set of poses (see core/costs.hpp and docs/costs.md).
 struct Costs {
   double chi2 = 0.0;     // g2o χ², Σ eᵀΩe
   double chordal = 0.0;  // chordal F with SE-Sync weights
+  // ½ · the chordal F with unit weights: the "error" distributed-mapper's DGS prints, and so the
+  // unit of the paper's Table II.
+  double dgs = 0.0;
+};
+
+template <int D>
+Costs EvaluateCosts(const PoseGraph<D>& graph, std::span<const Pose<D>> poses);
+
+// What a distributed solve adds to the Summary. Times are CPU seconds of the robots' own work.
+struct DistributedStatistics {
+  std::size_t robots = 0;
+  std::vector<double> robot_time_s;   // per robot, summed over the run
+  std::vector<int> robot_iterations;  // per robot: local steps taken
+  // DGS: Σ over sweeps of the slowest robot's time in that sweep, the time a swarm whose robots
+  // compute in parallel would take. ASAPP: the simulated time the run lasted.
+  double critical_path_s = 0.0;
+  int rotation_iterations = 0;       // DGS sweeps of stage 1
+  int pose_iterations = 0;           // DGS sweeps of stage 2
+  std::size_t comm_bytes = 0;        // 32 bytes per pose sent, as in the paper's scripts
+  std::size_t additional_edges = 0;  // of the connectivity fix the graph went through
+
+  // Σ_i t_i / (n · max_i t_i): 1 when every robot works as long as the busiest.
+  [[nodiscard]] double Utilization() const;
+  // min_i / max_i of the robots' iterations (ASAPP); 1 when all took as many steps.
+  [[nodiscard]] double IterationImbalance() const;
 };
 
 struct Summary {
@@ -31,6 +60,7 @@ struct Summary {
   Costs input;          // at the values the caller passed in
   Costs initial;        // where the iterations started (after the initialization)
   Costs final;
+  DistributedStatistics distributed;  // empty for the central solver
 
   [[nodiscard]] bool IsSolutionUsable() const { return termination != TerminationType::kFailure; }
   // One line for logs.

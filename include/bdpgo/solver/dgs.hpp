@@ -1,0 +1,63 @@
+// DGS, the two-stage distributed Gauss–Seidel of Choudhary et al. (solvers.md §2):
+//  1. the chordal relaxation of the rotations, solved robot by robot, then projected to SO(d);
+//  2. one Gauss–Newton step on the chordal pose cost, linearized at those rotations, solved the
+//     same way.
+// Each robot solves its block exactly with the latest copies of its neighbours' values; the
+// robots take turns in an order grown from the robot holding the gauge anchor (each next robot
+// the one with the most poses bordering those already ordered). With flagged initialization a
+// robot ignores, in the first sweep of a stage, the separators to robots that have not updated in
+// that stage yet. The gauge is held by GaugeAnchors (FIX-ed vertices, or the first vertex of each
+// connected component), which keep their poses; with one robot DGS is the centralized two-stage
+// solution.
+//
+// Robots run in-process, one after another; each records the CPU time of its own steps, and the
+// Summary reports the time a swarm computing in parallel would take (solver/round_timer.hpp).
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <bdpgo/core/costs.hpp>
+#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/solver/summary.hpp>
+
+namespace bdpgo::solver {
+
+enum class DgsUpdate {
+  kGaussSeidel,  // a robot's new values are seen by the robots after it in the same sweep
+  kJacobi,       // all robots' new values are published at the end of the sweep
+};
+const char* ToString(DgsUpdate update);
+bool FromString(std::string_view name, DgsUpdate* update);
+
+struct DgsOptions {
+  int max_iterations = 100;         // sweeps per stage, ≥ 1
+  double rotation_threshold = 0.1;  // stage 1 stops when every robot changed by at most this
+  double pose_threshold = 0.1;      // the same for stage 2 (‖Δx‖₂ over a robot's unknowns)
+  DgsUpdate update = DgsUpdate::kGaussSeidel;
+  double relaxation = 1.0;  // γ in (0, 2): x ← (1 − γ)·x + γ·x_new (SOR / JOR when ≠ 1)
+  bool flagged_initialization = true;
+  // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
+  ChordalWeighting weighting = ChordalWeighting::kUnit;
+  [[nodiscard]] Status Validate() const;
+};
+
+template <int D>
+struct DgsResult {
+  std::vector<Pose<D>> poses;                        // by dense index
+  std::vector<RotationMatrix<D>> stage1_rotations;  // stage 1's projected rotations
+  Summary summary;  // solver "dgs"; time_s is the critical path
+};
+
+// Solves `graph` from its current poses with the vertices distributed as `owner` says (one robot
+// per vertex, < num_robots). Fails if the options or the partition are invalid, or if a robot's
+// local system is singular (a part that is not internally connected: see ConnectParts), naming
+// the robot and a pose.
+template <int D>
+Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
+                              std::span<const RobotId> owner,
+                              std::size_t num_robots,
+                              const DgsOptions& options = {});
+
+}  // namespace bdpgo::solver

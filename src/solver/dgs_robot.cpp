@@ -1,0 +1,302 @@
+#include "solver/dgs_robot.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include <fmt/format.h>
+
+namespace bdpgo::solver::detail {
+namespace {
+
+// Disjoint sets over the own positions, for the anchoring check.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  std::size_t Find(std::size_t a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void Join(std::size_t a, std::size_t b) { parent_[Find(a)] = Find(b); }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+}  // namespace
+
+template <int D>
+DgsRobot<D>::DgsRobot(const PoseGraph<D>& graph,
+                      const RobotProblem& problem,
+                      std::span<const RobotId> owner,
+                      const std::vector<bool>& anchors,
+                      ChordalWeighting weighting)
+    : graph_(graph), problem_(problem), owner_(owner), anchors_(anchors), weighting_(weighting) {
+  slot_.assign(problem.own.size(), -1);
+  for (std::size_t k = 0; k < problem.own.size(); ++k) {
+    if (!anchors[problem.own[k]]) slot_[k] = num_unknowns_++;
+  }
+}
+
+template <int D>
+int DgsRobot<D>::SlotOf(VertexIndex v) const {
+  const auto it = std::lower_bound(problem_.own.begin(), problem_.own.end(), v);
+  if (it == problem_.own.end() || *it != v) return -1;
+  return slot_[static_cast<std::size_t>(it - problem_.own.begin())];
+}
+
+template <int D>
+std::vector<bool> DgsRobot<D>::ActiveMask(const std::vector<bool>& updated_robots) const {
+  std::vector<bool> active(couplings_.size());
+  for (std::size_t s = 0; s < couplings_.size(); ++s)
+    active[s] = updated_robots[couplings_[s].neighbour];
+  return active;
+}
+
+template <int D>
+std::size_t DgsRobot<D>::ActiveBorrowed(const std::vector<bool>& updated_robots) const {
+  std::size_t count = 0;
+  for (VertexIndex v : problem_.borrowed) count += updated_robots[owner_[v]] ? 1 : 0;
+  return count;
+}
+
+template <int D>
+Status DgsRobot<D>::CheckAnchored(const std::vector<bool>& active) const {
+  const std::size_t m = problem_.own.size();
+  DisjointSets sets(m);
+  const auto position = [&](VertexIndex v) {
+    return static_cast<std::size_t>(
+        std::lower_bound(problem_.own.begin(), problem_.own.end(), v) - problem_.own.begin());
+  };
+  for (EdgeIndex e : problem_.internal)
+    sets.Join(position(graph_.edge(e).from), position(graph_.edge(e).to));
+  std::vector<bool> tied(m, false);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (slot_[k] < 0) tied[sets.Find(k)] = true;
+  }
+  for (std::size_t s = 0; s < couplings_.size(); ++s) {
+    if (active[s] && couplings_[s].slot >= 0) tied[sets.Find(position(couplings_[s].own))] = true;
+  }
+  std::size_t loose = 0;
+  VertexIndex example = kInvalidVertex;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (tied[sets.Find(k)]) continue;
+    ++loose;
+    if (example == kInvalidVertex) example = problem_.own[k];
+  }
+  if (loose == 0) return Status::Ok();
+  return Status::FailedPrecondition(fmt::format(
+      "robot {}: {} of its poses (e.g. {}) are tied to no anchor and no active separator, so its "
+      "local system is singular; its part is not internally connected (run the connectivity fix) "
+      "or the neighbours it hangs on have not updated yet",
+      problem_.robot,
+      loose,
+      graph_.vertex(example).id.ToString()));
+}
+
+template <int D>
+Status DgsRobot<D>::Factor(int block, const std::vector<bool>& active) {
+  if (factorization_ && active == factored_mask_) return Status::Ok();
+  BDPGO_RETURN_IF_ERROR(CheckAnchored(active));
+  Triplets triplets = internal_matrix_;
+  for (std::size_t s = 0; s < couplings_.size(); ++s) {
+    if (active[s] && couplings_[s].slot >= 0)
+      AddBlock(&triplets, block * couplings_[s].slot, block * couplings_[s].slot, couplings_[s].diagonal);
+  }
+  const int size = block * num_unknowns_;
+  SparseMatrix h(size, size);
+  h.setFromTriplets(triplets.begin(), triplets.end());
+  factorization_ = std::make_unique<Factorization>(h);
+  if (factorization_->info() != Eigen::Success) {
+    factorization_.reset();
+    return Status::FailedPrecondition(
+        fmt::format("robot {}: the local system could not be factored", problem_.robot));
+  }
+  factored_mask_ = active;
+  return Status::Ok();
+}
+
+// --- Stage 1 -------------------------------------------------------------------------------------
+
+template <int D>
+void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
+  const RotationBlock<D> identity = RotationBlock<D>::Identity();
+  internal_matrix_.clear();
+  internal_rhs_ = Eigen::MatrixXd::Zero(D * num_unknowns_, D);
+  for (EdgeIndex e : problem_.internal) {
+    const Edge<D>& edge = graph_.edge(e);
+    const double kappa = EdgeWeight(edge, weighting_).kappa;
+    const RotationBlock<D>& rm = edge.measurement.rotation();
+    const int si = SlotOf(edge.from);
+    const int sj = SlotOf(edge.to);
+    // Residual X_j − R̃ᵀ X_i.
+    if (si >= 0) AddBlock(&internal_matrix_, D * si, D * si, (kappa * identity).eval());
+    if (sj >= 0) AddBlock(&internal_matrix_, D * sj, D * sj, (kappa * identity).eval());
+    if (si >= 0 && sj >= 0) {
+      AddBlock(&internal_matrix_, D * si, D * sj, (-kappa * rm).eval());
+      AddBlock(&internal_matrix_, D * sj, D * si, (-kappa * rm.transpose()).eval());
+    } else if (si >= 0) {
+      internal_rhs_.middleRows<D>(D * si) += kappa * rm * poses[edge.to].rotation().transpose();
+    } else if (sj >= 0) {
+      internal_rhs_.middleRows<D>(D * sj) +=
+          kappa * rm.transpose() * poses[edge.from].rotation().transpose();
+    }
+  }
+  couplings_.clear();
+  for (EdgeIndex e : problem_.separators) {
+    const Edge<D>& edge = graph_.edge(e);
+    const double kappa = EdgeWeight(edge, weighting_).kappa;
+    const bool own_from = owner_[edge.from] == problem_.robot;
+    Coupling c;
+    c.edge = e;
+    c.own = own_from ? edge.from : edge.to;
+    c.borrowed = own_from ? edge.to : edge.from;
+    c.slot = SlotOf(c.own);
+    c.neighbour = owner_[c.borrowed];
+    c.diagonal = kappa * identity;
+    const RotationBlock<D>& rm = edge.measurement.rotation();
+    c.coupling = own_from ? RotationBlock<D>(kappa * rm) : RotationBlock<D>(kappa * rm.transpose());
+    couplings_.push_back(std::move(c));
+  }
+  x_.resize(D * num_unknowns_, D);
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0)
+      x_.middleRows<D>(D * slot_[k]) = poses[problem_.own[k]].rotation().transpose();
+  }
+  factorization_.reset();
+}
+
+template <int D>
+Result<double> DgsRobot<D>::RotationStep(const std::vector<bool>& updated_robots,
+                                         std::span<const RotationBlock<D>> shared,
+                                         double relaxation) {
+  if (num_unknowns_ == 0) return 0.0;
+  const std::vector<bool> active = ActiveMask(updated_robots);
+  BDPGO_RETURN_IF_ERROR(Factor(D, active));
+  Eigen::MatrixXd rhs = internal_rhs_;
+  for (std::size_t s = 0; s < couplings_.size(); ++s) {
+    const Coupling& c = couplings_[s];
+    if (!active[s] || c.slot < 0) continue;
+    rhs.middleRows<D>(D * c.slot) += c.coupling * shared[c.borrowed];
+  }
+  const Eigen::MatrixXd solved = factorization_->solve(rhs);
+  const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
+  const double change = (next - x_).norm();
+  x_ = next;
+  return change;
+}
+
+template <int D>
+void DgsRobot<D>::PublishRotations(std::span<RotationBlock<D>> shared) const {
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) shared[problem_.own[k]] = x_.middleRows<D>(D * slot_[k]);
+  }
+}
+
+template <int D>
+void DgsRobot<D>::ProjectRotations(std::span<Pose<D>> poses) const {
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] < 0) continue;
+    const VertexIndex v = problem_.own[k];
+    const RotationBlock<D> relaxed = x_.middleRows<D>(D * slot_[k]).transpose();
+    poses[v] = Pose<D>(ProjectToRotation<D>(relaxed), poses[v].translation());
+  }
+}
+
+// --- Stage 2 -------------------------------------------------------------------------------------
+
+template <int D>
+void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
+  constexpr int kT = kTangentDim<D>;
+  internal_matrix_.clear();
+  internal_rhs_ = Eigen::MatrixXd::Zero(kT * num_unknowns_, 1);
+  ChordalJacobian<D> ji;
+  ChordalJacobian<D> jj;
+  for (EdgeIndex e : problem_.internal) {
+    const Edge<D>& edge = graph_.edge(e);
+    const ChordalResidualVector<D> r = ChordalResidual<D>(linearization[edge.from],
+                                                          linearization[edge.to],
+                                                          edge.measurement,
+                                                          EdgeWeight(edge, weighting_),
+                                                          &ji,
+                                                          &jj);
+    const int si = SlotOf(edge.from);
+    const int sj = SlotOf(edge.to);
+    if (si >= 0) {
+      AddBlock(&internal_matrix_, kT * si, kT * si, (ji.transpose() * ji).eval());
+      internal_rhs_.middleRows<kT>(kT * si) -= ji.transpose() * r;
+    }
+    if (sj >= 0) {
+      AddBlock(&internal_matrix_, kT * sj, kT * sj, (jj.transpose() * jj).eval());
+      internal_rhs_.middleRows<kT>(kT * sj) -= jj.transpose() * r;
+    }
+    if (si >= 0 && sj >= 0) {
+      AddBlock(&internal_matrix_, kT * si, kT * sj, (ji.transpose() * jj).eval());
+      AddBlock(&internal_matrix_, kT * sj, kT * si, (jj.transpose() * ji).eval());
+    }
+  }
+  for (Coupling& c : couplings_) {
+    const Edge<D>& edge = graph_.edge(c.edge);
+    const ChordalResidualVector<D> r = ChordalResidual<D>(linearization[edge.from],
+                                                          linearization[edge.to],
+                                                          edge.measurement,
+                                                          EdgeWeight(edge, weighting_),
+                                                          &ji,
+                                                          &jj);
+    const bool own_from = edge.from == c.own;
+    const ChordalJacobian<D>& j_own = own_from ? ji : jj;
+    const ChordalJacobian<D>& j_borrowed = own_from ? jj : ji;
+    c.diagonal = j_own.transpose() * j_own;
+    c.coupling = j_own.transpose() * j_borrowed;
+    c.constant = j_own.transpose() * r;
+  }
+  x_ = Eigen::MatrixXd::Zero(kT * num_unknowns_, 1);
+  factorization_.reset();
+}
+
+template <int D>
+Result<double> DgsRobot<D>::PoseStep(const std::vector<bool>& updated_robots,
+                                     std::span<const Tangent<D>> shared,
+                                     double relaxation) {
+  constexpr int kT = kTangentDim<D>;
+  if (num_unknowns_ == 0) return 0.0;
+  const std::vector<bool> active = ActiveMask(updated_robots);
+  BDPGO_RETURN_IF_ERROR(Factor(kT, active));
+  Eigen::MatrixXd rhs = internal_rhs_;
+  for (std::size_t s = 0; s < couplings_.size(); ++s) {
+    const Coupling& c = couplings_[s];
+    if (!active[s] || c.slot < 0) continue;
+    rhs.middleRows<kT>(kT * c.slot) -= c.constant + c.coupling * shared[c.borrowed];
+  }
+  const Eigen::MatrixXd solved = factorization_->solve(rhs);
+  const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
+  const double change = (next - x_).norm();
+  x_ = next;
+  return change;
+}
+
+template <int D>
+void DgsRobot<D>::PublishIncrements(std::span<Tangent<D>> shared) const {
+  constexpr int kT = kTangentDim<D>;
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) shared[problem_.own[k]] = x_.middleRows<kT>(kT * slot_[k]);
+  }
+}
+
+template <int D>
+void DgsRobot<D>::Retract(std::span<const Pose<D>> linearization, std::span<Pose<D>> poses) const {
+  constexpr int kT = kTangentDim<D>;
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    const VertexIndex v = problem_.own[k];
+    if (slot_[k] < 0) {
+      poses[v] = linearization[v];
+      continue;
+    }
+    const Tangent<D> delta = x_.middleRows<kT>(kT * slot_[k]);
+    poses[v] = ApplyChordalIncrement<D>(linearization[v], delta);
+  }
+}
+
+template class DgsRobot<2>;
+template class DgsRobot<3>;
+
+}  // namespace bdpgo::solver::detail

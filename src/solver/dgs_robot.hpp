@@ -1,0 +1,107 @@
+// Private to solver: the local steps of one robot in DGS (solvers.md §2). The runner (dgs.cpp)
+// owns the shared copies every robot reads and decides when a robot's new values are published.
+//
+// Stage 1 unknowns are the relaxed rotations, stored transposed (X_v = R_vᵀ, D×D), so that the
+// D columns are D right-hand sides of one matrix. Stage 2 unknowns are the increments
+// δ_v = [δt; δθ] of ChordalResidual's perturbation at a fixed linearization point. Anchor
+// vertices (the gauge) are never unknowns. A separator is active when its other robot has
+// updated in the stage (flagged initialization) or always; the factorization of the local matrix
+// is kept while the set of active separators stays the same, so a stage factors at most twice.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <Eigen/SparseCholesky>
+
+#include <bdpgo/core/costs.hpp>
+#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/solver/robot_problem.hpp>
+
+#include "solver/sparse_blocks.hpp"
+
+namespace bdpgo::solver::detail {
+
+template <int D>
+using RotationBlock = Eigen::Matrix<double, D, D>;
+
+template <int D>
+class DgsRobot {
+ public:
+  // `graph`, `problem`, `owner` and `anchors` must outlive the robot.
+  DgsRobot(const PoseGraph<D>& graph,
+           const RobotProblem& problem,
+           std::span<const RobotId> owner,
+           const std::vector<bool>& anchors,
+           ChordalWeighting weighting);
+
+  [[nodiscard]] RobotId robot() const { return problem_.robot; }
+  [[nodiscard]] bool HasUnknowns() const { return num_unknowns_ > 0; }
+  // Borrowed poses behind the active separators: what one step reads from the other robots.
+  [[nodiscard]] std::size_t ActiveBorrowed(const std::vector<bool>& updated_robots) const;
+
+  // --- Stage 1 ---
+  // Starts from the rotations of `poses` (own entries).
+  void BeginRotationStage(std::span<const Pose<D>> poses);
+  // One exact solve with the neighbours' copies in `shared`; returns ‖X_new − X_old‖_F after the
+  // relaxation x ← (1 − γ)·x + γ·x_new, or the reason the local system is singular.
+  Result<double> RotationStep(const std::vector<bool>& updated_robots,
+                              std::span<const RotationBlock<D>> shared,
+                              double relaxation);
+  void PublishRotations(std::span<RotationBlock<D>> shared) const;
+  // Writes the nearest rotations of the own relaxed estimates into `poses` (translations kept).
+  void ProjectRotations(std::span<Pose<D>> poses) const;
+
+  // --- Stage 2 ---
+  // Linearizes every own edge at `linearization`, the poses of the whole graph.
+  void BeginPoseStage(std::span<const Pose<D>> linearization);
+  Result<double> PoseStep(const std::vector<bool>& updated_robots,
+                          std::span<const Tangent<D>> shared,
+                          double relaxation);
+  void PublishIncrements(std::span<Tangent<D>> shared) const;
+  // The own poses of `linearization` moved by their increments, written into `poses`.
+  void Retract(std::span<const Pose<D>> linearization, std::span<Pose<D>> poses) const;
+
+ private:
+  // A separator's coupling to its borrowed pose: rhs[slot] += coupling · copy(borrowed)
+  // (stage 1), or −= constant + coupling · δ(borrowed) (stage 2).
+  struct Coupling {
+    EdgeIndex edge = 0;
+    VertexIndex own = kInvalidVertex;
+    VertexIndex borrowed = kInvalidVertex;
+    RobotId neighbour = 0;
+    int slot = -1;             // of `own`; −1 for an anchor: the separator changes nothing
+    Eigen::MatrixXd diagonal;  // its term of the local matrix, at `slot` (when active)
+    Eigen::MatrixXd coupling;
+    Eigen::VectorXd constant;  // stage 2 only
+  };
+  using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
+
+  [[nodiscard]] std::vector<bool> ActiveMask(const std::vector<bool>& updated_robots) const;
+  // OK, or which own poses no anchor or active separator ties down.
+  [[nodiscard]] Status CheckAnchored(const std::vector<bool>& active) const;
+  // Factors the local matrix (blocks of `block` rows per unknown pose) for the active set, unless
+  // the current factorization is for that set already.
+  Status Factor(int block, const std::vector<bool>& active);
+  // The unknown index of an own vertex; −1 for anchors and other robots' vertices.
+  [[nodiscard]] int SlotOf(VertexIndex v) const;
+
+  const PoseGraph<D>& graph_;
+  const RobotProblem& problem_;
+  std::span<const RobotId> owner_;
+  const std::vector<bool>& anchors_;
+  ChordalWeighting weighting_;
+  std::vector<int> slot_;  // by own position; −1 for anchors
+  int num_unknowns_ = 0;
+
+  // The current stage.
+  Triplets internal_matrix_;      // H of the internal edges
+  Eigen::MatrixXd internal_rhs_;  // from the internal edges to anchors
+  std::vector<Coupling> couplings_;
+  std::unique_ptr<Factorization> factorization_;  // Eigen's factorizations do not move
+  std::vector<bool> factored_mask_;
+  Eigen::MatrixXd x_;  // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
+};
+
+}  // namespace bdpgo::solver::detail

@@ -1,0 +1,247 @@
+#include <cmath>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include <bdpgo/core/rng.hpp>
+#include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/connectivity_fixer.hpp>
+#include <bdpgo/solver/dgs.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo::solver {
+namespace {
+
+Pose<3> RotZ(double angle, const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
+  return Pose<3>(So3Exp(Eigen::Vector3d(0, 0, angle)), t);
+}
+
+PoseGraph<3> Graph(int vertices, const std::vector<std::pair<int, int>>& pairs,
+                   const std::vector<Pose<3>>& measurements) {
+  PoseGraph<3> graph;
+  for (int v = 0; v < vertices; ++v)
+    testing::ValueOrDie(graph.AddVertex(KeyframeId(0, static_cast<SequenceId>(v)), Pose<3>()));
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    Edge<3> e;
+    e.from = static_cast<VertexIndex>(pairs[k].first);
+    e.to = static_cast<VertexIndex>(pairs[k].second);
+    e.measurement = measurements[k];
+    testing::ValueOrDie(graph.AddEdge(e));
+  }
+  return graph;
+}
+
+DgsOptions Tight() {
+  DgsOptions options;
+  options.rotation_threshold = 1e-12;
+  options.pose_threshold = 1e-12;
+  options.max_iterations = 5000;
+  return options;
+}
+
+// Robot of each vertex: `robots` consecutive blocks of the dense order (connected for a walk).
+std::vector<RobotId> Blocks(std::size_t vertices, std::size_t robots) {
+  std::vector<RobotId> owner(vertices);
+  for (std::size_t v = 0; v < vertices; ++v) owner[v] = static_cast<RobotId>(v * robots / vertices);
+  return owner;
+}
+
+PoseGraph<3> SmallGrid(double translation_noise, double rotation_noise) {
+  io::Grid3dOptions options;
+  options.side = 5;
+  options.noise = {translation_noise, rotation_noise};
+  return testing::ValueOrDie(io::GenerateGrid3d(options)).noisy;
+}
+
+// The small grid with every measurement exact (from the ground truth), initial values perturbed
+// by about 0.3 (radians and metres) and vertex 0 fixed at the truth.
+PoseGraph<3> NoiseFreeGrid() {
+  io::Grid3dOptions options;
+  options.side = 5;
+  const io::GeneratedDataset<3> data = testing::ValueOrDie(io::GenerateGrid3d(options));
+  PoseGraph<3> graph;
+  Rng rng(3);
+  for (VertexIndex v = 0; v < data.ground_truth.num_vertices(); ++v) {
+    Tangent<3> xi;
+    for (int k = 0; k < 6; ++k) xi(k) = rng.Normal(0.0, 0.3);
+    const Pose<3>& truth = data.ground_truth.vertex(v).pose;
+    testing::ValueOrDie(graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<3>(xi)));
+  }
+  graph.SetFixed(0, true);
+  for (const Edge<3>& e : data.noisy.edges()) {
+    Edge<3> exact = e;
+    exact.measurement =
+        data.ground_truth.vertex(e.from).pose.Between(data.ground_truth.vertex(e.to).pose);
+    testing::ValueOrDie(graph.AddEdge(exact));
+  }
+  return graph;
+}
+
+// A chain of `n` poses, one metre apart, turning a little.
+PoseGraph<3> Chain(int n) {
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<Pose<3>> measurements;
+  for (int v = 0; v + 1 < n; ++v) {
+    pairs.emplace_back(v, v + 1);
+    measurements.push_back(RotZ(0.05, Eigen::Vector3d::UnitX()));
+  }
+  return Graph(n, pairs, measurements);
+}
+
+TEST(DgsTest, TwoParallelEdgesAverageRotationAndTranslation) {
+  // Vertex 0 is the anchor (identity). Edges R_z(a), R_z(b) with translations t_a, t_b: the
+  // chordal optimum, which the two stages reach exactly, is R_z((a+b)/2) and (t_a + t_b)/2.
+  const double a = 0.3;
+  const double b = 0.5;
+  const Eigen::Vector3d ta(1.0, 0.0, 0.0);
+  const Eigen::Vector3d tb(1.2, 0.4, -0.2);
+  const PoseGraph<3> graph = Graph(2, {{0, 1}, {0, 1}}, {RotZ(a, ta), RotZ(b, tb)});
+  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 1}, 2, Tight()));
+  EXPECT_TRUE(r.poses[0].rotation().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  EXPECT_TRUE(r.stage1_rotations[1].isApprox(RotZ((a + b) / 2).rotation(), 1e-9));
+  EXPECT_TRUE(r.poses[1].rotation().isApprox(RotZ((a + b) / 2).rotation(), 1e-9));
+  EXPECT_TRUE(r.poses[1].translation().isApprox((ta + tb) / 2, 1e-9));
+}
+
+TEST(DgsTest, RotationTriangleMatchesTheClosedForm) {
+  // solvers.md §7.7 with a hard anchor R_0 = I: θ_1 = a + atan2(sin Δ, 2 + cos Δ),
+  // θ_2 = a + b + atan2(2 sin Δ, 1 + 2 cos Δ), Δ = c − a − b, from three robots.
+  const double a = 0.3, b = 0.5, c = 0.95;
+  const PoseGraph<3> graph = Graph(3, {{0, 1}, {1, 2}, {0, 2}}, {RotZ(a), RotZ(b), RotZ(c)});
+  const DgsResult<3> r =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 1, 2}, 3, Tight()));
+  EXPECT_NEAR(Angle(r.stage1_rotations[1].topLeftCorner<2, 2>()), 0.349958, 1e-6);
+  EXPECT_NEAR(Angle(r.stage1_rotations[2].topLeftCorner<2, 2>()), 0.900042, 1e-6);
+  const double delta = c - a - b;
+  EXPECT_NEAR(Angle(r.stage1_rotations[1].topLeftCorner<2, 2>()),
+              a + std::atan2(std::sin(delta), 2 + std::cos(delta)),
+              1e-9);
+}
+
+TEST(DgsTest, NoiseFreeGraphsReachZeroCostUnderAnyConnectedPartition) {
+  const PoseGraph<3> graph = NoiseFreeGrid();
+  ASSERT_GT(ChordalCost<3>(graph, graph.Poses(), ChordalWeighting::kUnit), 1.0);
+  for (std::size_t robots : {1u, 2u, 5u}) {
+    const DgsResult<3> r =
+        testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), robots), robots, Tight()));
+    EXPECT_LT(r.summary.final.dgs, 1e-12) << robots << " robots";
+    EXPECT_EQ(r.summary.termination, TerminationType::kConverged);
+  }
+}
+
+TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
+  const PoseGraph<3> graph = SmallGrid(0.1, 0.05);
+  const DgsResult<3> central =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, Tight()));
+  EXPECT_EQ(central.summary.iterations, 4);  // one robot: exact in each stage's first sweep
+  for (DgsUpdate update : {DgsUpdate::kGaussSeidel, DgsUpdate::kJacobi}) {
+    for (double relaxation : {1.0, 1.4}) {
+      if (update == DgsUpdate::kJacobi && relaxation != 1.0) continue;  // JOR diverges here
+      DgsOptions options = Tight();
+      options.update = update;
+      options.relaxation = relaxation;
+      const DgsResult<3> distributed =
+          testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options));
+      double largest = 0.0;
+      double scale = 0.0;
+      for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
+        largest = std::max(largest, (distributed.poses[v].translation() -
+                                     central.poses[v].translation()).norm());
+        largest = std::max(largest, (distributed.poses[v].rotation() -
+                                     central.poses[v].rotation()).norm());
+        scale = std::max(scale, central.poses[v].translation().norm());
+      }
+      EXPECT_LT(largest / scale, 1e-6) << ToString(update) << ", relaxation " << relaxation;
+      EXPECT_NEAR(distributed.summary.final.dgs, central.summary.final.dgs,
+                  1e-6 * central.summary.final.dgs);
+    }
+  }
+}
+
+TEST(DgsTest, ReportsTheDistributedStatistics) {
+  const PoseGraph<3> graph = SmallGrid(0.05, 0.01);
+  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 4), 4));
+  const DistributedStatistics& s = r.summary.distributed;
+  EXPECT_EQ(s.robots, 4u);
+  ASSERT_EQ(s.robot_time_s.size(), 4u);
+  const double total = std::accumulate(s.robot_time_s.begin(), s.robot_time_s.end(), 0.0);
+  EXPECT_GT(s.critical_path_s, 0.0);
+  EXPECT_LE(s.critical_path_s, total);
+  EXPECT_GT(s.Utilization(), 0.0);
+  EXPECT_LE(s.Utilization(), 1.0);
+  EXPECT_EQ(r.summary.iterations, s.rotation_iterations + s.pose_iterations);
+  EXPECT_GE(s.rotation_iterations, 2);
+  EXPECT_GT(s.comm_bytes, 0u);
+  EXPECT_EQ(s.comm_bytes % 32, 0u);
+  EXPECT_LT(r.summary.final.dgs, r.summary.initial.dgs);
+  EXPECT_LT(r.summary.final.chi2, r.summary.initial.chi2);
+}
+
+TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
+  // A chain 0-1-2-3, robots {0,1} and {2,3}: one separator, each robot borrows one pose. Without
+  // flagged initialization both robots read their borrowed pose in every sweep, and once more to
+  // exchange the projected rotations.
+  const PoseGraph<3> graph = Graph(4, {{0, 1}, {1, 2}, {2, 3}},
+                                   {RotZ(0.1, Eigen::Vector3d::UnitX()),
+                                    RotZ(0.2, Eigen::Vector3d::UnitX()),
+                                    RotZ(0.3, Eigen::Vector3d::UnitX())});
+  DgsOptions options = Tight();
+  options.flagged_initialization = false;
+  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
+  const int sweeps = r.summary.iterations;
+  EXPECT_EQ(r.summary.distributed.comm_bytes, static_cast<std::size_t>(32 * 2 * (sweeps + 1)));
+}
+
+TEST(DgsTest, DisconnectedPartIsSingularUntilTheConnectivityFix) {
+  // A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,
+  // 40..59 and 70..79 by robot 2. Robot 1 goes second; in its first sweep its stretch 60..69
+  // borders only robot 2, which has not updated yet: nothing ties it down.
+  PoseGraph<3> graph = Chain(80);
+  std::vector<RobotId> owner(80, 0);
+  for (VertexIndex v = 30; v < 80; ++v) owner[v] = (v < 40 || (v >= 60 && v < 70)) ? 1 : 2;
+  const auto singular = SolveDgs(graph, owner, 3);
+  ASSERT_FALSE(singular.ok());
+  EXPECT_EQ(singular.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(singular.status().message().find("robot 1: 10 of its poses (e.g. r0:60)"),
+            std::string::npos)
+      << singular.status().message();
+  // The connectivity fix joins each robot's stretches by an edge composed along the chain.
+  const std::vector<partition::PartId> labels(owner.begin(), owner.end());
+  const auto additional = partition::ConnectParts(graph, partition::Partition(3, labels));
+  ASSERT_EQ(additional.size(), 2u);
+  for (const Edge<3>& e : additional) testing::ValueOrDie(graph.AddEdge(e));
+  const DgsResult<3> fixed = testing::ValueOrDie(SolveDgs(graph, owner, 3));
+  EXPECT_EQ(fixed.summary.distributed.additional_edges, 2u);
+  EXPECT_LT(fixed.summary.final.dgs, 1e-6);
+}
+
+TEST(DgsTest, DivergenceIsReportedNotReturned) {
+  // Over-relaxed block Jacobi diverges on this grid; the solve says so instead of returning NaN.
+  const PoseGraph<3> graph = SmallGrid(0.1, 0.05);
+  DgsOptions options = Tight();
+  options.update = DgsUpdate::kJacobi;
+  options.relaxation = 1.4;
+  const auto diverged = SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options);
+  ASSERT_FALSE(diverged.ok());
+  EXPECT_NE(diverged.status().message().find("diverged"), std::string::npos)
+      << diverged.status().message();
+}
+
+TEST(DgsTest, RejectsBadPartitionsAndOptions) {
+  const PoseGraph<3> graph = SmallGrid(0.05, 0.01);
+  const auto short_owner = SolveDgs(graph, std::vector<RobotId>(3, 0), 1);
+  ASSERT_FALSE(short_owner.ok());
+  EXPECT_NE(short_owner.status().message().find("3 labels"), std::string::npos);
+  std::vector<RobotId> owner(graph.num_vertices(), 0);
+  owner[7] = 4;
+  const auto unknown_robot = SolveDgs(graph, owner, 2);
+  ASSERT_FALSE(unknown_robot.ok());
+  EXPECT_NE(unknown_robot.status().message().find("pose 7 belongs to robot 4"), std::string::npos);
+  DgsOptions options;
+  options.relaxation = 2.0;
+  EXPECT_FALSE(SolveDgs(graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, options).ok());
+}
+
+}  // namespace
+}  // namespace bdpgo::solver
