@@ -115,6 +115,23 @@ Status DgsRobot<D>::Factor(int block, const std::vector<bool>& active) {
   return Status::Ok();
 }
 
+template <int D>
+double DgsRobot<D>::SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation) {
+  const Eigen::MatrixXd solved = factorization_->solve(rhs);
+  const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
+  const double change = (next - x_).norm();
+  x_ = next;
+  return change;
+}
+
+template <int D>
+template <int Rows, typename Block>
+void DgsRobot<D>::Publish(std::span<Block> shared) const {
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) shared[problem_.own[k]] = x_.middleRows<Rows>(Rows * slot_[k]);
+  }
+}
+
 // --- Stage 1 -------------------------------------------------------------------------------------
 
 template <int D>
@@ -178,18 +195,12 @@ Result<double> DgsRobot<D>::RotationStep(const std::vector<bool>& updated_robots
     if (!active[s] || c.slot < 0) continue;
     rhs.middleRows<D>(D * c.slot) += c.coupling * shared[c.borrowed];
   }
-  const Eigen::MatrixXd solved = factorization_->solve(rhs);
-  const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
-  const double change = (next - x_).norm();
-  x_ = next;
-  return change;
+  return SolveAndRelax(rhs, relaxation);
 }
 
 template <int D>
 void DgsRobot<D>::PublishRotations(std::span<RotationBlock<D>> shared) const {
-  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
-    if (slot_[k] >= 0) shared[problem_.own[k]] = x_.middleRows<D>(D * slot_[k]);
-  }
+  Publish<D>(shared);
 }
 
 template <int D>
@@ -267,19 +278,12 @@ Result<double> DgsRobot<D>::PoseStep(const std::vector<bool>& updated_robots,
     if (!active[s] || c.slot < 0) continue;
     rhs.middleRows<kT>(kT * c.slot) -= c.constant + c.coupling * shared[c.borrowed];
   }
-  const Eigen::MatrixXd solved = factorization_->solve(rhs);
-  const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
-  const double change = (next - x_).norm();
-  x_ = next;
-  return change;
+  return SolveAndRelax(rhs, relaxation);
 }
 
 template <int D>
 void DgsRobot<D>::PublishIncrements(std::span<Tangent<D>> shared) const {
-  constexpr int kT = kTangentDim<D>;
-  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
-    if (slot_[k] >= 0) shared[problem_.own[k]] = x_.middleRows<kT>(kT * slot_[k]);
-  }
+  Publish<kTangentDim<D>>(shared);
 }
 
 template <int D>

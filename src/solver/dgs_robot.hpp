@@ -84,6 +84,11 @@ class DgsRobot {
   // Factors the local matrix (blocks of `block` rows per unknown pose) for the active set, unless
   // the current factorization is for that set already.
   Status Factor(int block, const std::vector<bool>& active);
+  // Solves for the right-hand side, relaxes, returns the change (see RotationStep).
+  double SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation);
+  // Writes the own unknowns (blocks of `Rows` rows) into the shared copies.
+  template <int Rows, typename Block>
+  void Publish(std::span<Block> shared) const;
   // The unknown index of an own vertex; −1 for anchors and other robots' vertices.
   [[nodiscard]] int SlotOf(VertexIndex v) const;
 
