@@ -1,5 +1,6 @@
 bdpgo_add_module(core
-  SOURCES core/assert.cpp core/clock.cpp core/costs.cpp core/pose.cpp core/pose_graph.cpp
+  SOURCES core/assert.cpp core/clock.cpp core/costs.cpp core/event_queue.cpp core/pose.cpp
+          core/pose_graph.cpp
           core/rng.cpp core/status.cpp core/types.cpp
   DEPS Eigen3::Eigen fmt::fmt)
 
@@ -19,8 +20,9 @@ bdpgo_add_module(partition
 target_link_libraries(bdpgo_partition PRIVATE METIS::METIS SCOTCH::SCOTCH)
 
 bdpgo_add_module(solver
-  SOURCES solver/central.cpp solver/chordal_initialization.cpp solver/dgs.cpp
-          solver/dgs_robot.cpp solver/fill_reducing_ordering.cpp solver/pose_problem.cpp
+  SOURCES solver/asapp.cpp solver/asapp_robot.cpp solver/central.cpp
+          solver/chordal_initialization.cpp solver/dgs.cpp solver/dgs_robot.cpp
+          solver/fill_reducing_ordering.cpp solver/pose_problem.cpp solver/riemannian.cpp
           solver/robot_problem.cpp solver/round_timer.cpp solver/summary.cpp
           solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)

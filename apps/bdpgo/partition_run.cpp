@@ -5,6 +5,7 @@
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/partition/connectivity_fixer.hpp>
 
+#include "scenario_replay.hpp"
 #include "table.hpp"
 
 namespace bdpgo::cli {
@@ -75,37 +76,27 @@ Status WriteTraceCsv(const RunSummary& run, const std::string& path) {
 template <int D>
 RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
                                 const partition::IncrementalOptions& options) {
-  partition::IncrementalPartitioner partitioner(options);
-  std::vector<VertexIndex> arrival(scenario.graph.num_vertices(), kInvalidVertex);
+  ScenarioReplay<D> replay(scenario, options);
   RunSummary run;
-  std::vector<VertexIndex> neighbours;
-  for (std::size_t k = 0; k < scenario.stream.size(); ++k) {
-    const sim::KeyframeEvent& event = scenario.stream[k];
-    arrival[event.vertex] = static_cast<VertexIndex>(k);
-    neighbours.clear();
-    for (EdgeIndex e : event.edges) {
-      const Edge<D>& edge = scenario.graph.edge(e);
-      neighbours.push_back(arrival[edge.from == event.vertex ? edge.to : edge.from]);
-    }
-    partitioner.AddKeyframe(scenario.graph.vertex(event.vertex).id.robot(), neighbours);
+  while (!replay.Done()) {
+    replay.Step();
+    const partition::IncrementalPartitioner& partitioner = replay.partitioner();
     const partition::PartitionMetrics m =
         partition::ComputeMetrics(partitioner.CurrentAdjacency(), partitioner.partition());
     run.imbalance += m.imbalance;
     run.cut += m.cut;
     run.volume += m.volume;
-    run.trace.push_back({k + 1, partitioner.statistics().repartitions, m});
+    run.trace.push_back({replay.keyframes(), partitioner.statistics().repartitions, m});
   }
   const auto steps = static_cast<double>(scenario.stream.size());
   run.imbalance /= steps;
   run.cut /= steps;
   run.volume /= steps;
-  run.statistics = partitioner.statistics();
-  const Adjacency final_graph = partitioner.CurrentAdjacency();
-  run.final_metrics = partition::ComputeMetrics(final_graph, partitioner.partition());
+  run.statistics = replay.partitioner().statistics();
+  const Adjacency final_graph = replay.partitioner().CurrentAdjacency();
+  run.final_metrics = partition::ComputeMetrics(final_graph, replay.partitioner().partition());
   // The connectivity fix works on the scenario graph's own vertex order.
-  std::vector<partition::PartId> labels(scenario.graph.num_vertices());
-  for (VertexIndex v = 0; v < labels.size(); ++v)
-    labels[v] = partitioner.partition().part(arrival[v]);
+  const std::vector<partition::PartId> labels = replay.LabelsByScenarioVertex();
   run.additional_edges =
       partition::ConnectParts(scenario.graph, partition::Partition(options.num_parts, labels))
           .size();

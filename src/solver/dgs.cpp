@@ -277,7 +277,8 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   result.poses = run.poses();
   result.stage1_rotations = run.stage1_rotations();
   summary.final = EvaluateCosts<D>(graph, result.poses);
-  summary.iterations = summary.distributed.rotation_iterations + summary.distributed.pose_iterations;
+  summary.iterations =
+      summary.distributed.rotation_iterations + summary.distributed.pose_iterations;
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
   summary.message = fmt::format(

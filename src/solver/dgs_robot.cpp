@@ -11,7 +11,9 @@ namespace {
 // Disjoint sets over the own positions, for the anchoring check.
 class DisjointSets {
  public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  explicit DisjointSets(std::size_t n) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), 0);
+  }
   std::size_t Find(std::size_t a) {
     while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
     return a;
@@ -64,8 +66,8 @@ Status DgsRobot<D>::CheckAnchored(const std::vector<bool>& active) const {
   const std::size_t m = problem_.own.size();
   DisjointSets sets(m);
   const auto position = [&](VertexIndex v) {
-    return static_cast<std::size_t>(
-        std::lower_bound(problem_.own.begin(), problem_.own.end(), v) - problem_.own.begin());
+    return static_cast<std::size_t>(std::lower_bound(problem_.own.begin(), problem_.own.end(), v) -
+                                    problem_.own.begin());
   };
   for (EdgeIndex e : problem_.internal)
     sets.Join(position(graph_.edge(e).from), position(graph_.edge(e).to));
@@ -100,7 +102,10 @@ Status DgsRobot<D>::Factor(int block, const std::vector<bool>& active) {
   Triplets triplets = internal_matrix_;
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
     if (active[s] && couplings_[s].slot >= 0)
-      AddBlock(&triplets, block * couplings_[s].slot, block * couplings_[s].slot, couplings_[s].diagonal);
+      AddBlock(&triplets,
+               block * couplings_[s].slot,
+               block * couplings_[s].slot,
+               couplings_[s].diagonal);
   }
   const int size = block * num_unknowns_;
   SparseMatrix h(size, size);

@@ -17,11 +17,8 @@ Status CheckOwners(std::size_t num_vertices,
   }
   for (std::size_t v = 0; v < owner.size(); ++v) {
     if (owner[v] >= num_robots) {
-      return Status::InvalidArgument(
-          fmt::format("pose {} belongs to robot {}, but there are only {} robots",
-                      v,
-                      owner[v],
-                      num_robots));
+      return Status::InvalidArgument(fmt::format(
+          "pose {} belongs to robot {}, but there are only {} robots", v, owner[v], num_robots));
     }
   }
   return Status::Ok();

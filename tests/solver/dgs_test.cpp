@@ -17,7 +17,8 @@ Pose<3> RotZ(double angle, const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
   return Pose<3>(So3Exp(Eigen::Vector3d(0, 0, angle)), t);
 }
 
-PoseGraph<3> Graph(int vertices, const std::vector<std::pair<int, int>>& pairs,
+PoseGraph<3> Graph(int vertices,
+                   const std::vector<std::pair<int, int>>& pairs,
                    const std::vector<Pose<3>>& measurements) {
   PoseGraph<3> graph;
   for (int v = 0; v < vertices; ++v)
@@ -66,7 +67,8 @@ PoseGraph<3> NoiseFreeGrid() {
     Tangent<3> xi;
     for (int k = 0; k < 6; ++k) xi(k) = rng.Normal(0.0, 0.3);
     const Pose<3>& truth = data.ground_truth.vertex(v).pose;
-    testing::ValueOrDie(graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<3>(xi)));
+    testing::ValueOrDie(
+        graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<3>(xi)));
   }
   graph.SetFixed(0, true);
   for (const Edge<3>& e : data.noisy.edges()) {
@@ -97,7 +99,8 @@ TEST(DgsTest, TwoParallelEdgesAverageRotationAndTranslation) {
   const Eigen::Vector3d ta(1.0, 0.0, 0.0);
   const Eigen::Vector3d tb(1.2, 0.4, -0.2);
   const PoseGraph<3> graph = Graph(2, {{0, 1}, {0, 1}}, {RotZ(a, ta), RotZ(b, tb)});
-  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 1}, 2, Tight()));
+  const DgsResult<3> r =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 1}, 2, Tight()));
   EXPECT_TRUE(r.poses[0].rotation().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
   EXPECT_TRUE(r.stage1_rotations[1].isApprox(RotZ((a + b) / 2).rotation(), 1e-9));
   EXPECT_TRUE(r.poses[1].rotation().isApprox(RotZ((a + b) / 2).rotation(), 1e-9));
@@ -132,8 +135,8 @@ TEST(DgsTest, NoiseFreeGraphsReachZeroCostUnderAnyConnectedPartition) {
 
 TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
   const PoseGraph<3> graph = SmallGrid(0.1, 0.05);
-  const DgsResult<3> central =
-      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, Tight()));
+  const DgsResult<3> central = testing::ValueOrDie(
+      SolveDgs(graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, Tight()));
   EXPECT_EQ(central.summary.iterations, 4);  // one robot: exact in each stage's first sweep
   for (DgsUpdate update : {DgsUpdate::kGaussSeidel, DgsUpdate::kJacobi}) {
     for (double relaxation : {1.0, 1.4}) {
@@ -146,14 +149,15 @@ TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
       double largest = 0.0;
       double scale = 0.0;
       for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
-        largest = std::max(largest, (distributed.poses[v].translation() -
-                                     central.poses[v].translation()).norm());
-        largest = std::max(largest, (distributed.poses[v].rotation() -
-                                     central.poses[v].rotation()).norm());
+        largest = std::max(
+            largest, (distributed.poses[v].translation() - central.poses[v].translation()).norm());
+        largest = std::max(largest,
+                           (distributed.poses[v].rotation() - central.poses[v].rotation()).norm());
         scale = std::max(scale, central.poses[v].translation().norm());
       }
       EXPECT_LT(largest / scale, 1e-6) << ToString(update) << ", relaxation " << relaxation;
-      EXPECT_NEAR(distributed.summary.final.dgs, central.summary.final.dgs,
+      EXPECT_NEAR(distributed.summary.final.dgs,
+                  central.summary.final.dgs,
                   1e-6 * central.summary.final.dgs);
     }
   }
@@ -182,13 +186,15 @@ TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
   // A chain 0-1-2-3, robots {0,1} and {2,3}: one separator, each robot borrows one pose. Without
   // flagged initialization both robots read their borrowed pose in every sweep, and once more to
   // exchange the projected rotations.
-  const PoseGraph<3> graph = Graph(4, {{0, 1}, {1, 2}, {2, 3}},
+  const PoseGraph<3> graph = Graph(4,
+                                   {{0, 1}, {1, 2}, {2, 3}},
                                    {RotZ(0.1, Eigen::Vector3d::UnitX()),
                                     RotZ(0.2, Eigen::Vector3d::UnitX()),
                                     RotZ(0.3, Eigen::Vector3d::UnitX())});
   DgsOptions options = Tight();
   options.flagged_initialization = false;
-  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
+  const DgsResult<3> r =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
   const int sweeps = r.summary.iterations;
   EXPECT_EQ(r.summary.distributed.comm_bytes, static_cast<std::size_t>(32 * 2 * (sweeps + 1)));
 }

@@ -45,9 +45,9 @@ struct DgsOptions {
 
 template <int D>
 struct DgsResult {
-  std::vector<Pose<D>> poses;                        // by dense index
+  std::vector<Pose<D>> poses;                       // by dense index
   std::vector<RotationMatrix<D>> stage1_rotations;  // stage 1's projected rotations
-  Summary summary;  // solver "dgs"; time_s is the critical path
+  Summary summary;                                  // solver "dgs"; time_s is the critical path
 };
 
 // Solves `graph` from its current poses with the vertices distributed as `owner` says (one robot

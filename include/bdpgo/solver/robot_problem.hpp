@@ -14,12 +14,12 @@ namespace bdpgo::solver {
 
 struct RobotProblem {
   RobotId robot = 0;
-  std::vector<VertexIndex> own;         // ascending
-  std::vector<VertexIndex> borrowed;    // ascending
-  std::vector<EdgeIndex> internal;      // ascending
-  std::vector<EdgeIndex> separators;    // ascending
-  std::vector<RobotId> neighbours;      // robots owning a borrowed pose, ascending
-  std::size_t additional_edges = 0;     // internal edges of kind kAdditional
+  std::vector<VertexIndex> own;       // ascending
+  std::vector<VertexIndex> borrowed;  // ascending
+  std::vector<EdgeIndex> internal;    // ascending
+  std::vector<EdgeIndex> separators;  // ascending
+  std::vector<RobotId> neighbours;    // robots owning a borrowed pose, ascending
+  std::size_t additional_edges = 0;   // internal edges of kind kAdditional
 };
 
 // One problem per robot 0..num_robots−1 (robots owning nothing get an empty one). `owner` holds

@@ -1,0 +1,39 @@
+// Replaying a scenario's keyframe stream through the incremental partitioner, the way a swarm
+// receives it: `bdpgo partition`, `bdpgo solve` (the partition at the end) and the solver
+// benchmarks (the graph and partition every few keyframes) all step through it.
+#pragma once
+
+#include <vector>
+
+#include <bdpgo/partition/incremental_partitioner.hpp>
+#include <bdpgo/sim/scenario.hpp>
+
+namespace bdpgo::cli {
+
+template <int D>
+class ScenarioReplay {
+ public:
+  ScenarioReplay(const sim::Scenario<D>& scenario, const partition::IncrementalOptions& options);
+
+  [[nodiscard]] bool Done() const { return next_ == scenario_.stream.size(); }
+  // Delivers the next keyframe and its edges to the partitioner.
+  void Step();
+  [[nodiscard]] std::size_t keyframes() const { return next_; }
+  [[nodiscard]] const partition::IncrementalPartitioner& partitioner() const { return partitioner_; }
+
+  // The graph of the keyframes delivered so far, in arrival order, with the edges delivered with
+  // them and the scenario's initial values.
+  [[nodiscard]] PoseGraph<D> DeliveredGraph() const;
+  // The robot (part) of each delivered keyframe, in arrival order.
+  [[nodiscard]] std::vector<RobotId> Owners() const;
+  // The part of each scenario vertex (all delivered: call when Done()).
+  [[nodiscard]] std::vector<partition::PartId> LabelsByScenarioVertex() const;
+
+ private:
+  const sim::Scenario<D>& scenario_;
+  partition::IncrementalPartitioner partitioner_;
+  std::vector<VertexIndex> arrival_;  // by scenario vertex; kInvalidVertex until delivered
+  std::size_t next_ = 0;
+};
+
+}  // namespace bdpgo::cli

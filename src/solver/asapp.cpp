@@ -1,0 +1,240 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include <bdpgo/core/clock.hpp>
+#include <bdpgo/core/enum_names.hpp>
+#include <bdpgo/core/event_queue.hpp>
+#include <bdpgo/solver/asapp.hpp>
+#include <bdpgo/solver/chordal_initialization.hpp>
+#include <bdpgo/solver/robot_problem.hpp>
+
+#include "solver/asapp_robot.hpp"
+
+namespace bdpgo::solver {
+namespace {
+
+constexpr EnumNames<StepTiming, 2> kTimingNames = {{
+    {StepTiming::kMeasured, "measured"},
+    {StepTiming::kModelled, "modelled"},
+}};
+
+constexpr std::size_t kBytesPerPose = 32;
+
+// A Gershgorin bound on the largest eigenvalue of the Hessian of f: per pose, Σ over its edges
+// of 4·max(κ, τ)·(1 + ‖t̃‖)², the row sum of its blocks.
+template <int D>
+double LipschitzBound(const PoseGraph<D>& graph, ChordalWeighting weighting) {
+  std::vector<double> row(graph.num_vertices(), 0.0);
+  for (const Edge<D>& e : graph.edges()) {
+    const ChordalWeight w = EdgeWeight(e, weighting);
+    const double scale = 1.0 + e.measurement.translation().norm();
+    const double block = 4.0 * std::max(w.kappa, w.tau) * scale * scale;
+    row[e.from] += block;
+    row[e.to] += block;
+  }
+  return row.empty() ? 0.0 : *std::max_element(row.begin(), row.end());
+}
+
+// The rank-d variables rounded to SE(d), then moved rigidly so that `anchor` is back at
+// `anchor_pose` (the cost does not see the gauge; the user's frame does).
+template <int D>
+std::vector<Pose<D>> Round(const std::vector<detail::Variable<D>>& values,
+                           VertexIndex anchor,
+                           const Pose<D>& anchor_pose) {
+  std::vector<Pose<D>> poses;
+  poses.reserve(values.size());
+  for (const detail::Variable<D>& v : values) poses.emplace_back(ProjectToRotation<D>(v.y), v.p);
+  if (poses.empty()) return poses;
+  const Pose<D> correction = anchor_pose * poses[anchor].Inverse();
+  for (Pose<D>& pose : poses) pose = correction * pose;
+  return poses;
+}
+
+// The asynchronous run: robots as event loops, messages with latency.
+template <int D>
+class AsappRun {
+ public:
+  AsappRun(const PoseGraph<D>& graph,
+           std::span<const RobotId> owner,
+           std::vector<RobotProblem> problems,
+           std::span<const Pose<D>> start,
+           const AsappOptions& options,
+           double step_size)
+      : problems_(std::move(problems)), options_(options), step_size_(step_size) {
+    for (const RobotProblem& p : problems_) {
+      if (!p.own.empty()) robots_.emplace_back(graph, p, owner, options.weighting, start);
+    }
+    position_.assign(problems_.size(), -1);
+    for (std::size_t k = 0; k < robots_.size(); ++k)
+      position_[robots_[k].robot()] = static_cast<int>(k);
+    iterations_.assign(robots_.size(), 0);
+    busy_s_.assign(robots_.size(), 0.0);
+  }
+
+  void Run() {
+    for (std::size_t k = 0; k < robots_.size(); ++k) {
+      queue_.Schedule(0.0, [this, k] { StepRobot(k); });
+    }
+    const double until = options_.time_budget_s > 0.0 ? options_.time_budget_s
+                                                       : std::numeric_limits<double>::infinity();
+    while (queue_.RunNext(until)) {
+    }
+  }
+
+  void Collect(std::vector<detail::Variable<D>>* values, DistributedStatistics* statistics) const {
+    for (const auto& robot : robots_) robot.WriteOwn(*values);
+    statistics->robots = robots_.size();
+    statistics->robot_time_s = busy_s_;
+    statistics->robot_iterations = iterations_;
+    statistics->critical_path_s = queue_.now();
+    statistics->comm_bytes = bytes_;
+  }
+
+ private:
+  void StepRobot(std::size_t k) {
+    if (options_.max_iterations > 0 && iterations_[k] >= options_.max_iterations) return;
+    detail::AsappRobot<D>& robot = robots_[k];
+    const ThreadCpuStopwatch watch;
+    const std::size_t terms = robot.Step(step_size_);
+    const double measured = watch.ElapsedSeconds();
+    const double duration = options_.timing == StepTiming::kMeasured
+                                ? measured
+                                : options_.modelled_step_s +
+                                      options_.modelled_edge_s * static_cast<double>(terms);
+    ++iterations_[k];
+    busy_s_[k] += duration;
+    const double done = queue_.now() + duration;
+    for (auto& [to, message] : robot.Outbox()) {
+      bytes_ += kBytesPerPose * message.size();
+      const int target = position_[to];
+      queue_.Schedule(done + options_.latency_s,
+                      [this, target, message = std::move(message)] {
+                        robots_[static_cast<std::size_t>(target)].Receive(message);
+                      });
+    }
+    queue_.Schedule(done, [this, k] { StepRobot(k); });
+  }
+
+  std::vector<RobotProblem> problems_;
+  AsappOptions options_;
+  double step_size_;
+  std::vector<detail::AsappRobot<D>> robots_;
+  std::vector<int> position_;  // robots_ position by robot id
+  std::vector<int> iterations_;
+  std::vector<double> busy_s_;
+  EventQueue queue_;
+  std::size_t bytes_ = 0;
+};
+
+template <int D>
+Result<std::vector<Pose<D>>> StartingPoses(const PoseGraph<D>& graph,
+                                           std::span<const RobotId> owner,
+                                           std::size_t num_robots,
+                                           const AsappOptions& options,
+                                           Summary* summary) {
+  if (!options.initialize_with_dgs) return graph.Poses();
+  Result<DgsResult<D>> dgs = SolveDgs(graph, owner, num_robots, options.dgs);
+  if (!dgs.ok()) return dgs.status();
+  summary->initialization = "dgs";
+  summary->initialization_time_s = dgs->summary.time_s;
+  summary->distributed.rotation_iterations = dgs->summary.distributed.rotation_iterations;
+  summary->distributed.pose_iterations = dgs->summary.distributed.pose_iterations;
+  return std::move(dgs->poses);
+}
+
+}  // namespace
+
+const char* ToString(StepTiming timing) { return NameOf(kTimingNames, timing); }
+bool FromString(std::string_view name, StepTiming* timing) {
+  return ValueOf(kTimingNames, name, timing);
+}
+
+Status AsappOptions::Validate() const {
+  if (!(step_size >= 0.0) || !std::isfinite(step_size)) {
+    return Status::InvalidArgument(fmt::format("asapp step_size = {:g} must be >= 0", step_size));
+  }
+  if (!(step_scale > 0.0 && step_scale < 2.0)) {
+    return Status::InvalidArgument(
+        fmt::format("asapp step_scale = {:g} must be in (0, 2)", step_scale));
+  }
+  if (!(time_budget_s >= 0.0) || max_iterations < 0) {
+    return Status::InvalidArgument("asapp budgets must be >= 0");
+  }
+  if (time_budget_s == 0.0 && max_iterations == 0) {
+    return Status::InvalidArgument("asapp needs a time budget or an iteration budget");
+  }
+  if (!(latency_s >= 0.0) || !(modelled_step_s >= 0.0) || !(modelled_edge_s >= 0.0)) {
+    return Status::InvalidArgument("asapp latency and modelled times must be >= 0");
+  }
+  if (timing == StepTiming::kModelled && modelled_step_s == 0.0 && modelled_edge_s == 0.0) {
+    return Status::InvalidArgument("modelled asapp steps must take some time");
+  }
+  return initialize_with_dgs ? dgs.Validate() : Status::Ok();
+}
+
+template <int D>
+Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
+                                  std::span<const RobotId> owner,
+                                  std::size_t num_robots,
+                                  const AsappOptions& options) {
+  BDPGO_RETURN_IF_ERROR(options.Validate());
+  Result<std::vector<RobotProblem>> problems = SplitIntoRobots(graph, owner, num_robots);
+  if (!problems.ok()) return problems.status();
+  AsappResult<D> result;
+  Summary& summary = result.summary;
+  summary.solver = "asapp";
+  summary.cost = options.weighting == ChordalWeighting::kUnit ? "chordal_unit" : "chordal";
+  summary.initialization = "file";
+  const std::vector<Pose<D>> input = graph.Poses();
+  summary.input = EvaluateCosts<D>(graph, input);
+  Result<std::vector<Pose<D>>> start = StartingPoses(graph, owner, num_robots, options, &summary);
+  if (!start.ok()) return start.status();
+  summary.initial = EvaluateCosts<D>(graph, *start);
+  const double lipschitz = LipschitzBound(graph, options.weighting);
+  result.step_size = options.step_size > 0.0 ? options.step_size
+                     : lipschitz > 0.0       ? options.step_scale / lipschitz
+                                             : 0.0;
+  AsappRun<D> run(graph, owner, std::move(*problems), *start, options, result.step_size);
+  const Stopwatch wall;
+  run.Run();
+  std::vector<detail::Variable<D>> values(graph.num_vertices());
+  for (VertexIndex v = 0; v < graph.num_vertices(); ++v) values[v] = {(*start)[v].rotation(), (*start)[v].translation()};
+  const int dgs_rotation = summary.distributed.rotation_iterations;
+  const int dgs_pose = summary.distributed.pose_iterations;
+  run.Collect(&values, &summary.distributed);
+  summary.distributed.rotation_iterations = dgs_rotation;
+  summary.distributed.pose_iterations = dgs_pose;
+  const std::vector<bool> anchors = GaugeAnchors(graph);
+  const auto anchor = static_cast<VertexIndex>(
+      std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
+  result.poses = graph.num_vertices() == 0 ? std::vector<Pose<D>>{}
+                                           : Round<D>(values, anchor, graph.vertex(anchor).pose);
+  summary.final = EvaluateCosts<D>(graph, result.poses);
+  const auto& its = summary.distributed.robot_iterations;
+  summary.iterations = its.empty() ? 0 : *std::max_element(its.begin(), its.end());
+  summary.time_s = summary.distributed.critical_path_s;
+  summary.termination = TerminationType::kNoConvergence;  // ASAPP stops on its budget only
+  summary.message = fmt::format(
+      "{:.3f} simulated s, step size {:.3g}, {} to {} iterations per robot; {:.3f} s of wall time "
+      "in-process",
+      summary.time_s,
+      result.step_size,
+      its.empty() ? 0 : *std::min_element(its.begin(), its.end()),
+      summary.iterations,
+      wall.ElapsedSeconds());
+  return result;
+}
+
+template Result<AsappResult<2>> SolveAsapp<2>(const PoseGraph<2>&,
+                                              std::span<const RobotId>,
+                                              std::size_t,
+                                              const AsappOptions&);
+template Result<AsappResult<3>> SolveAsapp<3>(const PoseGraph<3>&,
+                                              std::span<const RobotId>,
+                                              std::size_t,
+                                              const AsappOptions&);
+
+}  // namespace bdpgo::solver
