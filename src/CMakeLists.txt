@@ -30,4 +30,4 @@ target_link_libraries(bdpgo_solver PRIVATE METIS::METIS)
 
 bdpgo_add_module(sim
   SOURCES sim/scenario.cpp sim/scenario_io.cpp
-  DEPS bdpgo::io)
+  DEPS bdpgo::io bdpgo::solver)

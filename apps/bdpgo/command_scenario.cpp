@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "partitioner_options.hpp"
 
 namespace bdpgo::cli {
 namespace {
@@ -89,6 +90,7 @@ void AddScenarioCommand(CLI::App* app, int* exit_code) {
   command
       ->add_option("--length-ratio", options->scenario.length_ratio, "Longest over shortest path")
       ->capture_default_str();
+  AddOdometryOption(command, &options->scenario);
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunScenarioCommand(*options); });
 }

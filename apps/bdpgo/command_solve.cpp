@@ -4,11 +4,15 @@
 #include <fmt/format.h>
 
 #include <bdpgo/io/g2o.hpp>
+#include <bdpgo/sim/scenario_io.hpp>
 #include <bdpgo/solver/central.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_solve.hpp"
 #include "graph_statistics.hpp"
+#include "partitioner_options.hpp"
+#include "scenario_replay.hpp"
 #include "solve_report.hpp"
 
 namespace bdpgo::cli {
@@ -24,6 +28,17 @@ struct SolveOptions {
   solver::CentralOptions central;
   io::ReadOptions read;
   CommonOptions common;
+  // Distributed solvers.
+  std::string partition_method = "proposed";
+  PartitionerOptions partitioner;
+  DistributedOptions distributed;
+  std::string update = "gauss-seidel";
+  std::string weights = "unit";
+  std::string asapp_weights = "information";
+  std::string timing = "measured";
+  double latency_ms = 20.0;
+  bool no_flagged_initialization = false;
+  bool no_reference = false;
 };
 
 template <int D>
@@ -81,7 +96,80 @@ int Solve(const SolveOptions& options, PoseGraph<D>* graph) {
   return summary->IsSolutionUsable() ? kExitOk : kExitFailure;
 }
 
+// The final partition of a scenario's stream, by scenario vertex.
+template <int D>
+std::vector<RobotId> FinalOwners(const sim::Scenario<D>& scenario,
+                                 const partition::IncrementalOptions& options) {
+  ScenarioReplay<D> replay(scenario, options);
+  while (!replay.Done()) replay.Step();
+  const std::vector<partition::PartId> labels = replay.LabelsByScenarioVertex();
+  return {labels.begin(), labels.end()};
+}
+
+template <int D>
+int SolveScenario(const SolveOptions& options, const sim::Scenario<D>& scenario) {
+  const std::size_t robots = options.partitioner.incremental.num_parts;
+  const std::vector<RobotId> owner = FinalOwners(scenario, options.partitioner.incremental);
+  Result<DistributedRun<D>> run =
+      SolveDistributed(scenario.graph, owner, robots, options.distributed);
+  if (!run.ok()) return ReportError(run.status());
+  std::optional<CentralReference> reference;
+  if (!options.no_reference) {
+    Result<CentralReference> central = SolveCentralReference(scenario.graph);
+    if (!central.ok()) return ReportError(central.status());
+    reference = *central;
+  }
+  if (!options.output.empty()) {
+    PoseGraph<D> solved = scenario.graph;
+    solved.SetPoses(run->poses);
+    if (const Status s = io::WriteG2oFile(solved, options.output); !s.ok()) return ReportError(s);
+  }
+  nlohmann::json j = DistributedJson(run->summary, reference);
+  j["path"] = options.path;
+  j["partition"] = options.partition_method;
+  j["dimension"] = D;
+  j["vertices"] = scenario.graph.num_vertices();
+  j["edges"] = scenario.graph.num_edges();
+  if (options.common.json) {
+    PrintJson(j);
+  } else {
+    PrintDistributedSummary(j);
+  }
+  return kExitOk;
+}
+
+int RunDistributedSolve(SolveOptions options) {
+  const bool known =
+      partition::FromString(options.partition_method, &options.partitioner.incremental.method) &&
+      solver::FromString(options.update, &options.distributed.dgs.update) &&
+      solver::FromString(options.timing, &options.distributed.asapp.timing);
+  BDPGO_ASSERT(known, "the parser checks the choices");
+  options.distributed.solver = options.solver;
+  options.distributed.dgs.weighting =
+      options.weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
+  options.distributed.dgs.flagged_initialization = !options.no_flagged_initialization;
+  options.distributed.asapp.weighting =
+      options.asapp_weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
+  options.distributed.asapp.latency_s = 1e-3 * options.latency_ms;
+  if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
+    return ReportError(s);
+  if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);
+  if (const Status s = options.distributed.asapp.Validate(); !s.ok()) return ReportError(s);
+  const auto solve = [&](const auto& scenario) { return SolveScenario(options, scenario); };
+  if (sim::IsScenarioFile(options.path)) {
+    Result<sim::AnyScenario> scenario = sim::ReadScenarioFile(options.path);
+    if (!scenario.ok()) return ReportError(scenario.status());
+    return std::visit(solve, *scenario);
+  }
+  Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
+  if (!graph.ok()) return ReportError(graph.status());
+  Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(*graph, options.partitioner.scenario);
+  if (!scenario.ok()) return ReportError(scenario.status());
+  return std::visit(solve, *scenario);
+}
+
 int RunSolve(SolveOptions options) {
+  if (options.solver != "central") return RunDistributedSolve(std::move(options));
   const bool known = solver::FromString(options.cost, &options.central.cost) &&
                      solver::FromString(options.initialization, &options.central.initialization);
   BDPGO_ASSERT(known, "the parser checks the choices");
@@ -89,6 +177,55 @@ int RunSolve(SolveOptions options) {
   Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
   if (!graph.ok()) return ReportError(graph.status());
   return std::visit([&](auto& g) { return Solve(options, &g); }, *graph);
+}
+
+void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
+  command
+      ->add_option("--partition",
+                   options->partition_method,
+                   "dgs/asapp: how the swarm's stream was partitioned")
+      ->check(CLI::IsMember(partition::PartitionMethodNames()))
+      ->capture_default_str();
+  AddPartitionerOptions(command, &options->partitioner);
+  solver::DgsOptions& dgs = options->distributed.dgs;
+  command->add_option("--dgs-iterations", dgs.max_iterations, "DGS sweeps per stage")
+      ->capture_default_str();
+  command
+      ->add_option("--rotation-threshold", dgs.rotation_threshold, "DGS stage 1 change threshold")
+      ->capture_default_str();
+  command->add_option("--pose-threshold", dgs.pose_threshold, "DGS stage 2 change threshold")
+      ->capture_default_str();
+  command->add_option("--update", options->update, "DGS update rule")
+      ->check(CLI::IsMember({"gauss-seidel", "jacobi"}))
+      ->capture_default_str();
+  command->add_option("--relaxation", dgs.relaxation, "DGS relaxation gamma (SOR/JOR), in (0, 2)")
+      ->capture_default_str();
+  command->add_flag("--no-flagged-init",
+                    options->no_flagged_initialization,
+                    "DGS: use every separator from the first sweep");
+  command->add_option("--weights", options->weights, "DGS edge weights (the paper's DGS: unit)")
+      ->check(CLI::IsMember({"unit", "information"}))
+      ->capture_default_str();
+  command->add_option("--asapp-weights", options->asapp_weights, "ASAPP edge weights")
+      ->check(CLI::IsMember({"unit", "information"}))
+      ->capture_default_str();
+  solver::AsappOptions& asapp = options->distributed.asapp;
+  command->add_option("--step-size", asapp.step_size, "ASAPP step (0: 0.5/L, automatic)")
+      ->capture_default_str();
+  command->add_option("--time-budget", asapp.time_budget_s, "ASAPP simulated seconds")
+      ->capture_default_str();
+  command
+      ->add_option(
+          "--asapp-iterations", asapp.max_iterations, "ASAPP steps per robot (0: no limit)")
+      ->capture_default_str();
+  command->add_option("--latency-ms", options->latency_ms, "ASAPP message latency")
+      ->capture_default_str();
+  command->add_option("--timing", options->timing, "ASAPP step times")
+      ->check(CLI::IsMember({"measured", "modelled"}))
+      ->capture_default_str();
+  command->add_flag("--no-reference",
+                    options->no_reference,
+                    "dgs/asapp: skip the central solve that gives the optimum F* and the gap");
 }
 
 }  // namespace
@@ -99,7 +236,7 @@ void AddSolveCommand(CLI::App* app, int* exit_code) {
   command->add_option("path", options->path, "g2o file, or folder with 0.g2o, 1.g2o, ...")
       ->required();
   command->add_option("--solver", options->solver, "Solver")
-      ->check(CLI::IsMember({"central"}))
+      ->check(CLI::IsMember({"central", "dgs", "asapp"}))
       ->capture_default_str();
   command->add_option("--cost", options->cost, "Cost to minimize: g2o chi2 or the chordal cost")
       ->check(CLI::IsMember({"chi2", "chordal"}))
@@ -123,6 +260,7 @@ void AddSolveCommand(CLI::App* app, int* exit_code) {
   command->add_flag(
       "--strict", options->read.strict, "Reject non-positive-definite information matrices");
   command->add_flag("--verbose", options->central.verbose, "Print the solver's per-iteration log");
+  AddDistributedOptions(command, options.get());
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunSolve(*options); });
 }

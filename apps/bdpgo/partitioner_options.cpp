@@ -1,14 +1,29 @@
 #include "partitioner_options.hpp"
 
+#include <map>
+
 #include <fmt/format.h>
 
 namespace bdpgo::cli {
+void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
+  const std::map<std::string, sim::OdometrySource> sources = {
+      {"chordal", sim::OdometrySource::kChordal}, {"initial", sim::OdometrySource::kInitial}};
+  command
+      ->add_option("--odometry",
+                   options->odometry_source,
+                   "Poses the added odometry edges are measured from, without ground truth: "
+                   "chordal or initial")
+      ->transform(CLI::CheckedTransformer(sources))
+      ->default_str("chordal");
+}
+
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
   partition::IncrementalOptions& o = options->incremental;
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
       ->capture_default_str();
   command->add_option("--seed", options->scenario.seed, "Seed of the scenario and the partitioners")
       ->capture_default_str();
+  AddOdometryOption(command, &options->scenario);
   CLI::Option* paper = command->add_flag(
       "--paper-rule",
       options->paper_rule,

@@ -24,6 +24,9 @@ struct PartitionerOptions {
 // excludes the options that tune bdpgo's rule (interval, growth trigger, FENNEL).
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 
+// --odometry chordal|initial, the source of the scenario's added odometry edges.
+void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
+
 // Completes the incremental options from the parsed ones (the rule, parts = robots, the backend,
 // the seed) and validates both sets. The method must be set before.
 Status FinishPartitionerOptions(PartitionerOptions* options);

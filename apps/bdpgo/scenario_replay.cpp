@@ -57,7 +57,8 @@ template <int D>
 std::vector<partition::PartId> ScenarioReplay<D>::LabelsByScenarioVertex() const {
   BDPGO_ASSERT(Done(), "every keyframe has a part only at the end");
   std::vector<partition::PartId> labels(scenario_.graph.num_vertices());
-  for (VertexIndex v = 0; v < labels.size(); ++v) labels[v] = partitioner_.partition().part(arrival_[v]);
+  for (VertexIndex v = 0; v < labels.size(); ++v)
+    labels[v] = partitioner_.partition().part(arrival_[v]);
   return labels;
 }
 

@@ -19,7 +19,9 @@ class ScenarioReplay {
   // Delivers the next keyframe and its edges to the partitioner.
   void Step();
   [[nodiscard]] std::size_t keyframes() const { return next_; }
-  [[nodiscard]] const partition::IncrementalPartitioner& partitioner() const { return partitioner_; }
+  [[nodiscard]] const partition::IncrementalPartitioner& partitioner() const {
+    return partitioner_;
+  }
 
   // The graph of the keyframes delivered so far, in arrival order, with the edges delivered with
   // them and the scenario's initial values.

@@ -4,13 +4,20 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/core/rng.hpp>
 #include <bdpgo/sim/scenario.hpp>
+#include <bdpgo/solver/chordal_initialization.hpp>
 
 #include "sim/delivery.hpp"
 
 namespace bdpgo::sim {
 namespace {
+
+constexpr EnumNames<OdometrySource, 2> kOdometrySourceNames = {{
+    {OdometrySource::kChordal, "chordal"},
+    {OdometrySource::kInitial, "initial"},
+}};
 
 // Depth-first preorder from vertex 0, every component in turn, neighbours in a seeded random order.
 std::vector<VertexIndex> TraversalOrder(const Adjacency& adjacency, Rng* rng) {
@@ -78,6 +85,11 @@ Information<D> MeanOdometryInformation(const PoseGraph<D>& dataset) {
 
 }  // namespace
 
+const char* ToString(OdometrySource source) { return NameOf(kOdometrySourceNames, source); }
+bool FromString(std::string_view name, OdometrySource* source) {
+  return ValueOf(kOdometrySourceNames, name, source);
+}
+
 Status ScenarioOptions::Validate() const {
   if (robots < 1 || robots > static_cast<int>(KeyframeId::kMaxRobot) + 1) {
     return Status::InvalidArgument(fmt::format("robots = {} must be in [1, 256]", robots));
@@ -92,6 +104,15 @@ Status ScenarioOptions::Validate() const {
         fmt::format("min_path_length = {} must be >= 1", min_path_length));
   }
   return Status::Ok();
+}
+
+template <int D>
+Result<std::vector<Pose<D>>> OdometryPoses(const PoseGraph<D>& dataset,
+                                           const ScenarioOptions& options,
+                                           const PoseGraph<D>* ground_truth) {
+  if (ground_truth != nullptr) return ground_truth->Poses();
+  if (options.odometry_source == OdometrySource::kInitial) return dataset.Poses();
+  return solver::ChordalInitialization(dataset, ChordalWeighting::kSeSync);
 }
 
 template <int D>
@@ -147,7 +168,8 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
         ClassifyEdge(scenario.graph.vertex(renamed.from).id, scenario.graph.vertex(renamed.to).id);
     BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(renamed).status());
   }
-  const PoseGraph<D>& poses = ground_truth != nullptr ? *ground_truth : dataset;
+  Result<std::vector<Pose<D>>> poses = OdometryPoses(dataset, options, ground_truth);
+  if (!poses.ok()) return poses.status();
   const Information<D> odometry_information = MeanOdometryInformation(dataset);
   position = 0;
   for (std::size_t length : scenario.path_lengths) {
@@ -162,7 +184,7 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
       Edge<D> step;
       step.from = scenario_index[a];
       step.to = scenario_index[b];
-      step.measurement = poses.vertex(a).pose.Between(poses.vertex(b).pose);
+      step.measurement = (*poses)[a].Between((*poses)[b]);
       step.information = odometry_information;
       step.kind = EdgeKind::kOdometry;
       BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(step).status());

@@ -71,6 +71,11 @@ Status ParseInfo(const std::vector<std::string_view>& tokens,
       ok = ParseNumber(value, &records->options.min_path_length);
     } else if (key == "added_odometry_edges") {
       ok = ParseNumber(value, &records->added_odometry_edges);
+    } else if (key == "odometry") {
+      if (!FromString(value, &records->options.odometry_source)) {
+        return Status::ParseError(fmt::format(
+            "{}: SCENARIO_INFO odometry = '{}' is not chordal or initial", where, value));
+      }
     }  // other keys: written by a newer version, ignored
     if (!ok)
       return Status::ParseError(
@@ -168,13 +173,14 @@ Status WriteScenarioFile(const Scenario<D>& scenario, const std::filesystem::pat
   out << kHeader << '\n'
       << fmt::format(
              "{} robots {} seed {} rate {:.17g} length_ratio {:.17g} min_path_length {} "
-             "added_odometry_edges {}\n",
+             "odometry {} added_odometry_edges {}\n",
              kInfoTag,
              o.robots,
              o.seed,
              o.rate,
              o.length_ratio,
              o.min_path_length,
+             ToString(o.odometry_source),
              scenario.added_odometry_edges);
   for (const KeyframeEvent& event : scenario.stream) {
     out << fmt::format("{} {:.17g} {} {}\n",

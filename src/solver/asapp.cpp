@@ -79,7 +79,7 @@ class AsappRun {
       queue_.Schedule(0.0, [this, k] { StepRobot(k); });
     }
     const double until = options_.time_budget_s > 0.0 ? options_.time_budget_s
-                                                       : std::numeric_limits<double>::infinity();
+                                                      : std::numeric_limits<double>::infinity();
     while (queue_.RunNext(until)) {
     }
   }
@@ -100,20 +100,19 @@ class AsappRun {
     const ThreadCpuStopwatch watch;
     const std::size_t terms = robot.Step(step_size_);
     const double measured = watch.ElapsedSeconds();
-    const double duration = options_.timing == StepTiming::kMeasured
-                                ? measured
-                                : options_.modelled_step_s +
-                                      options_.modelled_edge_s * static_cast<double>(terms);
+    const double duration =
+        options_.timing == StepTiming::kMeasured
+            ? measured
+            : options_.modelled_step_s + options_.modelled_edge_s * static_cast<double>(terms);
     ++iterations_[k];
     busy_s_[k] += duration;
     const double done = queue_.now() + duration;
     for (auto& [to, message] : robot.Outbox()) {
       bytes_ += kBytesPerPose * message.size();
       const int target = position_[to];
-      queue_.Schedule(done + options_.latency_s,
-                      [this, target, message = std::move(message)] {
-                        robots_[static_cast<std::size_t>(target)].Receive(message);
-                      });
+      queue_.Schedule(done + options_.latency_s, [this, target, message = std::move(message)] {
+        robots_[static_cast<std::size_t>(target)].Receive(message);
+      });
     }
     queue_.Schedule(done, [this, k] { StepRobot(k); });
   }
@@ -201,15 +200,16 @@ Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
   const Stopwatch wall;
   run.Run();
   std::vector<detail::Variable<D>> values(graph.num_vertices());
-  for (VertexIndex v = 0; v < graph.num_vertices(); ++v) values[v] = {(*start)[v].rotation(), (*start)[v].translation()};
+  for (VertexIndex v = 0; v < graph.num_vertices(); ++v)
+    values[v] = {(*start)[v].rotation(), (*start)[v].translation()};
   const int dgs_rotation = summary.distributed.rotation_iterations;
   const int dgs_pose = summary.distributed.pose_iterations;
   run.Collect(&values, &summary.distributed);
   summary.distributed.rotation_iterations = dgs_rotation;
   summary.distributed.pose_iterations = dgs_pose;
   const std::vector<bool> anchors = GaugeAnchors(graph);
-  const auto anchor = static_cast<VertexIndex>(
-      std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
+  const auto anchor =
+      static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
   result.poses = graph.num_vertices() == 0 ? std::vector<Pose<D>>{}
                                            : Round<D>(values, anchor, graph.vertex(anchor).pose);
   summary.final = EvaluateCosts<D>(graph, result.poses);

@@ -57,7 +57,7 @@ class AsappRobot {
 
   const PoseGraph<D>& graph_;
   const RobotProblem& problem_;
-  std::vector<ChordalWeight> weights_;  // by edge index of the graph (own edges only filled)
+  std::vector<ChordalWeight> weights_;    // by edge index of the graph (own edges only filled)
   std::vector<std::vector<Term>> terms_;  // by own position
   std::vector<Variable<D>> own_;
   std::vector<Variable<D>> borrowed_;  // copies, by position in problem_.borrowed

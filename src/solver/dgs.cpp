@@ -108,6 +108,9 @@ class DgsRun {
     statistics->critical_path_s = timer_.critical_path_s();
     for (const auto& robot : robots_) {
       statistics->robot_time_s.push_back(timer_.robot_time_s()[robot.robot()]);
+      // Every robot solves once per sweep.
+      statistics->robot_iterations.push_back(statistics->rotation_iterations +
+                                             statistics->pose_iterations);
     }
     statistics->comm_bytes = bytes_;
     for (const RobotProblem& p : problems_) statistics->additional_edges += p.additional_edges;

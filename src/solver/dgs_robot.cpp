@@ -99,18 +99,22 @@ template <int D>
 Status DgsRobot<D>::Factor(int block, const std::vector<bool>& active) {
   if (factorization_ && active == factored_mask_) return Status::Ok();
   BDPGO_RETURN_IF_ERROR(CheckAnchored(active));
+  // Inactive separators enter with weight 0: every active set has the same pattern, so the
+  // ordering and symbolic analysis are done once per stage.
   Triplets triplets = internal_matrix_;
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
-    if (active[s] && couplings_[s].slot >= 0)
-      AddBlock(&triplets,
-               block * couplings_[s].slot,
-               block * couplings_[s].slot,
-               couplings_[s].diagonal);
+    const Coupling& c = couplings_[s];
+    if (c.slot >= 0)
+      AddScaledBlock(&triplets, block * c.slot, block * c.slot, c.diagonal, active[s] ? 1.0 : 0.0);
   }
   const int size = block * num_unknowns_;
   SparseMatrix h(size, size);
   h.setFromTriplets(triplets.begin(), triplets.end());
-  factorization_ = std::make_unique<Factorization>(h);
+  if (!factorization_) {
+    factorization_ = std::make_unique<Factorization>();
+    factorization_->analyzePattern(h);
+  }
+  factorization_->factorize(h);
   if (factorization_->info() != Eigen::Success) {
     factorization_.reset();
     return Status::FailedPrecondition(

@@ -294,6 +294,42 @@ TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
   EXPECT_EQ(Run("bench partition --seeds 0 --data-dir " + dir_.string()).exit_code, 2);
 }
 
+TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
+  const CliRun dgs = Run("solve " + graph + " --solver dgs --partition proposed --robots 4 --json");
+  ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
+  const auto d = nlohmann::json::parse(dgs.out);
+  for (const char* key : {"time_ms",
+                          "utilization",
+                          "iterations",
+                          "initial_cost",
+                          "final_cost",
+                          "final_cost_chordal",
+                          "final_cost_chi2",
+                          "comm_bytes",
+                          "iteration_imbalance",
+                          "robots",
+                          "additional_edges",
+                          "chordal_gap"}) {
+    EXPECT_TRUE(d.contains(key)) << key;
+  }
+  EXPECT_EQ(d["robots"], 4);
+  EXPECT_LT(d["final_cost"].get<double>(), d["initial_cost"].get<double>());
+  EXPECT_GT(d["utilization"].get<double>(), 0.0);
+  EXPECT_GE(d["chordal_gap"].get<double>(), -1e-6);  // nothing beats the central optimum
+  const CliRun asapp = Run("solve " + graph +
+                           " --solver asapp --robots 4 --time-budget 0.05 --timing modelled "
+                           "--no-reference --json");
+  ASSERT_EQ(asapp.exit_code, 0) << asapp.err;
+  const auto a = nlohmann::json::parse(asapp.out);
+  EXPECT_GT(a["iteration_imbalance"].get<double>(), 0.0);
+  EXPECT_LE(a["final_cost_chordal"].get<double>(), a["initial_cost_chordal"].get<double>());
+  EXPECT_FALSE(a.contains("chordal_gap"));
+  EXPECT_EQ(Run("solve " + graph + " --solver dgs --relaxation 3").exit_code, 2);
+  EXPECT_EQ(Run("solve " + graph + " --solver asapp --time-budget 0").exit_code, 2);
+}
+
 TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {
   const std::string graph = (dir_ / "city.g2o").string();
   const std::string scenario = (dir_ / "city.scen").string();

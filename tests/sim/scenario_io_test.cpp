@@ -90,6 +90,12 @@ TEST_F(ScenarioFileTest, BadStreamsNameFileAndLine) {
             std::string::npos);
 
   ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
+  Corrupt(2, "SCENARIO_INFO robots 3 odometry magic");
+  EXPECT_NE(ReadScenarioFile(path_).status().message().find(
+                ":2: SCENARIO_INFO odometry = 'magic' is not chordal or initial"),
+            std::string::npos);
+
+  ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
   Corrupt(1, "# something else");
   EXPECT_FALSE(ReadScenarioFile(path_).ok());
 }

@@ -5,6 +5,7 @@
 
 #include <bdpgo/io/generators.hpp>
 #include <bdpgo/sim/scenario.hpp>
+#include <bdpgo/solver/chordal_initialization.hpp>
 
 #include "testing/testing.hpp"
 
@@ -65,6 +66,26 @@ TEST(ScenarioTest, EveryPathStepHasAnEdgeAndAddedOnesAreOdometry) {
         data.ground_truth.vertex(s.source_vertex[edge.from])
             .pose.Between(data.ground_truth.vertex(s.source_vertex[edge.to]).pose);
     EXPECT_TRUE(IsApprox(edge.measurement, expected, 1e-12));
+  }
+}
+
+TEST(ScenarioTest, WithoutGroundTruthAddedEdgesComeFromTheChosenPoses) {
+  const PoseGraph<2> dataset = City().noisy;
+  const std::vector<Pose<2>> chordal =
+      ValueOrDie(solver::ChordalInitialization(dataset, ChordalWeighting::kSeSync));
+  for (OdometrySource source : {OdometrySource::kChordal, OdometrySource::kInitial}) {
+    ScenarioOptions options;
+    options.odometry_source = source;
+    const Scenario<2> s = ValueOrDie(MakeScenario(dataset, options));
+    ASSERT_GT(s.added_odometry_edges, 0u);
+    const std::vector<Pose<2>> poses =
+        source == OdometrySource::kChordal ? chordal : dataset.Poses();
+    for (EdgeIndex e = dataset.num_edges(); e < s.graph.num_edges(); ++e) {
+      const Edge<2>& edge = s.graph.edge(e);
+      const Pose<2> expected =
+          poses[s.source_vertex[edge.from]].Between(poses[s.source_vertex[edge.to]]);
+      EXPECT_TRUE(IsApprox(edge.measurement, expected, 1e-12)) << ToString(source);
+    }
   }
 }
 

@@ -75,8 +75,8 @@ TEST(AsappTest, SmallStepsDecreaseTheCost) {
 
 TEST(AsappTest, StartsFromDgsAndImprovesOnIt) {
   const PoseGraph<3> graph = SmallGrid();
-  const AsappResult<3> r =
-      testing::ValueOrDie(SolveAsapp(graph, Blocks(graph.num_vertices(), 4), 4, Deterministic(300)));
+  const AsappResult<3> r = testing::ValueOrDie(
+      SolveAsapp(graph, Blocks(graph.num_vertices(), 4), 4, Deterministic(300)));
   EXPECT_EQ(r.summary.initialization, "dgs");
   EXPECT_LT(r.summary.initial.chordal, r.summary.input.chordal);
   EXPECT_LE(r.summary.final.chordal, r.summary.initial.chordal);

@@ -133,6 +133,31 @@ TEST(DgsTest, NoiseFreeGraphsReachZeroCostUnderAnyConnectedPartition) {
   }
 }
 
+TEST(DgsTest, NoiseFree2dGraphsReachZeroCost) {
+  io::ManhattanOptions options;
+  options.poses = 300;
+  const io::GeneratedDataset<2> data = testing::ValueOrDie(io::GenerateManhattan(options));
+  PoseGraph<2> graph;
+  Rng rng(4);
+  for (VertexIndex v = 0; v < data.ground_truth.num_vertices(); ++v) {
+    const Pose<2>& truth = data.ground_truth.vertex(v).pose;
+    const Tangent<2> xi(rng.Normal(0.0, 0.3), rng.Normal(0.0, 0.3), rng.Normal(0.0, 0.3));
+    testing::ValueOrDie(
+        graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<2>(xi)));
+  }
+  for (const Edge<2>& e : data.noisy.edges()) {
+    Edge<2> exact = e;
+    exact.measurement =
+        data.ground_truth.vertex(e.from).pose.Between(data.ground_truth.vertex(e.to).pose);
+    testing::ValueOrDie(graph.AddEdge(exact));
+  }
+  for (std::size_t robots : {1u, 4u}) {
+    const DgsResult<2> r =
+        testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), robots), robots, Tight()));
+    EXPECT_LT(r.summary.final.dgs, 1e-12) << robots << " robots";
+  }
+}
+
 TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
   const PoseGraph<3> graph = SmallGrid(0.1, 0.05);
   const DgsResult<3> central = testing::ValueOrDie(

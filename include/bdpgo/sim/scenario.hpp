@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -27,12 +28,24 @@
 
 namespace bdpgo::sim {
 
+// Where the odometry edges of path steps without a measurement come from (without ground truth;
+// with it, always the truth).
+enum class OdometrySource {
+  kChordal,  // the dataset's chordal initialization: close to its optimum, like the optimized
+             // poses the paper's scripts use
+  kInitial,  // the dataset's initial values: their drift makes the new edges contradict the loop
+             // closures (Intel's optimum F* grows from 394 to 1.3e5)
+};
+const char* ToString(OdometrySource source);
+bool FromString(std::string_view name, OdometrySource* source);
+
 struct ScenarioOptions {
   int robots = 10;  // ≥ 1, ≤ 256
   std::uint64_t seed = 1;
   double rate = 1.0;           // keyframes per second of the longest path, > 0
   double length_ratio = 40.0;  // longest over shortest path, ≥ 1
   int min_path_length = 3;     // keyframes, ≥ 1 (the paper's scripts use 3)
+  OdometrySource odometry_source = OdometrySource::kChordal;
   [[nodiscard]] Status Validate() const;
 };
 

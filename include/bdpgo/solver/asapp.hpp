@@ -34,13 +34,13 @@ struct AsappOptions {
   // Step size γ. 0 chooses step_scale / L, with L a Gershgorin bound on the Lipschitz constant of
   // the gradient (it scales with the edge weights, so a fixed γ does not carry across datasets).
   double step_size = 0.0;
-  double step_scale = 0.5;      // in (0, 2)
-  double time_budget_s = 5.0;   // simulated seconds; 0: no limit (then max_iterations must be set)
-  int max_iterations = 0;       // per robot; 0: no limit
-  double latency_s = 0.02;      // of every message, ≥ 0 (the paper's scripts: 20 ms)
+  double step_scale = 0.5;     // in (0, 2)
+  double time_budget_s = 5.0;  // simulated seconds; 0: no limit (then max_iterations must be set)
+  int max_iterations = 0;      // per robot; 0: no limit
+  double latency_s = 0.02;     // of every message, ≥ 0 (the paper's scripts: 20 ms)
   StepTiming timing = StepTiming::kMeasured;
-  double modelled_step_s = 2e-6;   // fixed cost of a modelled step
-  double modelled_edge_s = 1e-7;   // and per edge term it evaluates
+  double modelled_step_s = 2e-6;  // fixed cost of a modelled step
+  double modelled_edge_s = 1e-7;  // and per edge term it evaluates
   ChordalWeighting weighting = ChordalWeighting::kSeSync;
   [[nodiscard]] Status Validate() const;
 };

@@ -1,0 +1,170 @@
+#include "distributed_solve.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include <bdpgo/core/clock.hpp>
+#include <bdpgo/partition/connectivity_fixer.hpp>
+#include <bdpgo/solver/central.hpp>
+
+namespace bdpgo::cli {
+namespace {
+
+template <int D>
+PoseGraph<D> WithAdditionalEdges(const PoseGraph<D>& graph,
+                                 std::span<const RobotId> owner,
+                                 std::size_t robots,
+                                 std::size_t* count) {
+  PoseGraph<D> connected = graph;
+  const std::vector<partition::PartId> labels(owner.begin(), owner.end());
+  const std::vector<Edge<D>> additional =
+      partition::ConnectParts(graph, partition::Partition(robots, labels));
+  for (const Edge<D>& e : additional) {
+    [[maybe_unused]] const auto added = connected.AddEdge(e);
+    BDPGO_ASSERT(added.ok(), "additional edges join existing poses");
+  }
+  *count = additional.size();
+  return connected;
+}
+
+template <int D>
+Result<DistributedRun<D>> Solve(const PoseGraph<D>& connected,
+                                std::span<const RobotId> owner,
+                                std::size_t robots,
+                                const DistributedOptions& options) {
+  if (options.solver == "asapp") {
+    solver::AsappOptions asapp = options.asapp;
+    asapp.dgs = options.dgs;
+    Result<solver::AsappResult<D>> r = solver::SolveAsapp(connected, owner, robots, asapp);
+    if (!r.ok()) return r.status();
+    return DistributedRun<D>{std::move(r->summary), std::move(r->poses)};
+  }
+  Result<solver::DgsResult<D>> r = solver::SolveDgs(connected, owner, robots, options.dgs);
+  if (!r.ok()) return r.status();
+  return DistributedRun<D>{std::move(r->summary), std::move(r->poses)};
+}
+
+}  // namespace
+
+template <int D>
+Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
+                                           std::span<const RobotId> owner,
+                                           std::size_t robots,
+                                           const DistributedOptions& options) {
+  if (owner.size() != graph.num_vertices()) {
+    return Status::InvalidArgument("the partition does not match the graph");
+  }
+  for (RobotId r : owner) {
+    if (r >= robots) return Status::InvalidArgument("the partition names a robot out of range");
+  }
+  std::size_t additional = 0;
+  const PoseGraph<D> connected = WithAdditionalEdges(graph, owner, robots, &additional);
+  Result<DistributedRun<D>> run = Solve(connected, owner, robots, options);
+  if (!run.ok()) return run.status();
+  run->summary.distributed.additional_edges = additional;
+  // The additional edges repeat information the graph already has: measure on the graph itself.
+  const std::vector<Pose<D>> input = graph.Poses();
+  run->summary.input = solver::EvaluateCosts<D>(graph, input);
+  run->summary.final = solver::EvaluateCosts<D>(graph, run->poses);
+  if (options.solver == "dgs") run->summary.initial = run->summary.input;
+  return run;
+}
+
+template <int D>
+Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph) {
+  PoseGraph<D> copy = graph;
+  solver::CentralOptions central;
+  central.cost = solver::CostType::kChordal;
+  Result<solver::Summary> summary = solver::SolveCentral(&copy, central);
+  if (!summary.ok()) return summary.status();
+  return CentralReference{summary->final.chordal,
+                          summary->time_s + summary->initialization_time_s};
+}
+
+nlohmann::json DistributedJson(const solver::Summary& summary,
+                               const std::optional<CentralReference>& reference) {
+  const solver::DistributedStatistics& d = summary.distributed;
+  // DGS minimizes (and the paper reports) the unit-weight chordal cost, ASAPP the weighted one.
+  const bool dgs = summary.solver == "dgs";
+  std::vector<double> robot_time_ms;
+  for (double t : d.robot_time_s) robot_time_ms.push_back(1e3 * t);
+  nlohmann::json j = {
+      {"solver", summary.solver},
+      {"robots", d.robots},
+      {"termination", solver::ToString(summary.termination)},
+      {"time_ms", 1e3 * summary.time_s},
+      {"utilization", d.Utilization()},
+      {"iterations", summary.iterations},
+      {"rotation_iterations", d.rotation_iterations},
+      {"pose_iterations", d.pose_iterations},
+      {"robot_time_ms", robot_time_ms},
+      {"robot_iterations", d.robot_iterations},
+      {"iteration_imbalance", d.IterationImbalance()},
+      {"initial_cost", dgs ? summary.initial.dgs : summary.initial.chordal},
+      {"final_cost", dgs ? summary.final.dgs : summary.final.chordal},
+      {"input_cost_chordal", summary.input.chordal},
+      {"initial_cost_chordal", summary.initial.chordal},
+      {"final_cost_chordal", summary.final.chordal},
+      {"input_cost_chi2", summary.input.chi2},
+      {"final_cost_chi2", summary.final.chi2},
+      {"final_cost_dgs", summary.final.dgs},
+      {"comm_bytes", d.comm_bytes},
+      {"additional_edges", d.additional_edges},
+      {"message", summary.message},
+  };
+  if (reference) {
+    j["optimum_chordal"] = reference->optimum_chordal;
+    j["central_time_ms"] = 1e3 * reference->time_s;
+    j["chordal_gap"] = (summary.final.chordal - reference->optimum_chordal) /
+                       std::max(reference->optimum_chordal, 1e-300);
+  }
+  return j;
+}
+
+void PrintDistributedSummary(const nlohmann::json& j) {
+  fmt::print("{}: {}D, {} vertices, {} edges; {} over {} robots ({} partition)\n",
+             j["path"].get<std::string>(),
+             j["dimension"].get<int>(),
+             j["vertices"].get<std::size_t>(),
+             j["edges"].get<std::size_t>(),
+             j["solver"].get<std::string>(),
+             j["robots"].get<std::size_t>(),
+             j["partition"].get<std::string>());
+  fmt::print("  {}: {} iterations, {:.2f} ms (critical path), utilization {:.1f} %, iteration "
+             "imbalance {:.1f} %\n",
+             j["termination"].get<std::string>(),
+             j["iterations"].get<int>(),
+             j["time_ms"].get<double>(),
+             100.0 * j["utilization"].get<double>(),
+             100.0 * j["iteration_imbalance"].get<double>());
+  fmt::print("  cost {:.6g} -> {:.6g}; chordal F {:.6g} -> {:.6g}; chi2 {:.6g} -> {:.6g}\n",
+             j["initial_cost"].get<double>(),
+             j["final_cost"].get<double>(),
+             j["input_cost_chordal"].get<double>(),
+             j["final_cost_chordal"].get<double>(),
+             j["input_cost_chi2"].get<double>(),
+             j["final_cost_chi2"].get<double>());
+  fmt::print("  {} bytes exchanged, {} additional edges\n",
+             j["comm_bytes"].get<std::size_t>(),
+             j["additional_edges"].get<std::size_t>());
+  if (j.contains("optimum_chordal")) {
+    fmt::print("  central optimum F* {:.6g} in {:.1f} ms; gap {:.3g} %\n",
+               j["optimum_chordal"].get<double>(),
+               j["central_time_ms"].get<double>(),
+               100.0 * j["chordal_gap"].get<double>());
+  }
+}
+
+template Result<DistributedRun<2>> SolveDistributed<2>(const PoseGraph<2>&,
+                                                       std::span<const RobotId>,
+                                                       std::size_t,
+                                                       const DistributedOptions&);
+template Result<DistributedRun<3>> SolveDistributed<3>(const PoseGraph<3>&,
+                                                       std::span<const RobotId>,
+                                                       std::size_t,
+                                                       const DistributedOptions&);
+template Result<CentralReference> SolveCentralReference<2>(const PoseGraph<2>&);
+template Result<CentralReference> SolveCentralReference<3>(const PoseGraph<3>&);
+
+}  // namespace bdpgo::cli

@@ -1,0 +1,55 @@
+// A distributed solve as the CLI and the benchmarks run it: the connectivity fix of the
+// partition, DGS or ASAPP, and optionally the central solver on the same graph for the optimum F*
+// the result is measured against.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/solver/asapp.hpp>
+#include <bdpgo/solver/dgs.hpp>
+
+namespace bdpgo::cli {
+
+struct DistributedOptions {
+  std::string solver = "dgs";  // "dgs" or "asapp"
+  solver::DgsOptions dgs;      // also ASAPP's initialization
+  solver::AsappOptions asapp;
+};
+
+// The central chordal optimum of a graph (SE-Sync weights), the yardstick of the gap.
+struct CentralReference {
+  double optimum_chordal = 0.0;
+  double time_s = 0.0;  // Ceres LM, one thread, from the chordal initialization
+};
+
+template <int D>
+struct DistributedRun {
+  solver::Summary summary;  // costs on the graph as given (without the additional edges)
+  std::vector<Pose<D>> poses;
+};
+
+// `owner` has one robot per vertex of `graph`. The DGS start needs every part internally
+// connected, so the additional edges of ConnectParts join the graph the solver sees.
+template <int D>
+Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
+                                           std::span<const RobotId> owner,
+                                           std::size_t robots,
+                                           const DistributedOptions& options);
+
+template <int D>
+Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph);
+
+// The JSON of a distributed solve (keys in README.md); `reference` adds the gap to F*.
+nlohmann::json DistributedJson(const solver::Summary& summary,
+                               const std::optional<CentralReference>& reference);
+
+// The human summary of DistributedJson's document.
+void PrintDistributedSummary(const nlohmann::json& j);
+
+}  // namespace bdpgo::cli
