@@ -78,8 +78,7 @@ Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph) {
   central.cost = solver::CostType::kChordal;
   Result<solver::Summary> summary = solver::SolveCentral(&copy, central);
   if (!summary.ok()) return summary.status();
-  return CentralReference{summary->final.chordal,
-                          summary->time_s + summary->initialization_time_s};
+  return CentralReference{summary->final.chordal, summary->time_s + summary->initialization_time_s};
 }
 
 nlohmann::json DistributedJson(const solver::Summary& summary,
@@ -131,13 +130,14 @@ void PrintDistributedSummary(const nlohmann::json& j) {
              j["solver"].get<std::string>(),
              j["robots"].get<std::size_t>(),
              j["partition"].get<std::string>());
-  fmt::print("  {}: {} iterations, {:.2f} ms (critical path), utilization {:.1f} %, iteration "
-             "imbalance {:.1f} %\n",
-             j["termination"].get<std::string>(),
-             j["iterations"].get<int>(),
-             j["time_ms"].get<double>(),
-             100.0 * j["utilization"].get<double>(),
-             100.0 * j["iteration_imbalance"].get<double>());
+  fmt::print(
+      "  {}: {} iterations, {:.2f} ms (critical path), utilization {:.1f} %, iteration "
+      "imbalance {:.1f} %\n",
+      j["termination"].get<std::string>(),
+      j["iterations"].get<int>(),
+      j["time_ms"].get<double>(),
+      100.0 * j["utilization"].get<double>(),
+      100.0 * j["iteration_imbalance"].get<double>());
   fmt::print("  cost {:.6g} -> {:.6g}; chordal F {:.6g} -> {:.6g}; chi2 {:.6g} -> {:.6g}\n",
              j["initial_cost"].get<double>(),
              j["final_cost"].get<double>(),

@@ -32,6 +32,10 @@ std::string ReadAll(const std::filesystem::path& path) {
   return s.str();
 }
 
+void ExpectKeys(const nlohmann::json& document, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) EXPECT_TRUE(document.contains(key)) << key;
+}
+
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -126,16 +130,15 @@ TEST_F(CliTest, GenerateThenSolveWithGroundTruth) {
                             (dir_ / "grid_gt.g2o").string() + " -o " + optimized);
   ASSERT_EQ(solved.exit_code, 0) << solved.err;
   const auto json = nlohmann::json::parse(solved.out);
-  for (const char* key : {"final_cost_chi2",
-                          "final_cost_chordal",
-                          "initial_cost_chi2",
-                          "initial_cost_chordal",
-                          "iterations",
-                          "time_s",
-                          "termination",
-                          "initialization"}) {
-    EXPECT_TRUE(json.contains(key)) << key;
-  }
+  ExpectKeys(json,
+             {"final_cost_chi2",
+              "final_cost_chordal",
+              "initial_cost_chi2",
+              "initial_cost_chordal",
+              "iterations",
+              "time_s",
+              "termination",
+              "initialization"});
   EXPECT_EQ(json["termination"], "converged");
   EXPECT_EQ(json["initialization"], "chordal");
   EXPECT_LT(json["final_cost_chi2"].get<double>(), json["initial_cost_chi2"].get<double>());
@@ -224,15 +227,14 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   ASSERT_EQ(proposed.exit_code, 0) << proposed.err;
   const auto b = nlohmann::json::parse(baseline.out);
   const auto p = nlohmann::json::parse(proposed.out);
-  for (const char* key : {"imbalance",
-                          "cut",
-                          "volume",
-                          "overhead_ms_per_keyframe",
-                          "metis_full_ms",
-                          "additional_edges",
-                          "keyframes"}) {
-    EXPECT_TRUE(p.contains(key)) << key;
-  }
+  ExpectKeys(p,
+             {"imbalance",
+              "cut",
+              "volume",
+              "overhead_ms_per_keyframe",
+              "metis_full_ms",
+              "additional_edges",
+              "keyframes"});
   EXPECT_EQ(p["keyframes"], 800);
   EXPECT_GT(b["imbalance"].get<double>(), 5.0);
   EXPECT_LT(p["imbalance"].get<double>(), b["imbalance"].get<double>());
@@ -300,20 +302,19 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   const CliRun dgs = Run("solve " + graph + " --solver dgs --partition proposed --robots 4 --json");
   ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
   const auto d = nlohmann::json::parse(dgs.out);
-  for (const char* key : {"time_ms",
-                          "utilization",
-                          "iterations",
-                          "initial_cost",
-                          "final_cost",
-                          "final_cost_chordal",
-                          "final_cost_chi2",
-                          "comm_bytes",
-                          "iteration_imbalance",
-                          "robots",
-                          "additional_edges",
-                          "chordal_gap"}) {
-    EXPECT_TRUE(d.contains(key)) << key;
-  }
+  ExpectKeys(d,
+             {"time_ms",
+              "utilization",
+              "iterations",
+              "initial_cost",
+              "final_cost",
+              "final_cost_chordal",
+              "final_cost_chi2",
+              "comm_bytes",
+              "iteration_imbalance",
+              "robots",
+              "additional_edges",
+              "chordal_gap"});
   EXPECT_EQ(d["robots"], 4);
   EXPECT_LT(d["final_cost"].get<double>(), d["initial_cost"].get<double>());
   EXPECT_GT(d["utilization"].get<double>(), 0.0);

@@ -55,29 +55,33 @@ PoseGraph<3> SmallGrid(double translation_noise, double rotation_noise) {
   return testing::ValueOrDie(io::GenerateGrid3d(options)).noisy;
 }
 
-// The small grid with every measurement exact (from the ground truth), initial values perturbed
-// by about 0.3 (radians and metres) and vertex 0 fixed at the truth.
-PoseGraph<3> NoiseFreeGrid() {
-  io::Grid3dOptions options;
-  options.side = 5;
-  const io::GeneratedDataset<3> data = testing::ValueOrDie(io::GenerateGrid3d(options));
-  PoseGraph<3> graph;
-  Rng rng(3);
+// A generated dataset with every measurement exact (from the ground truth), the initial values
+// perturbed by about 0.3 (radians and metres) and vertex 0 fixed at the truth.
+template <int D>
+PoseGraph<D> NoiseFree(const io::GeneratedDataset<D>& data, std::uint64_t seed) {
+  PoseGraph<D> graph;
+  Rng rng(seed);
   for (VertexIndex v = 0; v < data.ground_truth.num_vertices(); ++v) {
-    Tangent<3> xi;
-    for (int k = 0; k < 6; ++k) xi(k) = rng.Normal(0.0, 0.3);
-    const Pose<3>& truth = data.ground_truth.vertex(v).pose;
+    Tangent<D> xi;
+    for (int k = 0; k < kTangentDim<D>; ++k) xi(k) = rng.Normal(0.0, 0.3);
+    const Pose<D>& truth = data.ground_truth.vertex(v).pose;
     testing::ValueOrDie(
-        graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<3>(xi)));
+        graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<D>(xi)));
   }
   graph.SetFixed(0, true);
-  for (const Edge<3>& e : data.noisy.edges()) {
-    Edge<3> exact = e;
+  for (const Edge<D>& e : data.noisy.edges()) {
+    Edge<D> exact = e;
     exact.measurement =
         data.ground_truth.vertex(e.from).pose.Between(data.ground_truth.vertex(e.to).pose);
     testing::ValueOrDie(graph.AddEdge(exact));
   }
   return graph;
+}
+
+PoseGraph<3> NoiseFreeGrid() {
+  io::Grid3dOptions options;
+  options.side = 5;
+  return NoiseFree(testing::ValueOrDie(io::GenerateGrid3d(options)), 3);
 }
 
 // A chain of `n` poses, one metre apart, turning a little.
@@ -136,21 +140,7 @@ TEST(DgsTest, NoiseFreeGraphsReachZeroCostUnderAnyConnectedPartition) {
 TEST(DgsTest, NoiseFree2dGraphsReachZeroCost) {
   io::ManhattanOptions options;
   options.poses = 300;
-  const io::GeneratedDataset<2> data = testing::ValueOrDie(io::GenerateManhattan(options));
-  PoseGraph<2> graph;
-  Rng rng(4);
-  for (VertexIndex v = 0; v < data.ground_truth.num_vertices(); ++v) {
-    const Pose<2>& truth = data.ground_truth.vertex(v).pose;
-    const Tangent<2> xi(rng.Normal(0.0, 0.3), rng.Normal(0.0, 0.3), rng.Normal(0.0, 0.3));
-    testing::ValueOrDie(
-        graph.AddVertex(data.ground_truth.vertex(v).id, v == 0 ? truth : truth * Exp<2>(xi)));
-  }
-  for (const Edge<2>& e : data.noisy.edges()) {
-    Edge<2> exact = e;
-    exact.measurement =
-        data.ground_truth.vertex(e.from).pose.Between(data.ground_truth.vertex(e.to).pose);
-    testing::ValueOrDie(graph.AddEdge(exact));
-  }
+  const PoseGraph<2> graph = NoiseFree(testing::ValueOrDie(io::GenerateManhattan(options)), 4);
   for (std::size_t robots : {1u, 4u}) {
     const DgsResult<2> r =
         testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), robots), robots, Tight()));
