@@ -118,6 +118,7 @@ class DgsRun {
   }
 
   [[nodiscard]] const std::vector<Pose<D>>& poses() const { return poses_; }
+  [[nodiscard]] int loose_robots() const { return loose_robots_; }
   [[nodiscard]] const std::vector<RotationMatrix<D>>& stage1_rotations() const {
     return stage1_rotations_;
   }
@@ -140,14 +141,21 @@ class DgsRun {
   template <typename Step, typename Publish>
   Status Sweeps(double threshold, int* iterations, bool* converged, Step step, Publish publish) {
     std::vector<bool> updated(problems_.size(), !options_.flagged_initialization);
+    const std::vector<bool> everyone(problems_.size(), true);
     const bool gauss_seidel = options_.update == DgsUpdate::kGaussSeidel;
     Status failure = Status::Ok();
     for (int sweep = 0; sweep < options_.max_iterations; ++sweep) {
       double largest_change = 0.0;
       Round([&](detail::DgsRobot<D>& robot) {
         if (!failure.ok()) return;
-        bytes_ += kBytesPerPose * robot.ActiveBorrowed(updated);
-        Result<double> change = step(robot, updated);
+        // A robot that the updated neighbours alone do not tie down reads every neighbour's
+        // copy, initial values included (unless the flagging is strict: then it fails below).
+        const bool loose = sweep == 0 && options_.flagged_initialization &&
+                           !options_.strict_flagged_initialization && !robot.TiedDown(updated);
+        if (loose) ++loose_robots_;
+        const std::vector<bool>& active = loose ? everyone : updated;
+        bytes_ += kBytesPerPose * robot.ActiveBorrowed(active);
+        Result<double> change = step(robot, active);
         if (!change.ok()) {
           failure = change.status();
           return;
@@ -231,6 +239,7 @@ class DgsRun {
   std::vector<Tangent<D>> increments_;               // stage 2 copies
   std::vector<RotationMatrix<D>> stage1_rotations_;
   std::size_t bytes_ = 0;
+  int loose_robots_ = 0;  // first sweeps in which flagged initialization could not be kept
 };
 
 }  // namespace
@@ -285,11 +294,13 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
   summary.message = fmt::format(
-      "{} rotation and {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process",
+      "{} rotation and {} pose sweeps over {} robots ({}); {} first sweeps read every "
+      "neighbour; {:.3f} s of wall time in-process",
       summary.distributed.rotation_iterations,
       summary.distributed.pose_iterations,
       summary.distributed.robots,
       converged ? "both stages met their change thresholds" : "stopped at the sweep limit",
+      run.loose_robots(),
       wall.ElapsedSeconds());
   return result;
 }

@@ -38,6 +38,10 @@ class DgsRobot {
 
   [[nodiscard]] RobotId robot() const { return problem_.robot; }
   [[nodiscard]] bool HasUnknowns() const { return num_unknowns_ > 0; }
+  // Whether the anchors and the separators to `updated_robots` tie down every own pose.
+  [[nodiscard]] bool TiedDown(const std::vector<bool>& updated_robots) const {
+    return CheckAnchored(ActiveMask(updated_robots)).ok();
+  }
   // Borrowed poses behind the active separators: what one step reads from the other robots.
   [[nodiscard]] std::size_t ActiveBorrowed(const std::vector<bool>& updated_robots) const;
 

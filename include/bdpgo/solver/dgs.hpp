@@ -38,6 +38,10 @@ struct DgsOptions {
   DgsUpdate update = DgsUpdate::kGaussSeidel;
   double relaxation = 1.0;  // γ in (0, 2): x ← (1 − γ)·x + γ·x_new (SOR / JOR when ≠ 1)
   bool flagged_initialization = true;
+  // In a first sweep, a robot that the updated neighbours alone do not tie down (a part not
+  // internally connected, or a disconnected graph) would face a singular system: it then reads
+  // every neighbour, initial values included; strict makes that an error instead.
+  bool strict_flagged_initialization = false;
   // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
   ChordalWeighting weighting = ChordalWeighting::kUnit;
   [[nodiscard]] Status Validate() const;
@@ -52,8 +56,8 @@ struct DgsResult {
 
 // Solves `graph` from its current poses with the vertices distributed as `owner` says (one robot
 // per vertex, < num_robots). Fails if the options or the partition are invalid, or if a robot's
-// local system is singular (a part that is not internally connected: see ConnectParts), naming
-// the robot and a pose.
+// local system is singular (with strict flagged initialization, a part that is not internally
+// connected: see ConnectParts), naming the robot and a pose.
 template <int D>
 Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
                               std::span<const RobotId> owner,
