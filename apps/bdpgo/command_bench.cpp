@@ -132,6 +132,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   AddCommonOptions(central, &options->common);
   central->callback([options, exit_code] { *exit_code = RunBenchCentral(*options); });
   AddBenchPartitionCommand(bench, exit_code);
+  AddBenchSolverCommands(bench, exit_code);
 }
 
 }  // namespace bdpgo::cli

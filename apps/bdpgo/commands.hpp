@@ -15,5 +15,7 @@ void AddPartitionCommand(CLI::App* app, int* exit_code);
 void AddScenarioCommand(CLI::App* app, int* exit_code);
 // Registers `partition` under the `bench` command.
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code);
+// Registers `dgs` and `asapp` under the `bench` command.
+void AddBenchSolverCommands(CLI::App* bench, int* exit_code);
 
 }  // namespace bdpgo::cli

@@ -24,27 +24,28 @@ constexpr EnumNames<DgsUpdate, 2> kUpdateNames = {{
 // 32 bytes per pose value sent (an int32 id and 7 float32), as in the paper's scripts.
 constexpr std::size_t kBytesPerPose = 32;
 
-// The robots in the order they take turns (solvers.md §2.2, orderRobots): from the robot of the
-// first anchor, repeatedly every robot with poses bordering the ordered ones, the most bordering
-// first; a robot no ordered robot reaches starts again from its own anchor or id.
-std::vector<RobotId> TurnOrder(const std::vector<RobotProblem>& problems,
-                               std::span<const RobotId> owner,
-                               const std::vector<bool>& anchors) {
+// The blocks in the order they take turns (solvers.md §2.2, orderRobots, here over the blocks):
+// from the block of the first anchor, repeatedly every block with poses bordering the ordered
+// ones, the most bordering first; a block no ordered block reaches starts again from its own
+// anchor, or else the lowest id.
+std::vector<std::uint32_t> TurnOrder(const std::vector<RobotProblem>& problems,
+                                     std::span<const std::uint32_t> owner,
+                                     const std::vector<bool>& anchors) {
   const std::size_t n = problems.size();
   std::vector<bool> has_anchor(n, false);
   for (VertexIndex v = 0; v < anchors.size(); ++v) {
     if (anchors[v]) has_anchor[owner[v]] = true;
   }
   std::vector<bool> ordered(n, false);
-  std::vector<RobotId> order;
-  const auto append = [&](RobotId r) {
+  std::vector<std::uint32_t> order;
+  const auto append = [&](std::uint32_t r) {
     ordered[r] = true;
     order.push_back(r);
   };
-  const auto remaining = [&](RobotId r) { return !ordered[r] && !problems[r].own.empty(); };
+  const auto remaining = [&](std::uint32_t r) { return !ordered[r] && !problems[r].own.empty(); };
   while (true) {
-    std::vector<std::pair<std::size_t, RobotId>> bordering;  // (−count, robot) sorts as wanted
-    for (RobotId r = 0; r < n; ++r) {
+    std::vector<std::pair<std::size_t, std::uint32_t>> bordering;  // (count, block)
+    for (std::uint32_t r = 0; r < n; ++r) {
       if (!remaining(r)) continue;
       std::size_t count = 0;
       for (VertexIndex v : problems[r].borrowed) count += ordered[owner[v]] ? 1 : 0;
@@ -57,12 +58,12 @@ std::vector<RobotId> TurnOrder(const std::vector<RobotProblem>& problems,
       for (const auto& [count, r] : bordering) append(r);
       continue;
     }
-    constexpr RobotId kNone = std::numeric_limits<RobotId>::max();
-    RobotId start = kNone;
-    for (RobotId r = 0; r < n && start == kNone; ++r) {
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t start = kNone;
+    for (std::uint32_t r = 0; r < n && start == kNone; ++r) {
       if (remaining(r) && has_anchor[r]) start = r;
     }
-    for (RobotId r = 0; r < n && start == kNone; ++r) {
+    for (std::uint32_t r = 0; r < n && start == kNone; ++r) {
       if (remaining(r)) start = r;
     }
     if (start == kNone) return order;
@@ -76,23 +77,31 @@ class DgsRun {
  public:
   DgsRun(const PoseGraph<D>& graph,
          std::span<const RobotId> owner,
-         std::vector<RobotProblem> problems,
+         const std::vector<RobotProblem>& problems,
          const DgsOptions& options)
       : graph_(graph),
-        owner_(owner),
-        problems_(std::move(problems)),
         anchors_(GaugeAnchors(graph)),
         options_(options),
-        timer_(problems_.size()) {
-    for (const RobotProblem& p : problems_) {
-      if (!p.own.empty()) robots_.emplace_back(graph, p, owner, anchors_, options.weighting);
-    }
-    const std::vector<RobotId> order = TurnOrder(problems_, owner, anchors_);
-    for (RobotId r : order) {
-      for (std::size_t k = 0; k < robots_.size(); ++k) {
-        if (robots_[k].robot() == r) turns_.push_back(k);
+        num_robots_(problems.size()),
+        timer_(problems.size()) {
+    for (const RobotProblem& p : problems) {
+      if (options.robot_blocks) {
+        if (!p.own.empty()) blocks_.push_back(p);
+      } else {
+        for (RobotProblem& block : SplitIntoComponents(graph, p, owner))
+          blocks_.push_back(std::move(block));
       }
+      if (!p.own.empty()) ++robots_with_poses_;
+      additional_edges_ += p.additional_edges;
     }
+    block_of_.resize(graph.num_vertices());
+    for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
+      for (VertexIndex v : blocks_[b].own) block_of_[v] = b;
+    }
+    robots_.reserve(blocks_.size());
+    for (std::uint32_t b = 0; b < blocks_.size(); ++b)
+      robots_.emplace_back(graph, blocks_[b], b, block_of_, anchors_, options.weighting);
+    turns_ = TurnOrder(blocks_, block_of_, anchors_);
     poses_.reserve(graph.num_vertices());
     for (VertexIndex v = 0; v < graph.num_vertices(); ++v) poses_.push_back(graph.vertex(v).pose);
   }
@@ -104,21 +113,23 @@ class DgsRun {
     ExchangeProjectedRotations();
     BDPGO_RETURN_IF_ERROR(RunPoseStage(&statistics->pose_iterations, &poses_converged));
     *converged = rotations_converged && poses_converged;
-    statistics->robots = robots_.size();
+    statistics->robots = robots_with_poses_;
     statistics->critical_path_s = timer_.critical_path_s();
-    for (const auto& robot : robots_) {
-      statistics->robot_time_s.push_back(timer_.robot_time_s()[robot.robot()]);
-      // Every robot solves once per sweep.
+    std::vector<bool> has_poses(num_robots_, false);
+    for (const auto& block : robots_) has_poses[block.robot()] = true;
+    for (RobotId r = 0; r < num_robots_; ++r) {
+      if (!has_poses[r]) continue;
+      statistics->robot_time_s.push_back(timer_.robot_time_s()[r]);
+      // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->rotation_iterations +
                                              statistics->pose_iterations);
     }
     statistics->comm_bytes = bytes_;
-    for (const RobotProblem& p : problems_) statistics->additional_edges += p.additional_edges;
+    statistics->additional_edges = additional_edges_;
     return Status::Ok();
   }
 
   [[nodiscard]] const std::vector<Pose<D>>& poses() const { return poses_; }
-  [[nodiscard]] int loose_robots() const { return loose_robots_; }
   [[nodiscard]] const std::vector<RotationMatrix<D>>& stage1_rotations() const {
     return stage1_rotations_;
   }
@@ -140,22 +151,16 @@ class DgsRun {
   // `publish(robot)` makes its values visible to the others.
   template <typename Step, typename Publish>
   Status Sweeps(double threshold, int* iterations, bool* converged, Step step, Publish publish) {
-    std::vector<bool> updated(problems_.size(), !options_.flagged_initialization);
-    const std::vector<bool> everyone(problems_.size(), true);
+    std::vector<bool> updated(blocks_.size(), !options_.flagged_initialization);
     const bool gauss_seidel = options_.update == DgsUpdate::kGaussSeidel;
     Status failure = Status::Ok();
     for (int sweep = 0; sweep < options_.max_iterations; ++sweep) {
-      double largest_change = 0.0;
+      // A robot's change is the norm over all its blocks.
+      std::vector<double> squared_change(num_robots_, 0.0);
       Round([&](detail::DgsRobot<D>& robot) {
         if (!failure.ok()) return;
-        // A robot that the updated neighbours alone do not tie down reads every neighbour's
-        // copy, initial values included (unless the flagging is strict: then it fails below).
-        const bool loose = sweep == 0 && options_.flagged_initialization &&
-                           !options_.strict_flagged_initialization && !robot.TiedDown(updated);
-        if (loose) ++loose_robots_;
-        const std::vector<bool>& active = loose ? everyone : updated;
-        bytes_ += kBytesPerPose * robot.ActiveBorrowed(active);
-        Result<double> change = step(robot, active);
+        bytes_ += kBytesPerPose * robot.ActiveBorrowed(updated);
+        Result<double> change = step(robot, updated);
         if (!change.ok()) {
           failure = change.status();
           return;
@@ -168,15 +173,17 @@ class DgsRun {
               sweep));
           return;
         }
-        largest_change = std::max(largest_change, *change);
+        squared_change[robot.robot()] += *change * *change;
         if (gauss_seidel) publish(robot);
-        updated[robot.robot()] = true;
+        updated[robot.block()] = true;
       });
       BDPGO_RETURN_IF_ERROR(failure);
       if (!gauss_seidel) {
         for (const auto& robot : robots_) publish(robot);
       }
       *iterations = sweep + 1;
+      const double largest_change =
+          std::sqrt(*std::max_element(squared_change.begin(), squared_change.end()));
       if (sweep >= 1 && largest_change <= threshold) {
         *converged = true;
         return Status::Ok();
@@ -206,7 +213,7 @@ class DgsRun {
   void ExchangeProjectedRotations() {
     Round([&](detail::DgsRobot<D>& robot) { robot.ProjectRotations(poses_); });
     for (const Pose<D>& pose : poses_) stage1_rotations_.push_back(pose.rotation());
-    const std::vector<bool> everyone(problems_.size(), true);
+    const std::vector<bool> everyone(blocks_.size(), true);
     for (const auto& robot : robots_) bytes_ += kBytesPerPose * robot.ActiveBorrowed(everyone);
   }
 
@@ -227,19 +234,21 @@ class DgsRun {
   }
 
   const PoseGraph<D>& graph_;
-  std::span<const RobotId> owner_;
-  std::vector<RobotProblem> problems_;
   std::vector<bool> anchors_;
   DgsOptions options_;
-  std::vector<detail::DgsRobot<D>> robots_;
-  std::vector<std::size_t> turns_;  // robots_ positions, in turn order
+  std::size_t num_robots_;
+  std::size_t robots_with_poses_ = 0;
+  std::size_t additional_edges_ = 0;
+  std::vector<RobotProblem> blocks_;  // the components of the robots' parts
+  std::vector<std::uint32_t> block_of_;
+  std::vector<detail::DgsRobot<D>> robots_;  // one per block
+  std::vector<std::uint32_t> turns_;         // blocks, in turn order
   RoundTimer timer_;
   std::vector<Pose<D>> poses_;  // the estimate: stage 2's linearization point, then the result
   std::vector<detail::RotationBlock<D>> rotations_;  // stage 1 copies, transposed
   std::vector<Tangent<D>> increments_;               // stage 2 copies
   std::vector<RotationMatrix<D>> stage1_rotations_;
   std::size_t bytes_ = 0;
-  int loose_robots_ = 0;  // first sweeps in which flagged initialization could not be kept
 };
 
 }  // namespace
@@ -282,7 +291,7 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   for (VertexIndex v = 0; v < graph.num_vertices(); ++v) initial.push_back(graph.vertex(v).pose);
   summary.input = EvaluateCosts<D>(graph, initial);
   summary.initial = summary.input;
-  DgsRun<D> run(graph, owner, std::move(*problems), options);
+  DgsRun<D> run(graph, owner, *problems, options);
   bool converged = false;
   const Stopwatch wall;
   BDPGO_RETURN_IF_ERROR(run.Run(&summary.distributed, &converged));
@@ -294,13 +303,11 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
   summary.message = fmt::format(
-      "{} rotation and {} pose sweeps over {} robots ({}); {} first sweeps read every "
-      "neighbour; {:.3f} s of wall time in-process",
+      "{} rotation and {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process",
       summary.distributed.rotation_iterations,
       summary.distributed.pose_iterations,
       summary.distributed.robots,
       converged ? "both stages met their change thresholds" : "stopped at the sweep limit",
-      run.loose_robots(),
       wall.ElapsedSeconds());
   return result;
 }

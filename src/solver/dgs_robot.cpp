@@ -29,10 +29,16 @@ class DisjointSets {
 template <int D>
 DgsRobot<D>::DgsRobot(const PoseGraph<D>& graph,
                       const RobotProblem& problem,
-                      std::span<const RobotId> owner,
+                      std::uint32_t block,
+                      std::span<const std::uint32_t> block_of,
                       const std::vector<bool>& anchors,
                       ChordalWeighting weighting)
-    : graph_(graph), problem_(problem), owner_(owner), anchors_(anchors), weighting_(weighting) {
+    : graph_(graph),
+      problem_(problem),
+      block_(block),
+      block_of_(block_of),
+      anchors_(anchors),
+      weighting_(weighting) {
   slot_.assign(problem.own.size(), -1);
   for (std::size_t k = 0; k < problem.own.size(); ++k) {
     if (!anchors[problem.own[k]]) slot_[k] = num_unknowns_++;
@@ -47,17 +53,16 @@ int DgsRobot<D>::SlotOf(VertexIndex v) const {
 }
 
 template <int D>
-std::vector<bool> DgsRobot<D>::ActiveMask(const std::vector<bool>& updated_robots) const {
+std::vector<bool> DgsRobot<D>::ActiveMask(const std::vector<bool>& updated) const {
   std::vector<bool> active(couplings_.size());
-  for (std::size_t s = 0; s < couplings_.size(); ++s)
-    active[s] = updated_robots[couplings_[s].neighbour];
+  for (std::size_t s = 0; s < couplings_.size(); ++s) active[s] = updated[couplings_[s].neighbour];
   return active;
 }
 
 template <int D>
-std::size_t DgsRobot<D>::ActiveBorrowed(const std::vector<bool>& updated_robots) const {
+std::size_t DgsRobot<D>::ActiveBorrowed(const std::vector<bool>& updated) const {
   std::size_t count = 0;
-  for (VertexIndex v : problem_.borrowed) count += updated_robots[owner_[v]] ? 1 : 0;
+  for (VertexIndex v : problem_.borrowed) count += updated[block_of_[v]] ? 1 : 0;
   return count;
 }
 
@@ -171,13 +176,13 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
   for (EdgeIndex e : problem_.separators) {
     const Edge<D>& edge = graph_.edge(e);
     const double kappa = EdgeWeight(edge, weighting_).kappa;
-    const bool own_from = owner_[edge.from] == problem_.robot;
+    const bool own_from = block_of_[edge.from] == block_;
     Coupling c;
     c.edge = e;
     c.own = own_from ? edge.from : edge.to;
     c.borrowed = own_from ? edge.to : edge.from;
     c.slot = SlotOf(c.own);
-    c.neighbour = owner_[c.borrowed];
+    c.neighbour = block_of_[c.borrowed];
     c.diagonal = kappa * identity;
     const RotationBlock<D>& rm = edge.measurement.rotation();
     c.coupling = own_from ? RotationBlock<D>(kappa * rm) : RotationBlock<D>(kappa * rm.transpose());
@@ -192,11 +197,11 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
 }
 
 template <int D>
-Result<double> DgsRobot<D>::RotationStep(const std::vector<bool>& updated_robots,
+Result<double> DgsRobot<D>::RotationStep(const std::vector<bool>& updated,
                                          std::span<const RotationBlock<D>> shared,
                                          double relaxation) {
   if (num_unknowns_ == 0) return 0.0;
-  const std::vector<bool> active = ActiveMask(updated_robots);
+  const std::vector<bool> active = ActiveMask(updated);
   BDPGO_RETURN_IF_ERROR(Factor(D, active));
   Eigen::MatrixXd rhs = internal_rhs_;
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
@@ -274,12 +279,12 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
 }
 
 template <int D>
-Result<double> DgsRobot<D>::PoseStep(const std::vector<bool>& updated_robots,
+Result<double> DgsRobot<D>::PoseStep(const std::vector<bool>& updated,
                                      std::span<const Tangent<D>> shared,
                                      double relaxation) {
   constexpr int kT = kTangentDim<D>;
   if (num_unknowns_ == 0) return 0.0;
-  const std::vector<bool> active = ActiveMask(updated_robots);
+  const std::vector<bool> active = ActiveMask(updated);
   BDPGO_RETURN_IF_ERROR(Factor(kT, active));
   Eigen::MatrixXd rhs = internal_rhs_;
   for (std::size_t s = 0; s < couplings_.size(); ++s) {

@@ -7,6 +7,9 @@
 // vertices (the gauge) are never unknowns. A separator is active when its other robot has
 // updated in the stage (flagged initialization) or always; the factorization of the local matrix
 // is kept while the set of active separators stays the same, so a stage factors at most twice.
+//
+// The unit of work is a block: one connected component of a robot's part, or the whole part (see
+// DgsOptions::robot_blocks). Block ids index `block_of` and the `updated` flags.
 #pragma once
 
 #include <memory>
@@ -29,28 +32,27 @@ using RotationBlock = Eigen::Matrix<double, D, D>;
 template <int D>
 class DgsRobot {
  public:
-  // `graph`, `problem`, `owner` and `anchors` must outlive the robot.
+  // `problem` is block `block` of robot problem.robot; `block_of` gives every vertex's block.
+  // `graph`, `problem`, `block_of` and `anchors` must outlive the robot.
   DgsRobot(const PoseGraph<D>& graph,
            const RobotProblem& problem,
-           std::span<const RobotId> owner,
+           std::uint32_t block,
+           std::span<const std::uint32_t> block_of,
            const std::vector<bool>& anchors,
            ChordalWeighting weighting);
 
   [[nodiscard]] RobotId robot() const { return problem_.robot; }
+  [[nodiscard]] std::uint32_t block() const { return block_; }
   [[nodiscard]] bool HasUnknowns() const { return num_unknowns_ > 0; }
-  // Whether the anchors and the separators to `updated_robots` tie down every own pose.
-  [[nodiscard]] bool TiedDown(const std::vector<bool>& updated_robots) const {
-    return CheckAnchored(ActiveMask(updated_robots)).ok();
-  }
   // Borrowed poses behind the active separators: what one step reads from the other robots.
-  [[nodiscard]] std::size_t ActiveBorrowed(const std::vector<bool>& updated_robots) const;
+  [[nodiscard]] std::size_t ActiveBorrowed(const std::vector<bool>& updated) const;
 
   // --- Stage 1 ---
   // Starts from the rotations of `poses` (own entries).
   void BeginRotationStage(std::span<const Pose<D>> poses);
   // One exact solve with the neighbours' copies in `shared`; returns ‖X_new − X_old‖_F after the
   // relaxation x ← (1 − γ)·x + γ·x_new, or the reason the local system is singular.
-  Result<double> RotationStep(const std::vector<bool>& updated_robots,
+  Result<double> RotationStep(const std::vector<bool>& updated,
                               std::span<const RotationBlock<D>> shared,
                               double relaxation);
   void PublishRotations(std::span<RotationBlock<D>> shared) const;
@@ -60,7 +62,7 @@ class DgsRobot {
   // --- Stage 2 ---
   // Linearizes every own edge at `linearization`, the poses of the whole graph.
   void BeginPoseStage(std::span<const Pose<D>> linearization);
-  Result<double> PoseStep(const std::vector<bool>& updated_robots,
+  Result<double> PoseStep(const std::vector<bool>& updated,
                           std::span<const Tangent<D>> shared,
                           double relaxation);
   void PublishIncrements(std::span<Tangent<D>> shared) const;
@@ -74,15 +76,15 @@ class DgsRobot {
     EdgeIndex edge = 0;
     VertexIndex own = kInvalidVertex;
     VertexIndex borrowed = kInvalidVertex;
-    RobotId neighbour = 0;
-    int slot = -1;             // of `own`; −1 for an anchor: the separator changes nothing
-    Eigen::MatrixXd diagonal;  // its term of the local matrix, at `slot` (when active)
+    std::uint32_t neighbour = 0;  // block of `borrowed`
+    int slot = -1;                // of `own`; −1 for an anchor: the separator changes nothing
+    Eigen::MatrixXd diagonal;     // its term of the local matrix, at `slot` (when active)
     Eigen::MatrixXd coupling;
     Eigen::VectorXd constant;  // stage 2 only
   };
   using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
 
-  [[nodiscard]] std::vector<bool> ActiveMask(const std::vector<bool>& updated_robots) const;
+  [[nodiscard]] std::vector<bool> ActiveMask(const std::vector<bool>& updated) const;
   // OK, or which own poses no anchor or active separator ties down.
   [[nodiscard]] Status CheckAnchored(const std::vector<bool>& active) const;
   // Factors the local matrix (blocks of `block` rows per unknown pose) for the active set, unless
@@ -98,7 +100,8 @@ class DgsRobot {
 
   const PoseGraph<D>& graph_;
   const RobotProblem& problem_;
-  std::span<const RobotId> owner_;
+  std::uint32_t block_;
+  std::span<const std::uint32_t> block_of_;
   const std::vector<bool>& anchors_;
   ChordalWeighting weighting_;
   std::vector<int> slot_;  // by own position; −1 for anchors

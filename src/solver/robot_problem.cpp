@@ -62,11 +62,77 @@ Result<std::vector<RobotProblem>> SplitIntoRobots(const PoseGraph<D>& graph,
   return problems;
 }
 
+template <int D>
+std::vector<RobotProblem> SplitIntoComponents(const PoseGraph<D>& graph,
+                                              const RobotProblem& problem,
+                                              std::span<const RobotId> owner) {
+  const auto position = [&](VertexIndex v) {
+    return static_cast<std::size_t>(std::lower_bound(problem.own.begin(), problem.own.end(), v) -
+                                    problem.own.begin());
+  };
+  // Components by breadth-first search over the internal edges.
+  std::vector<std::vector<std::size_t>> adjacent(problem.own.size());
+  for (EdgeIndex e : problem.internal) {
+    const std::size_t a = position(graph.edge(e).from);
+    const std::size_t b = position(graph.edge(e).to);
+    adjacent[a].push_back(b);
+    adjacent[b].push_back(a);
+  }
+  std::vector<int> component(problem.own.size(), -1);
+  std::vector<RobotProblem> parts;
+  for (std::size_t start = 0; start < problem.own.size(); ++start) {
+    if (component[start] >= 0) continue;
+    const int c = static_cast<int>(parts.size());
+    parts.push_back({});
+    parts.back().robot = problem.robot;
+    std::vector<std::size_t> frontier = {start};
+    component[start] = c;
+    while (!frontier.empty()) {
+      const std::size_t k = frontier.back();
+      frontier.pop_back();
+      parts[static_cast<std::size_t>(c)].own.push_back(problem.own[k]);
+      for (std::size_t next : adjacent[k]) {
+        if (component[next] < 0) {
+          component[next] = c;
+          frontier.push_back(next);
+        }
+      }
+    }
+  }
+  for (RobotProblem& part : parts) std::sort(part.own.begin(), part.own.end());
+  for (EdgeIndex e : problem.internal) {
+    RobotProblem& part = parts[static_cast<std::size_t>(component[position(graph.edge(e).from)])];
+    part.internal.push_back(e);
+    if (graph.edge(e).kind == EdgeKind::kAdditional) ++part.additional_edges;
+  }
+  for (EdgeIndex e : problem.separators) {
+    const Edge<D>& edge = graph.edge(e);
+    const bool own_from = std::binary_search(problem.own.begin(), problem.own.end(), edge.from);
+    const VertexIndex mine = own_from ? edge.from : edge.to;
+    RobotProblem& part = parts[static_cast<std::size_t>(component[position(mine)])];
+    part.separators.push_back(e);
+    part.borrowed.push_back(own_from ? edge.to : edge.from);
+    part.neighbours.push_back(owner[own_from ? edge.to : edge.from]);
+  }
+  for (RobotProblem& part : parts) {
+    std::sort(part.internal.begin(), part.internal.end());
+    SortUnique(&part.borrowed);
+    SortUnique(&part.neighbours);
+  }
+  return parts;
+}
+
 template Result<std::vector<RobotProblem>> SplitIntoRobots<2>(const PoseGraph<2>&,
                                                               std::span<const RobotId>,
                                                               std::size_t);
 template Result<std::vector<RobotProblem>> SplitIntoRobots<3>(const PoseGraph<3>&,
                                                               std::span<const RobotId>,
                                                               std::size_t);
+template std::vector<RobotProblem> SplitIntoComponents<2>(const PoseGraph<2>&,
+                                                          const RobotProblem&,
+                                                          std::span<const RobotId>);
+template std::vector<RobotProblem> SplitIntoComponents<3>(const PoseGraph<3>&,
+                                                          const RobotProblem&,
+                                                          std::span<const RobotId>);
 
 }  // namespace bdpgo::solver

@@ -214,16 +214,22 @@ TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
   EXPECT_EQ(r.summary.distributed.comm_bytes, static_cast<std::size_t>(32 * 2 * (sweeps + 1)));
 }
 
-TEST(DgsTest, DisconnectedPartIsSingularUntilTheConnectivityFix) {
-  // A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,
-  // 40..59 and 70..79 by robot 2. Robot 1 goes second; in its first sweep its stretch 60..69
-  // borders only robot 2, which has not updated yet: nothing ties it down.
-  PoseGraph<3> graph = Chain(80);
+// A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,
+// 40..59 and 70..79 by robot 2: robots 1 and 2 own two stretches each.
+std::vector<RobotId> InterleavedChainOwners() {
   std::vector<RobotId> owner(80, 0);
   for (VertexIndex v = 30; v < 80; ++v) owner[v] = (v < 40 || (v >= 60 && v < 70)) ? 1 : 2;
-  DgsOptions strict;
-  strict.strict_flagged_initialization = true;
-  const auto singular = SolveDgs(graph, owner, 3, strict);
+  return owner;
+}
+
+TEST(DgsTest, WholePartsAreSingularUntilTheConnectivityFix) {
+  // With one block per robot, robot 1 goes second; in its first sweep its stretch 60..69 borders
+  // only robot 2, which has not updated yet: nothing ties it down.
+  PoseGraph<3> graph = Chain(80);
+  const std::vector<RobotId> owner = InterleavedChainOwners();
+  DgsOptions whole;
+  whole.robot_blocks = true;
+  const auto singular = SolveDgs(graph, owner, 3, whole);
   ASSERT_FALSE(singular.ok());
   EXPECT_EQ(singular.status().code(), StatusCode::kFailedPrecondition);
   EXPECT_NE(singular.status().message().find("robot 1: 10 of its poses (e.g. r0:60)"),
@@ -234,33 +240,21 @@ TEST(DgsTest, DisconnectedPartIsSingularUntilTheConnectivityFix) {
   const auto additional = partition::ConnectParts(graph, partition::Partition(3, labels));
   ASSERT_EQ(additional.size(), 2u);
   for (const Edge<3>& e : additional) testing::ValueOrDie(graph.AddEdge(e));
-  const DgsResult<3> fixed = testing::ValueOrDie(SolveDgs(graph, owner, 3, strict));
+  const DgsResult<3> fixed = testing::ValueOrDie(SolveDgs(graph, owner, 3, whole));
   EXPECT_EQ(fixed.summary.distributed.additional_edges, 2u);
   EXPECT_LT(fixed.summary.final.dgs, 1e-6);
 }
 
-TEST(DgsTest, WithoutStrictFlaggingALooseRobotReadsEveryNeighbour) {
-  // The chain of the previous test, not fixed: robot 1's first sweep of each stage uses robot 2's
-  // initial values instead of failing. The solve proceeds, but slowly: a stretch hanging on
-  // another robot's two-sided block converges linearly (solvers.md §5.3), while the fixed
-  // partition reaches the exact solution in a few sweeps.
-  PoseGraph<3> graph = Chain(80);
-  std::vector<RobotId> owner(80, 0);
-  for (VertexIndex v = 30; v < 80; ++v) owner[v] = (v < 40 || (v >= 60 && v < 70)) ? 1 : 2;
-  DgsOptions options = Tight();
-  options.max_iterations = 200;
-  const DgsResult<3> loose = testing::ValueOrDie(SolveDgs(graph, owner, 3, options));
-  EXPECT_NE(loose.summary.message.find("2 first sweeps read every neighbour"), std::string::npos)
-      << loose.summary.message;
-  EXPECT_LT(loose.summary.final.dgs, 0.5 * loose.summary.initial.dgs);
-  EXPECT_EQ(loose.summary.termination, TerminationType::kNoConvergence);
-  const std::vector<partition::PartId> labels(owner.begin(), owner.end());
-  for (const Edge<3>& e : partition::ConnectParts(graph, partition::Partition(3, labels)))
-    testing::ValueOrDie(graph.AddEdge(e));
-  const DgsResult<3> fixed = testing::ValueOrDie(SolveDgs(graph, owner, 3, options));
-  EXPECT_EQ(fixed.summary.termination, TerminationType::kConverged);
-  EXPECT_LT(fixed.summary.iterations, 40);
-  EXPECT_LT(fixed.summary.final.dgs, 1e-12);
+TEST(DgsTest, ComponentBlocksNeedNoFixAndSolveTheSameProblem) {
+  // By default each stretch takes its own turn once its neighbours have updated: the unfixed
+  // partition solves exactly, in the sweeps one robot needs.
+  const PoseGraph<3> graph = Chain(80);
+  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, InterleavedChainOwners(), 3, Tight()));
+  EXPECT_EQ(r.summary.termination, TerminationType::kConverged);
+  EXPECT_EQ(r.summary.iterations, 4);
+  EXPECT_LT(r.summary.final.dgs, 1e-20);
+  EXPECT_EQ(r.summary.distributed.robots, 3u);
+  EXPECT_EQ(r.summary.distributed.robot_time_s.size(), 3u);
 }
 
 TEST(DgsTest, DivergenceIsReportedNotReturned) {

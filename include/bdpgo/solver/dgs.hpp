@@ -3,8 +3,9 @@
 //  2. one Gauss–Newton step on the chordal pose cost, linearized at those rotations, solved the
 //     same way.
 // Each robot solves its block exactly with the latest copies of its neighbours' values; the
-// robots take turns in an order grown from the robot holding the gauge anchor (each next robot
-// the one with the most poses bordering those already ordered). With flagged initialization a
+// robots' blocks (the connected components of their parts) take turns in an order grown from the
+// block holding the gauge anchor (each next block the one with the most poses bordering those
+// already ordered). With flagged initialization a
 // robot ignores, in the first sweep of a stage, the separators to robots that have not updated in
 // that stage yet. The gauge is held by GaugeAnchors (FIX-ed vertices, or the first vertex of each
 // connected component), which keep their poses; with one robot DGS is the centralized two-stage
@@ -38,10 +39,12 @@ struct DgsOptions {
   DgsUpdate update = DgsUpdate::kGaussSeidel;
   double relaxation = 1.0;  // γ in (0, 2): x ← (1 − γ)·x + γ·x_new (SOR / JOR when ≠ 1)
   bool flagged_initialization = true;
-  // In a first sweep, a robot that the updated neighbours alone do not tie down (a part not
-  // internally connected, or a disconnected graph) would face a singular system: it then reads
-  // every neighbour, initial values included; strict makes that an error instead.
-  bool strict_flagged_initialization = false;
+  // Each connected component of a robot's part takes its own turn (the default), or each robot
+  // solves its whole part at once, as distributed-mapper does. The local matrix is block-diagonal
+  // over the components either way; what changes is when each is solved: whole parts can leave a
+  // component tied to nothing in a first sweep (a singular system, reported as an error) and
+  // converge slowly where a component hangs on a robot later in the order.
+  bool robot_blocks = false;
   // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
   ChordalWeighting weighting = ChordalWeighting::kUnit;
   [[nodiscard]] Status Validate() const;
@@ -56,8 +59,8 @@ struct DgsResult {
 
 // Solves `graph` from its current poses with the vertices distributed as `owner` says (one robot
 // per vertex, < num_robots). Fails if the options or the partition are invalid, or if a robot's
-// local system is singular (with strict flagged initialization, a part that is not internally
-// connected: see ConnectParts), naming the robot and a pose.
+// local system is singular (with robot_blocks, a part that is not internally connected: see
+// ConnectParts), naming the robot and a pose.
 template <int D>
 Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
                               std::span<const RobotId> owner,

@@ -30,4 +30,12 @@ Result<std::vector<RobotProblem>> SplitIntoRobots(const PoseGraph<D>& graph,
                                                   std::span<const RobotId> owner,
                                                   std::size_t num_robots);
 
+// The connected components of one robot's part (by its internal edges), each as a problem of the
+// same robot with the separators and borrowed poses of its own poses; ordered by first pose.
+// `owner` is the partition `problem` came from.
+template <int D>
+std::vector<RobotProblem> SplitIntoComponents(const PoseGraph<D>& graph,
+                                              const RobotProblem& problem,
+                                              std::span<const RobotId> owner);
+
 }  // namespace bdpgo::solver

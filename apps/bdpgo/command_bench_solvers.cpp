@@ -1,0 +1,377 @@
+// `bdpgo bench dgs` and `bdpgo bench asapp`: the paper's Tables II and III. The protocol of the
+// paper: a swarm scenario of each dataset, and a distributed solve every `--solve-every` new
+// keyframes, from the raw initial values, on the partition the swarm has at that moment; the
+// rows are the means over the solves. `bench dgs` also solves each full graph with 10 robots,
+// 1 robot and the central solver, side by side.
+#include <algorithm>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <bdpgo/io/dataset.hpp>
+
+#include "benchmark_datasets.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "distributed_solve.hpp"
+#include "paper_tables.hpp"
+#include "partitioner_options.hpp"
+#include "progress.hpp"
+#include "scenario_replay.hpp"
+#include "table.hpp"
+
+namespace bdpgo::cli {
+namespace {
+
+struct BenchSolverOptions {
+  std::string solver;  // "dgs" or "asapp"
+  std::string data_dir = io::DefaultDataDir().string();
+  int grid_side = 20;
+  PartitionerOptions partitioner;
+  DistributedOptions distributed;
+  int solve_every = 10;  // keyframes between solves (the paper: 10)
+  int max_solves = 0;    // per run; 0: every solve point; else evenly spaced ones
+  bool full_graph = true;
+  std::string csv;
+  CommonOptions common;
+};
+
+constexpr partition::PartitionMethod kMethods[] = {
+    partition::PartitionMethod::kBaseline,
+    partition::PartitionMethod::kNoFennel,
+    partition::PartitionMethod::kProposed,
+};
+
+// Means over the solves of one run.
+struct ProtocolMeans {
+  int solves = 0;
+  int failures = 0;
+  double time_ms = 0.0;
+  double utilization = 0.0;
+  double iterations = 0.0;
+  double iteration_imbalance = 0.0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  double comm_bytes = 0.0;
+  double additional_edges = 0.0;
+
+  void Add(const nlohmann::json& j) {
+    ++solves;
+    time_ms += j["time_ms"].get<double>();
+    utilization += j["utilization"].get<double>();
+    iterations += j["iterations"].get<double>();
+    iteration_imbalance += j["iteration_imbalance"].get<double>();
+    initial_cost += j["initial_cost"].get<double>();
+    final_cost += j["final_cost"].get<double>();
+    comm_bytes += j["comm_bytes"].get<double>();
+    additional_edges += j["additional_edges"].get<double>();
+  }
+  [[nodiscard]] double Mean(double sum) const { return solves == 0 ? 0.0 : sum / solves; }
+};
+
+// The keyframe counts at which the run solves.
+std::vector<std::size_t> SolvePoints(std::size_t keyframes, const BenchSolverOptions& options) {
+  std::vector<std::size_t> all;
+  const auto every = static_cast<std::size_t>(options.solve_every);
+  for (std::size_t k = every; k <= keyframes; k += every) all.push_back(k);
+  if (options.max_solves <= 0 || all.size() <= static_cast<std::size_t>(options.max_solves))
+    return all;
+  std::vector<std::size_t> chosen;
+  const auto wanted = static_cast<std::size_t>(options.max_solves);
+  for (std::size_t i = 1; i <= wanted; ++i) chosen.push_back(all[i * all.size() / wanted - 1]);
+  return chosen;
+}
+
+template <int D>
+ProtocolMeans RunProtocol(const sim::Scenario<D>& scenario,
+                          partition::PartitionMethod method,
+                          const BenchSolverOptions& options,
+                          const std::string& label,
+                          Progress* progress) {
+  partition::IncrementalOptions incremental = options.partitioner.incremental;
+  incremental.method = method;
+  ScenarioReplay<D> replay(scenario, incremental);
+  ProtocolMeans means;
+  for (std::size_t point : SolvePoints(scenario.stream.size(), options)) {
+    while (replay.keyframes() < point) replay.Step();
+    progress->Step(fmt::format("{} {} at {} keyframes", label, ToString(method), point));
+    const PoseGraph<D> graph = replay.DeliveredGraph();
+    Result<DistributedRun<D>> run =
+        SolveDistributed(graph, replay.Owners(), incremental.num_parts, options.distributed);
+    if (!run.ok()) {
+      ++means.failures;
+      fmt::print(stderr, "bdpgo: {} {} at {} keyframes: {}\n", label, ToString(method), point,
+                 run.status().message());
+      continue;
+    }
+    means.Add(DistributedJson(run->summary, std::nullopt));
+  }
+  return means;
+}
+
+Table ProtocolTable(const std::string& solver) {
+  if (solver == "asapp") {
+    return Table({{"dataset", "dataset"},
+                  {"method", "method"},
+                  {"solves", "solves"},
+                  {"iter. imbalance %", "iteration_imbalance_percent", 1},
+                  {"iterations", "iterations", 1},
+                  {"initial cost", "initial_cost", 4},
+                  {"final cost", "final_cost", 4},
+                  {"comm bytes", "comm_bytes", 0},
+                  {"paper iter. imb. %", "paper_iteration_imbalance_percent", 1},
+                  {"paper initial", "paper_initial_cost", 2},
+                  {"paper final", "paper_final_cost", 2},
+                  {"paper comm", "paper_comm_bytes", 0}});
+  }
+  return Table({{"dataset", "dataset"},
+                {"method", "method"},
+                {"solves", "solves"},
+                {"add. edges", "additional_edges", 1},
+                {"time ms", "time_ms", 2},
+                {"util. %", "utilization_percent", 1},
+                {"iterations", "iterations", 1},
+                {"initial cost", "initial_cost", 2},
+                {"final cost", "final_cost", 4},
+                {"comm bytes", "comm_bytes", 0},
+                {"failures", "failures"},
+                {"paper add. edges", "paper_additional_edges", 1},
+                {"paper time ms", "paper_time_ms", 1},
+                {"paper util. %", "paper_utilization_percent", 1},
+                {"paper iterations", "paper_iterations", 1},
+                {"paper initial", "paper_initial_cost", 2},
+                {"paper final", "paper_final_cost", 2},
+                {"paper comm", "paper_comm_bytes", 0}});
+}
+
+void AddProtocolRow(const std::string& dataset,
+                    partition::PartitionMethod method,
+                    const ProtocolMeans& m,
+                    const std::string& solver,
+                    Table* table) {
+  const std::string name = ToString(method);
+  const nlohmann::json none = "-";
+  const auto value = [&](const auto& paper, auto field) {
+    return paper ? nlohmann::json((*paper).*field) : none;
+  };
+  if (solver == "asapp") {
+    const auto paper = PaperTableIII(dataset, name);
+    table->AddRow({dataset,
+                   name,
+                   m.solves,
+                   100.0 * m.Mean(m.iteration_imbalance),
+                   m.Mean(m.iterations),
+                   m.Mean(m.initial_cost),
+                   m.Mean(m.final_cost),
+                   m.Mean(m.comm_bytes),
+                   value(paper, &PaperAsappRow::iteration_imbalance_percent),
+                   value(paper, &PaperAsappRow::initial_cost),
+                   value(paper, &PaperAsappRow::final_cost),
+                   value(paper, &PaperAsappRow::comm_bytes)});
+    return;
+  }
+  const auto paper = PaperTableII(dataset, name);
+  table->AddRow({dataset,
+                 name,
+                 m.solves,
+                 m.Mean(m.additional_edges),
+                 m.Mean(m.time_ms),
+                 100.0 * m.Mean(m.utilization),
+                 m.Mean(m.iterations),
+                 m.Mean(m.initial_cost),
+                 m.Mean(m.final_cost),
+                 m.Mean(m.comm_bytes),
+                 m.failures,
+                 paper && paper->additional_edges ? nlohmann::json(*paper->additional_edges) : none,
+                 value(paper, &PaperDgsRow::time_ms),
+                 value(paper, &PaperDgsRow::utilization_percent),
+                 value(paper, &PaperDgsRow::iterations),
+                 value(paper, &PaperDgsRow::initial_cost),
+                 value(paper, &PaperDgsRow::final_cost),
+                 value(paper, &PaperDgsRow::comm_bytes)});
+}
+
+Table FullGraphTable() {
+  return Table({{"dataset", "dataset"},
+                {"weights", "weights"},
+                {"DGS 10 robots ms", "dgs10_ms", 2},
+                {"DGS 1 robot ms", "dgs1_ms", 2},
+                {"central ms", "central_ms", 1},
+                {"10 / 1", "ratio_to_one_robot", 3},
+                {"10 / central", "ratio_to_central", 4},
+                {"util. %", "utilization_percent", 1},
+                {"F*", "optimum_chordal", 6},
+                {"gap 10 robots %", "gap10_percent", 3},
+                {"gap 1 robot %", "gap1_percent", 3}});
+}
+
+// The full graph with the Proposed partition of the whole stream: 10 robots against 1, and
+// against the central solver, once per weighting.
+template <int D>
+Status RunFullGraph(const sim::Scenario<D>& scenario,
+                    const std::string& dataset,
+                    const BenchSolverOptions& options,
+                    Progress* progress,
+                    Table* table) {
+  partition::IncrementalOptions incremental = options.partitioner.incremental;
+  incremental.method = partition::PartitionMethod::kProposed;
+  ScenarioReplay<D> replay(scenario, incremental);
+  while (!replay.Done()) replay.Step();
+  const PoseGraph<D> graph = replay.DeliveredGraph();
+  const std::vector<RobotId> owners = replay.Owners();
+  progress->Step(fmt::format("{} full graph, central", dataset));
+  Result<CentralReference> central = SolveCentralReference(graph);
+  if (!central.ok()) return central.status();
+  for (const ChordalWeighting weighting : {ChordalWeighting::kUnit, ChordalWeighting::kSeSync}) {
+    progress->Step(fmt::format("{} full graph, DGS", dataset));
+    DistributedOptions distributed = options.distributed;
+    distributed.solver = "dgs";
+    distributed.dgs.weighting = weighting;
+    Result<DistributedRun<D>> many =
+        SolveDistributed(graph, owners, incremental.num_parts, distributed);
+    if (!many.ok()) return many.status();
+    Result<DistributedRun<D>> one = SolveDistributed(
+        graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, distributed);
+    if (!one.ok()) return one.status();
+    const auto gap = [&](const DistributedRun<D>& run) {
+      return 100.0 * (run.summary.final.chordal - central->optimum_chordal) /
+             central->optimum_chordal;
+    };
+    const double many_ms = 1e3 * many->summary.time_s;
+    const double one_ms = 1e3 * one->summary.time_s;
+    const double central_ms = 1e3 * central->time_s;
+    table->AddRow({dataset,
+                   weighting == ChordalWeighting::kUnit ? "unit" : "information",
+                   many_ms,
+                   one_ms,
+                   central_ms,
+                   many_ms / one_ms,
+                   many_ms / central_ms,
+                   100.0 * many->summary.distributed.Utilization(),
+                   central->optimum_chordal,
+                   gap(*many),
+                   gap(*one)});
+  }
+  return Status::Ok();
+}
+
+std::size_t CountSolves(const std::vector<BenchmarkDataset>& datasets,
+                        const BenchSolverOptions& options) {
+  std::size_t steps = 0;
+  for (const BenchmarkDataset& d : datasets) {
+    const std::size_t n = std::visit([](const auto& g) { return g.num_vertices(); }, d.graph);
+    steps += std::size(kMethods) * SolvePoints(n, options).size();
+    if (options.full_graph && options.solver == "dgs") steps += 3;
+  }
+  return steps;
+}
+
+int RunBenchSolver(BenchSolverOptions options) {
+  if (options.solve_every < 1) {
+    return ReportError(Status::InvalidArgument(
+        fmt::format("--solve-every = {} must be at least 1", options.solve_every)));
+  }
+  options.distributed.solver = options.solver;
+  if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
+    return ReportError(s);
+  if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);
+  if (const Status s = options.distributed.asapp.Validate(); !s.ok()) return ReportError(s);
+  Result<std::vector<BenchmarkDataset>> datasets =
+      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
+  if (!datasets.ok()) return ReportError(datasets.status());
+  Table protocol = ProtocolTable(options.solver);
+  Table full = FullGraphTable();
+  Progress progress(CountSolves(*datasets, options));
+  for (const BenchmarkDataset& dataset : *datasets) {
+    Result<sim::AnyScenario> scenario =
+        sim::MakeAnyScenario(dataset.graph, options.partitioner.scenario);
+    if (!scenario.ok()) return ReportError(scenario.status());
+    Status status = Status::Ok();
+    std::visit(
+        [&](const auto& sc) {
+          for (partition::PartitionMethod method : kMethods) {
+            const ProtocolMeans m = RunProtocol(sc, method, options, dataset.name, &progress);
+            AddProtocolRow(dataset.name, method, m, options.solver, &protocol);
+          }
+          if (options.full_graph && options.solver == "dgs")
+            status = RunFullGraph(sc, dataset.name, options, &progress, &full);
+        },
+        *scenario);
+    if (!status.ok()) return ReportError(status);
+  }
+  if (!options.csv.empty()) {
+    if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
+  }
+  const bool with_full = options.full_graph && options.solver == "dgs";
+  if (options.common.json) {
+    nlohmann::json j = {{"machine", DescribeMachine()},
+                        {"solver", options.solver},
+                        {"robots", options.partitioner.scenario.robots},
+                        {"seed", options.partitioner.scenario.seed},
+                        {"solve_every", options.solve_every},
+                        {"rows", protocol.ToJson()}};
+    if (with_full) j["full_graph"] = full.ToJson();
+    PrintJson(j);
+    return kExitOk;
+  }
+  fmt::print(
+      "Table {}: {} per solve, a solve every {} keyframes{}, {} robots, seed {}\nMachine: {} "
+      "(robots' CPU time; time = the critical path)\n\n{}",
+      options.solver == "asapp" ? "III" : "II",
+      options.solver,
+      options.solve_every,
+      options.max_solves > 0 ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
+                             : "",
+      options.partitioner.scenario.robots,
+      options.partitioner.scenario.seed,
+      DescribeMachine(),
+      protocol.ToMarkdown());
+  if (with_full) fmt::print("\nThe full graphs (Proposed partition):\n\n{}", full.ToMarkdown());
+  return kExitOk;
+}
+
+void AddBenchSolver(CLI::App* bench, const std::string& solver, const std::string& what, int* exit_code) {
+  auto options = std::make_shared<BenchSolverOptions>();
+  options->solver = solver;
+  if (solver == "asapp") {
+    // 10 robots simulated for 5 s cost 50 s of CPU per solve: fewer, shorter solves by default.
+    options->distributed.asapp.time_budget_s = 0.5;
+    options->max_solves = 5;
+    options->full_graph = false;
+  }
+  CLI::App* command = bench->add_subcommand(solver, what);
+  command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
+      ->capture_default_str();
+  command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
+      ->capture_default_str();
+  AddPartitionerOptions(command, &options->partitioner);
+  command->add_option("--solve-every", options->solve_every, "Keyframes between solves")
+      ->capture_default_str();
+  command
+      ->add_option("--max-solves",
+                   options->max_solves,
+                   "Solves per run, evenly spaced over the solve points (0: all)")
+      ->capture_default_str();
+  if (solver == "dgs") {
+    command->add_flag("!--no-full-graph", options->full_graph, "Skip the full-graph comparison");
+  } else {
+    command
+        ->add_option("--time-budget",
+                     options->distributed.asapp.time_budget_s,
+                     "Simulated seconds per solve (the paper: 5)")
+        ->capture_default_str();
+  }
+  command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
+  AddCommonOptions(command, &options->common);
+  command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });
+}
+
+}  // namespace
+
+void AddBenchSolverCommands(CLI::App* bench, int* exit_code) {
+  AddBenchSolver(bench, "dgs", "The paper's Table II: DGS under the protocol, and full graphs",
+                 exit_code);
+  AddBenchSolver(bench, "asapp", "The paper's Table III: ASAPP under the protocol", exit_code);
+}
+
+}  // namespace bdpgo::cli
