@@ -100,7 +100,11 @@ ProtocolMeans RunProtocol(const sim::Scenario<D>& scenario,
         SolveDistributed(graph, replay.Owners(), incremental.num_parts, options.distributed);
     if (!run.ok()) {
       ++means.failures;
-      fmt::print(stderr, "bdpgo: {} {} at {} keyframes: {}\n", label, ToString(method), point,
+      fmt::print(stderr,
+                 "bdpgo: {} {} at {} keyframes: {}\n",
+                 label,
+                 ToString(method),
+                 point,
                  run.status().message());
       continue;
     }
@@ -230,8 +234,8 @@ Status RunFullGraph(const sim::Scenario<D>& scenario,
     Result<DistributedRun<D>> many =
         SolveDistributed(graph, owners, incremental.num_parts, distributed);
     if (!many.ok()) return many.status();
-    Result<DistributedRun<D>> one = SolveDistributed(
-        graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, distributed);
+    Result<DistributedRun<D>> one =
+        SolveDistributed(graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, distributed);
     if (!one.ok()) return one.status();
     const auto gap = [&](const DistributedRun<D>& run) {
       return 100.0 * (run.summary.final.chordal - central->optimum_chordal) /
@@ -320,8 +324,9 @@ int RunBenchSolver(BenchSolverOptions options) {
       options.solver == "asapp" ? "III" : "II",
       options.solver,
       options.solve_every,
-      options.max_solves > 0 ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
-                             : "",
+      options.max_solves > 0
+          ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
+          : "",
       options.partitioner.scenario.robots,
       options.partitioner.scenario.seed,
       DescribeMachine(),
@@ -330,7 +335,10 @@ int RunBenchSolver(BenchSolverOptions options) {
   return kExitOk;
 }
 
-void AddBenchSolver(CLI::App* bench, const std::string& solver, const std::string& what, int* exit_code) {
+void AddBenchSolver(CLI::App* bench,
+                    const std::string& solver,
+                    const std::string& what,
+                    int* exit_code) {
   auto options = std::make_shared<BenchSolverOptions>();
   options->solver = solver;
   if (solver == "asapp") {
@@ -369,8 +377,8 @@ void AddBenchSolver(CLI::App* bench, const std::string& solver, const std::strin
 }  // namespace
 
 void AddBenchSolverCommands(CLI::App* bench, int* exit_code) {
-  AddBenchSolver(bench, "dgs", "The paper's Table II: DGS under the protocol, and full graphs",
-                 exit_code);
+  AddBenchSolver(
+      bench, "dgs", "The paper's Table II: DGS under the protocol, and full graphs", exit_code);
   AddBenchSolver(bench, "asapp", "The paper's Table III: ASAPP under the protocol", exit_code);
 }
 

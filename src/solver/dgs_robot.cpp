@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
+
+#include "solver/fill_reducing_ordering.hpp"
 
 namespace bdpgo::solver::detail {
 namespace {
@@ -39,10 +42,53 @@ DgsRobot<D>::DgsRobot(const PoseGraph<D>& graph,
       block_of_(block_of),
       anchors_(anchors),
       weighting_(weighting) {
-  slot_.assign(problem.own.size(), -1);
-  for (std::size_t k = 0; k < problem.own.size(); ++k) {
-    if (!anchors[problem.own[k]]) slot_[k] = num_unknowns_++;
+  NumberUnknownsInEliminationOrder();
+}
+
+template <int D>
+void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
+  // The free own poses, and the graph the internal edges make between them.
+  const std::size_t m = problem_.own.size();
+  std::vector<int> local(m, -1);
+  std::vector<std::size_t> position_of_local;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (anchors_[problem_.own[k]]) continue;
+    local[k] = static_cast<int>(position_of_local.size());
+    position_of_local.push_back(k);
   }
+  std::vector<std::vector<VertexIndex>> neighbours(position_of_local.size());
+  for (EdgeIndex e : problem_.internal) {
+    const int a = local[Position(graph_.edge(e).from)];
+    const int b = local[Position(graph_.edge(e).to)];
+    if (a < 0 || b < 0 || a == b) continue;
+    neighbours[static_cast<std::size_t>(a)].push_back(static_cast<VertexIndex>(b));
+    neighbours[static_cast<std::size_t>(b)].push_back(static_cast<VertexIndex>(a));
+  }
+  Adjacency adjacency;
+  adjacency.offsets.push_back(0);
+  for (auto& list : neighbours) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    adjacency.targets.insert(adjacency.targets.end(), list.begin(), list.end());
+    adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
+  }
+  // A fill-reducing order of the pose blocks (6–9 times smaller than the scalar matrix, so cheap
+  // to compute); the unknowns are numbered in it and factored without reordering. Nested
+  // dissection is scored against AMD only where the block is large enough to gain from it.
+  constexpr std::size_t kNestedDissectionFrom = 300;
+  std::optional<EliminationOrder> order;
+  if (position_of_local.size() >= kNestedDissectionFrom) order = ChooseEliminationOrder(adjacency);
+  if (!order) order = ApproximateMinimumDegreeOrder(adjacency);
+  slot_.assign(m, -1);
+  for (std::size_t k = 0; k < order->size(); ++k)
+    slot_[position_of_local[(*order)[k]]] = static_cast<int>(k);
+  num_unknowns_ = static_cast<int>(order->size());
+}
+
+template <int D>
+std::size_t DgsRobot<D>::Position(VertexIndex v) const {
+  return static_cast<std::size_t>(std::lower_bound(problem_.own.begin(), problem_.own.end(), v) -
+                                  problem_.own.begin());
 }
 
 template <int D>
@@ -70,18 +116,14 @@ template <int D>
 Status DgsRobot<D>::CheckAnchored(const std::vector<bool>& active) const {
   const std::size_t m = problem_.own.size();
   DisjointSets sets(m);
-  const auto position = [&](VertexIndex v) {
-    return static_cast<std::size_t>(std::lower_bound(problem_.own.begin(), problem_.own.end(), v) -
-                                    problem_.own.begin());
-  };
   for (EdgeIndex e : problem_.internal)
-    sets.Join(position(graph_.edge(e).from), position(graph_.edge(e).to));
+    sets.Join(Position(graph_.edge(e).from), Position(graph_.edge(e).to));
   std::vector<bool> tied(m, false);
   for (std::size_t k = 0; k < m; ++k) {
     if (slot_[k] < 0) tied[sets.Find(k)] = true;
   }
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
-    if (active[s] && couplings_[s].slot >= 0) tied[sets.Find(position(couplings_[s].own))] = true;
+    if (active[s] && couplings_[s].slot >= 0) tied[sets.Find(Position(couplings_[s].own))] = true;
   }
   std::size_t loose = 0;
   VertexIndex example = kInvalidVertex;

@@ -82,7 +82,9 @@ class DgsRobot {
     Eigen::MatrixXd coupling;
     Eigen::VectorXd constant;  // stage 2 only
   };
-  using Factorization = Eigen::SimplicialLDLT<SparseMatrix>;
+  // The unknowns are numbered in a fill-reducing order already.
+  using Factorization =
+      Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
   [[nodiscard]] std::vector<bool> ActiveMask(const std::vector<bool>& updated) const;
   // OK, or which own poses no anchor or active separator ties down.
@@ -95,6 +97,10 @@ class DgsRobot {
   // Writes the own unknowns (blocks of `Rows` rows) into the shared copies.
   template <int Rows, typename Block>
   void Publish(std::span<Block> shared) const;
+  // Numbers the free own poses (slot_) in a fill-reducing elimination order.
+  void NumberUnknownsInEliminationOrder();
+  // The position of an own vertex in problem_.own.
+  [[nodiscard]] std::size_t Position(VertexIndex v) const;
   // The unknown index of an own vertex; −1 for anchors and other robots' vertices.
   [[nodiscard]] int SlotOf(VertexIndex v) const;
 
