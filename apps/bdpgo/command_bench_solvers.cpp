@@ -30,7 +30,9 @@ struct BenchSolverOptions {
   PartitionerOptions partitioner;
   DistributedOptions distributed;
   int solve_every = 10;  // keyframes between solves (the paper: 10)
-  int max_solves = 0;    // per run; 0: every solve point; else evenly spaced ones
+  // Per run; 0: every solve point; else evenly spaced ones. Every point of Grid's 800 would take
+  // 40 minutes per method here, and 50 points estimate the mean of all within a few percent.
+  int max_solves = 50;
   bool full_graph = true;
   std::string csv;
   CommonOptions common;

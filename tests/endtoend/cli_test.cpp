@@ -331,6 +331,34 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   EXPECT_EQ(Run("solve " + graph + " --solver asapp --time-budget 0").exit_code, 2);
 }
 
+TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
+  const CliRun dgs = Run("bench dgs --grid-side 6 --max-solves 3 --json --csv " +
+                         (dir_ / "t2.csv").string() + " --data-dir " + dir_.string());
+  ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
+  const auto d = nlohmann::json::parse(dgs.out);
+  ASSERT_EQ(d["rows"].size(), 3u);  // the Grid with baseline, nofennel, proposed
+  EXPECT_EQ(d["rows"][2]["method"], "proposed");
+  EXPECT_EQ(d["rows"][2]["solves"], 3);
+  EXPECT_EQ(d["rows"][2]["failures"], 0);
+  EXPECT_DOUBLE_EQ(d["rows"][2]["paper_time_ms"].get<double>(), 299.3);
+  EXPECT_LT(d["rows"][2]["final_cost"].get<double>(), d["rows"][2]["initial_cost"].get<double>());
+  ASSERT_EQ(d["full_graph"].size(), 2u);  // unit and information weights
+  EXPECT_LE(d["full_graph"][0]["ratio_to_one_robot"].get<double>(), 1.0);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "t2.csv"));
+  EXPECT_NE(dgs.err.find("Grid proposed at 210 keyframes"), std::string::npos) << dgs.err;
+
+  const CliRun asapp =
+      Run("bench asapp --grid-side 6 --max-solves 2 --time-budget 0.01 --json "
+          "--data-dir " +
+          dir_.string());
+  ASSERT_EQ(asapp.exit_code, 0) << asapp.err;
+  const auto a = nlohmann::json::parse(asapp.out);
+  ASSERT_EQ(a["rows"].size(), 3u);
+  EXPECT_GT(a["rows"][2]["iteration_imbalance_percent"].get<double>(), 0.0);
+  EXPECT_FALSE(a.contains("full_graph"));
+  EXPECT_EQ(Run("bench dgs --solve-every 0 --data-dir " + dir_.string()).exit_code, 2);
+}
+
 TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {
   const std::string graph = (dir_ / "city.g2o").string();
   const std::string scenario = (dir_ / "city.scen").string();
