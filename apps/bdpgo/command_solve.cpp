@@ -39,6 +39,7 @@ struct SolveOptions {
   double latency_ms = 20.0;
   bool no_flagged_initialization = false;
   bool no_reference = false;
+  std::string trace_path;  // per robot and step times, CSV
 };
 
 template <int D>
@@ -118,6 +119,10 @@ int SolveScenario(const SolveOptions& options, const sim::Scenario<D>& scenario)
     Result<CentralReference> central = SolveCentralReference(scenario.graph);
     if (!central.ok()) return ReportError(central.status());
     reference = *central;
+  }
+  if (!options.trace_path.empty()) {
+    if (const Status s = WriteStepTimes(run->summary.distributed, options.trace_path); !s.ok())
+      return ReportError(s);
   }
   if (!options.output.empty()) {
     PoseGraph<D> solved = scenario.graph;
@@ -223,6 +228,9 @@ void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
   command->add_option("--timing", options->timing, "ASAPP step times")
       ->check(CLI::IsMember({"measured", "modelled"}))
       ->capture_default_str();
+  command->add_option("--trace",
+                      options->trace_path,
+                      "dgs/asapp: write each robot's time per step (CSV: robot, step, ms)");
   command->add_flag("--no-reference",
                     options->no_reference,
                     "dgs/asapp: skip the central solve that gives the optimum F* and the gap");

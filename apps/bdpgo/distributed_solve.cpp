@@ -8,6 +8,8 @@
 #include <bdpgo/partition/connectivity_fixer.hpp>
 #include <bdpgo/solver/central.hpp>
 
+#include "table.hpp"
+
 namespace bdpgo::cli {
 namespace {
 
@@ -119,6 +121,16 @@ nlohmann::json DistributedJson(const solver::Summary& summary,
                        std::max(reference->optimum_chordal, 1e-300);
   }
   return j;
+}
+
+Status WriteStepTimes(const solver::DistributedStatistics& statistics, const std::string& path) {
+  Table table({{"robot", "robot"}, {"step", "step"}, {"ms", "ms"}});
+  for (std::size_t r = 0; r < statistics.step_time_s.size(); ++r) {
+    const std::vector<double>& steps = statistics.step_time_s[r];
+    for (std::size_t k = 0; k < steps.size(); ++k)
+      table.AddRow({statistics.robot_ids[r], k, 1e3 * steps[k]});
+  }
+  return table.WriteCsv(path);
 }
 
 void PrintDistributedSummary(const nlohmann::json& j) {

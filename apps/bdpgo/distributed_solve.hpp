@@ -49,6 +49,9 @@ Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph);
 nlohmann::json DistributedJson(const solver::Summary& summary,
                                const std::optional<CentralReference>& reference);
 
+// Writes robot, step, ms for every step of every robot (DistributedStatistics::step_time_s).
+Status WriteStepTimes(const solver::DistributedStatistics& statistics, const std::string& path);
+
 // The human summary of DistributedJson's document.
 void PrintDistributedSummary(const nlohmann::json& j);
 

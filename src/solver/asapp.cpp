@@ -72,6 +72,7 @@ class AsappRun {
       position_[robots_[k].robot()] = static_cast<int>(k);
     iterations_.assign(robots_.size(), 0);
     busy_s_.assign(robots_.size(), 0.0);
+    step_time_s_.resize(robots_.size());
   }
 
   void Run() {
@@ -87,7 +88,9 @@ class AsappRun {
   void Collect(std::vector<detail::Variable<D>>* values, DistributedStatistics* statistics) const {
     for (const auto& robot : robots_) robot.WriteOwn(*values);
     statistics->robots = robots_.size();
+    for (const auto& robot : robots_) statistics->robot_ids.push_back(robot.robot());
     statistics->robot_time_s = busy_s_;
+    statistics->step_time_s = step_time_s_;
     statistics->robot_iterations = iterations_;
     statistics->critical_path_s = queue_.now();
     statistics->comm_bytes = bytes_;
@@ -106,6 +109,7 @@ class AsappRun {
             : options_.modelled_step_s + options_.modelled_edge_s * static_cast<double>(terms);
     ++iterations_[k];
     busy_s_[k] += duration;
+    step_time_s_[k].push_back(duration);
     const double done = queue_.now() + duration;
     for (auto& [to, message] : robot.Outbox()) {
       bytes_ += kBytesPerPose * message.size();
@@ -124,6 +128,7 @@ class AsappRun {
   std::vector<int> position_;  // robots_ position by robot id
   std::vector<int> iterations_;
   std::vector<double> busy_s_;
+  std::vector<std::vector<double>> step_time_s_;
   EventQueue queue_;
   std::size_t bytes_ = 0;
 };

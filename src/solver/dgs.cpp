@@ -119,7 +119,9 @@ class DgsRun {
     for (const auto& block : robots_) has_poses[block.robot()] = true;
     for (RobotId r = 0; r < num_robots_; ++r) {
       if (!has_poses[r]) continue;
+      statistics->robot_ids.push_back(r);
       statistics->robot_time_s.push_back(timer_.robot_time_s()[r]);
+      statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->rotation_iterations +
                                              statistics->pose_iterations);

@@ -20,6 +20,7 @@ void RoundTimer::Record(RobotId robot, double seconds) {
 void RoundTimer::EndRound() {
   BDPGO_ASSERT(in_round_, "end a round that began");
   critical_path_s_ += *std::max_element(round_.begin(), round_.end());
+  for (std::size_t r = 0; r < round_.size(); ++r) trace_[r].push_back(round_[r]);
   ++rounds_;
   in_round_ = false;
 }

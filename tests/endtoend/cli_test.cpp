@@ -299,7 +299,9 @@ TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
 TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   const std::string graph = (dir_ / "city.g2o").string();
   ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
-  const CliRun dgs = Run("solve " + graph + " --solver dgs --partition proposed --robots 4 --json");
+  const std::string trace = (dir_ / "steps.csv").string();
+  const CliRun dgs = Run("solve " + graph +
+                         " --solver dgs --partition proposed --robots 4 --json --trace " + trace);
   ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
   const auto d = nlohmann::json::parse(dgs.out);
   ExpectKeys(d,
@@ -319,6 +321,18 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   EXPECT_LT(d["final_cost"].get<double>(), d["initial_cost"].get<double>());
   EXPECT_GT(d["utilization"].get<double>(), 0.0);
   EXPECT_GE(d["chordal_gap"].get<double>(), -1e-6);  // nothing beats the central optimum
+  // The trace has every robot's rounds, and they add up to its total.
+  std::istringstream lines(ReadAll(trace));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "robot,step,ms");
+  std::vector<double> per_robot(4, 0.0);
+  while (std::getline(lines, line)) {
+    const auto comma = line.find(',');
+    per_robot[std::stoul(line.substr(0, comma))] += std::stod(line.substr(line.rfind(',') + 1));
+  }
+  for (std::size_t r = 0; r < 4; ++r)
+    EXPECT_NEAR(per_robot[r], d["robot_time_ms"][r].get<double>(), 1e-6) << r;
   const CliRun asapp = Run("solve " + graph +
                            " --solver asapp --robots 4 --time-budget 0.05 --timing modelled "
                            "--no-reference --json");

@@ -11,7 +11,8 @@ namespace bdpgo::solver {
 
 class RoundTimer {
  public:
-  explicit RoundTimer(std::size_t robots) : total_(robots, 0.0), round_(robots, 0.0) {}
+  explicit RoundTimer(std::size_t robots)
+      : total_(robots, 0.0), round_(robots, 0.0), trace_(robots) {}
 
   void BeginRound();
   void Record(RobotId robot, double seconds);
@@ -22,10 +23,13 @@ class RoundTimer {
   // Each robot's time over all rounds.
   [[nodiscard]] const std::vector<double>& robot_time_s() const { return total_; }
   [[nodiscard]] int rounds() const { return rounds_; }
+  // Each robot's time in every round: trace()[robot][round].
+  [[nodiscard]] const std::vector<std::vector<double>>& trace() const { return trace_; }
 
  private:
   std::vector<double> total_;
   std::vector<double> round_;
+  std::vector<std::vector<double>> trace_;
   double critical_path_s_ = 0.0;
   int rounds_ = 0;
   bool in_round_ = false;

@@ -32,8 +32,12 @@ Costs EvaluateCosts(const PoseGraph<D>& graph, std::span<const Pose<D>> poses);
 // What a distributed solve adds to the Summary. Times are CPU seconds of the robots' own work.
 struct DistributedStatistics {
   std::size_t robots = 0;
+  std::vector<RobotId> robot_ids;     // the robots with poses, which the per-robot vectors follow
   std::vector<double> robot_time_s;   // per robot, summed over the run
   std::vector<int> robot_iterations;  // per robot: local steps taken
+  // Per robot (as robot_time_s), the time of each of its steps: DGS rounds (each stage's set-up,
+  // the sweeps, the exchange and the retraction), ASAPP gradient steps.
+  std::vector<std::vector<double>> step_time_s;
   // DGS: Σ over sweeps of the slowest robot's time in that sweep, the time a swarm whose robots
   // compute in parallel would take. ASAPP: the simulated time the run lasted.
   double critical_path_s = 0.0;
