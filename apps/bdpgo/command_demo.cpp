@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/metrics.hpp>
+#include <bdpgo/sim/scenario.hpp>
 #include <bdpgo/solver/central.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_solve.hpp"
 #include "graph_statistics.hpp"
+#include "scenario_replay.hpp"
 #include "solve_report.hpp"
 
 namespace bdpgo::cli {
@@ -27,9 +31,70 @@ struct DemoOptions {
   CommonOptions common;
 };
 
+// The swarm part of the demo: 10 robots make the dataset's keyframes, the stream is partitioned
+// by the Baseline rule and by BDPGO, and DGS solves the whole graph on each partition.
+Result<nlohmann::json> RunSwarm(const io::GeneratedDataset<3>& data, std::uint64_t seed) {
+  sim::ScenarioOptions scenario_options;
+  scenario_options.seed = seed;
+  Result<sim::Scenario<3>> scenario =
+      sim::MakeScenario(data.noisy, scenario_options, &data.ground_truth);
+  if (!scenario.ok()) return scenario.status();
+  Result<CentralReference> central = SolveCentralReference(scenario->graph);
+  if (!central.ok()) return central.status();
+  // Information weights, so that DGS minimizes the cost F* is the optimum of.
+  DistributedOptions distributed;
+  distributed.dgs.weighting = ChordalWeighting::kSeSync;
+  nlohmann::json rows = nlohmann::json::array();
+  for (partition::PartitionMethod method :
+       {partition::PartitionMethod::kBaseline, partition::PartitionMethod::kProposed}) {
+    partition::IncrementalOptions incremental;
+    incremental.method = method;
+    incremental.repartition.seed = seed;
+    ScenarioReplay<3> replay(*scenario, incremental);
+    while (!replay.Done()) replay.Step();
+    const partition::PartitionMetrics metrics = partition::ComputeMetrics(
+        replay.partitioner().CurrentAdjacency(), replay.partitioner().partition());
+    Result<DistributedRun<3>> run = SolveDistributed(
+        replay.DeliveredGraph(), replay.Owners(), incremental.num_parts, distributed);
+    if (!run.ok()) return run.status();
+    nlohmann::json row = DistributedJson(run->summary, *central);
+    row["partition"] = partition::ToString(method);
+    row["imbalance"] = metrics.imbalance;
+    row["cut"] = metrics.cut;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void PrintSwarm(const nlohmann::json& rows) {
+  fmt::print(
+      "\nA swarm of 10 robots makes the same keyframes (paths of uneven length); DGS "
+      "(information weights) on the partition of the stream:\n");
+  fmt::print("  {:<10} {:>9} {:>7} {:>12} {:>8} {:>10} {:>12}\n",
+             "partition",
+             "imbalance",
+             "cut",
+             "DGS time ms",
+             "util. %",
+             "sweeps",
+             "gap to F* %");
+  for (const nlohmann::json& r : rows) {
+    fmt::print("  {:<10} {:>9.2f} {:>7.3f} {:>12.2f} {:>8.1f} {:>10} {:>12.3f}\n",
+               r["partition"].get<std::string>(),
+               r["imbalance"].get<double>(),
+               r["cut"].get<double>(),
+               r["time_ms"].get<double>(),
+               100.0 * r["utilization"].get<double>(),
+               r["iterations"].get<int>(),
+               100.0 * r["chordal_gap"].get<double>());
+  }
+}
+
 int RunDemo(const DemoOptions& options) {
   Result<io::GeneratedDataset<3>> data = io::GenerateGrid3d(options.dataset);
   if (!data.ok()) return ReportError(data.status());
+  Result<nlohmann::json> swarm = RunSwarm(*data, options.dataset.seed);
+  if (!swarm.ok()) return ReportError(swarm.status());
   PoseGraph<3>& graph = data->noisy;
   const std::vector<Pose<3>> truth = data->ground_truth.Poses();
   const std::vector<Pose<3>> input = graph.Poses();
@@ -46,6 +111,7 @@ int RunDemo(const DemoOptions& options) {
     document["dataset"] = ToJson(statistics);
     document["dataset"]["type"] = "grid3d";
     document["dataset"]["seed"] = options.dataset.seed;
+    document["swarm"] = *swarm;
     PrintJson(document);
   } else {
     fmt::print("bdpgo demo: a {}^3 Grid like the paper's, generated (seed {})\n",
@@ -59,6 +125,7 @@ int RunDemo(const DemoOptions& options) {
         "graph is {:.3f} m from it.\n",
         errors.input.translation_rmse,
         errors.final.translation_rmse);
+    PrintSwarm(*swarm);
   }
   return summary->IsSolutionUsable() ? kExitOk : kExitFailure;
 }

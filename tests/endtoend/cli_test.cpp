@@ -192,6 +192,13 @@ TEST_F(CliTest, DemoRunsOnASmallGrid) {
   EXPECT_EQ(json["termination"], "converged");
   EXPECT_LT(json["final_ate_translation_m"].get<double>(),
             json["input_ate_translation_m"].get<double>());
+  // The swarm part: Baseline and BDPGO's partition, each solved by DGS.
+  ASSERT_EQ(json["swarm"].size(), 2u);
+  EXPECT_EQ(json["swarm"][0]["partition"], "baseline");
+  EXPECT_EQ(json["swarm"][1]["partition"], "proposed");
+  EXPECT_LT(json["swarm"][1]["imbalance"].get<double>(),
+            json["swarm"][0]["imbalance"].get<double>());
+  EXPECT_GE(json["swarm"][1]["chordal_gap"].get<double>(), -1e-6);
 }
 
 TEST_F(CliTest, BenchCentralWritesTheSameRowsAsMarkdownCsvAndJson) {
