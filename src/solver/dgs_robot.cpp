@@ -205,8 +205,12 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
     if (si >= 0) AddBlock(&internal_matrix_, D * si, D * si, (kappa * identity).eval());
     if (sj >= 0) AddBlock(&internal_matrix_, D * sj, D * sj, (kappa * identity).eval());
     if (si >= 0 && sj >= 0) {
-      AddBlock(&internal_matrix_, D * si, D * sj, (-kappa * rm).eval());
-      AddBlock(&internal_matrix_, D * sj, D * si, (-kappa * rm.transpose()).eval());
+      // Only the lower triangle: the factorization reads no more.
+      if (si > sj) {
+        AddBlock(&internal_matrix_, D * si, D * sj, (-kappa * rm).eval());
+      } else {
+        AddBlock(&internal_matrix_, D * sj, D * si, (-kappa * rm.transpose()).eval());
+      }
     } else if (si >= 0) {
       internal_rhs_.middleRows<D>(D * si) += kappa * rm * poses[edge.to].rotation().transpose();
     } else if (sj >= 0) {
@@ -297,8 +301,11 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
       internal_rhs_.middleRows<kT>(kT * sj) -= jj.transpose() * r;
     }
     if (si >= 0 && sj >= 0) {
-      AddBlock(&internal_matrix_, kT * si, kT * sj, (ji.transpose() * jj).eval());
-      AddBlock(&internal_matrix_, kT * sj, kT * si, (jj.transpose() * ji).eval());
+      if (si > sj) {
+        AddBlock(&internal_matrix_, kT * si, kT * sj, (ji.transpose() * jj).eval());
+      } else {
+        AddBlock(&internal_matrix_, kT * sj, kT * si, (jj.transpose() * ji).eval());
+      }
     }
   }
   for (Coupling& c : couplings_) {

@@ -114,7 +114,7 @@ class DgsRobot {
   int num_unknowns_ = 0;
 
   // The current stage.
-  Triplets internal_matrix_;      // H of the internal edges
+  Triplets internal_matrix_;      // H of the internal edges, off-diagonal blocks below only
   Eigen::MatrixXd internal_rhs_;  // from the internal edges to anchors
   std::vector<Coupling> couplings_;
   std::unique_ptr<Factorization> factorization_;  // Eigen's factorizations do not move
