@@ -100,27 +100,8 @@ int RunPartition(PartitionCommandOptions options) {
     }
     return kExitOk;
   };
-  // A scenario file replays its own stream; a dataset gets a fresh scenario.
-  if (sim::IsScenarioFile(options.path)) {
-    Result<sim::AnyScenario> scenario = sim::ReadScenarioFile(options.path);
-    if (!scenario.ok()) return ReportError(scenario.status());
-    const sim::ScenarioOptions& recorded = std::visit(
-        [](const auto& sc) -> const sim::ScenarioOptions& { return sc.options; }, *scenario);
-    if (static_cast<std::size_t>(recorded.robots) != options.partitioner.incremental.num_parts) {
-      return ReportError(
-          Status::InvalidArgument(fmt::format("{}: the scenario has {} robots, not --robots {}",
-                                              options.path,
-                                              recorded.robots,
-                                              options.partitioner.incremental.num_parts)));
-    }
-    // The partitioners take the seed the scenario was made with, so a replay matches the original.
-    options.partitioner.incremental.repartition.seed = recorded.seed;
-    options.partitioner.scenario = recorded;
-    return std::visit(report, *scenario);
-  }
-  Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
-  if (!graph.ok()) return ReportError(graph.status());
-  Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(*graph, options.partitioner.scenario);
+  Result<sim::AnyScenario> scenario =
+      LoadScenario(options.path, options.read, &options.partitioner);
   if (!scenario.ok()) return ReportError(scenario.status());
   return std::visit(report, *scenario);
 }

@@ -161,14 +161,8 @@ int RunDistributedSolve(SolveOptions options) {
   if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);
   if (const Status s = options.distributed.asapp.Validate(); !s.ok()) return ReportError(s);
   const auto solve = [&](const auto& scenario) { return SolveScenario(options, scenario); };
-  if (sim::IsScenarioFile(options.path)) {
-    Result<sim::AnyScenario> scenario = sim::ReadScenarioFile(options.path);
-    if (!scenario.ok()) return ReportError(scenario.status());
-    return std::visit(solve, *scenario);
-  }
-  Result<AnyPoseGraph> graph = LoadGraph(options.path, options.read);
-  if (!graph.ok()) return ReportError(graph.status());
-  Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(*graph, options.partitioner.scenario);
+  Result<sim::AnyScenario> scenario =
+      LoadScenario(options.path, options.read, &options.partitioner);
   if (!scenario.ok()) return ReportError(scenario.status());
   return std::visit(solve, *scenario);
 }

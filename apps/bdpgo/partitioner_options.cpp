@@ -4,6 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/sim/scenario_io.hpp>
+
+#include "cli_common.hpp"
+
 namespace bdpgo::cli {
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
   const std::map<std::string, sim::OdometrySource> sources = {
@@ -84,6 +88,29 @@ Status FinishPartitionerOptions(PartitionerOptions* options) {
   o.repartition.seed = options->scenario.seed;
   BDPGO_RETURN_IF_ERROR(options->scenario.Validate());
   return o.Validate();
+}
+
+Result<sim::AnyScenario> LoadScenario(const std::string& path,
+                                      const io::ReadOptions& read,
+                                      PartitionerOptions* options) {
+  if (!sim::IsScenarioFile(path)) {
+    Result<AnyPoseGraph> graph = LoadGraph(path, read);
+    if (!graph.ok()) return graph.status();
+    return sim::MakeAnyScenario(*graph, options->scenario);
+  }
+  Result<sim::AnyScenario> scenario = sim::ReadScenarioFile(path);
+  if (!scenario.ok()) return scenario.status();
+  const sim::ScenarioOptions& recorded = std::visit(
+      [](const auto& sc) -> const sim::ScenarioOptions& { return sc.options; }, *scenario);
+  if (static_cast<std::size_t>(recorded.robots) != options->incremental.num_parts) {
+    return Status::InvalidArgument(fmt::format("{}: the scenario has {} robots, not --robots {}",
+                                               path,
+                                               recorded.robots,
+                                               options->incremental.num_parts));
+  }
+  options->incremental.repartition.seed = recorded.seed;
+  options->scenario = recorded;
+  return scenario;
 }
 
 std::string BackendName(const partition::IncrementalOptions& options) {

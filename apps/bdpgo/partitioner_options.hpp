@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <bdpgo/io/g2o.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
 #include <bdpgo/sim/scenario.hpp>
 
@@ -30,6 +31,13 @@ void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
 // Completes the incremental options from the parsed ones (the rule, parts = robots, the backend,
 // the seed) and validates both sets. The method must be set before.
 Status FinishPartitionerOptions(PartitionerOptions* options);
+
+// The scenario a command runs on: a scenario file replays its own stream (the partitioner must
+// have one part per robot of it, and takes the seed it was made with, so a replay matches the
+// original run); a dataset gets a fresh scenario from `options`. Errors name the file.
+Result<sim::AnyScenario> LoadScenario(const std::string& path,
+                                      const io::ReadOptions& read,
+                                      PartitionerOptions* options);
 
 // The backend that runs, by name ("metis" for the metis method).
 std::string BackendName(const partition::IncrementalOptions& options);

@@ -349,6 +349,14 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   EXPECT_LE(a["final_cost_chordal"].get<double>(), a["initial_cost_chordal"].get<double>());
   EXPECT_FALSE(a.contains("chordal_gap"));
   EXPECT_EQ(Run("solve " + graph + " --solver dgs --relaxation 3").exit_code, 2);
+  // A scenario file fixes the number of robots: another --robots is an error, not a crash.
+  const std::string scenario = (dir_ / "city.scen").string();
+  ASSERT_EQ(Run("scenario " + graph + " --robots 4 -o " + scenario).exit_code, 0);
+  EXPECT_EQ(Run("solve " + scenario + " --solver dgs --robots 4 --no-reference").exit_code, 0);
+  const CliRun mismatch = Run("solve " + scenario + " --solver dgs --robots 5");
+  EXPECT_EQ(mismatch.exit_code, 2);
+  EXPECT_NE(mismatch.err.find("the scenario has 4 robots, not --robots 5"), std::string::npos)
+      << mismatch.err;
   EXPECT_EQ(Run("solve " + graph + " --solver asapp --time-budget 0").exit_code, 2);
 }
 
