@@ -1,5 +1,3 @@
-#include <Eigen/QR>
-
 #include <bdpgo/solver/riemannian.hpp>
 
 namespace bdpgo::solver {
@@ -12,12 +10,13 @@ RotationMatrix<D> ProjectToTangent(const RotationMatrix<D>& y, const RotationMat
 
 template <int D>
 RotationMatrix<D> QfRetraction(const RotationMatrix<D>& y, const RotationMatrix<D>& step) {
-  const Eigen::HouseholderQR<RotationMatrix<D>> qr(y + step);
-  RotationMatrix<D> q = qr.householderQ();
-  const RotationMatrix<D> r = qr.matrixQR().template triangularView<Eigen::Upper>();
-  // Householder QR leaves signs free: flip Q's columns where R's diagonal is negative.
+  // Gram–Schmidt on the columns of Y + ξ (modified, twice-stable enough for the near-orthogonal
+  // matrices of a gradient step) is the Q factor with R's diagonal positive, in a few dozen flops:
+  // it is half the cost of an ASAPP step otherwise.
+  RotationMatrix<D> q = y + step;
   for (int k = 0; k < D; ++k) {
-    if (r(k, k) < 0.0) q.col(k) = -q.col(k);
+    for (int j = 0; j < k; ++j) q.col(k) -= q.col(j).dot(q.col(k)) * q.col(j);
+    q.col(k).normalize();
   }
   return q;
 }

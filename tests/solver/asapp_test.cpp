@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include <bdpgo/core/rng.hpp>
@@ -59,6 +60,25 @@ TEST(RiemannianTest, QfRetractionStaysOnTheGroupAndFollowsTheStep) {
     // A retraction agrees with Y + tξ to first order.
     EXPECT_LT((r - (y + t * xi)).norm(), 4.0 * t * t * xi.squaredNorm() + 1e-12) << t;
   }
+}
+
+TEST(RiemannianTest, QfRetractionIsTheQFactorWithAPositiveDiagonal) {
+  // Against Householder QR with the signs fixed, on arbitrary full-rank matrices.
+  Rng rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix3d m;
+    for (int k = 0; k < 9; ++k) m(k / 3, k % 3) = rng.Normal();
+    const Eigen::HouseholderQR<Eigen::Matrix3d> qr(m);
+    Eigen::Matrix3d q = qr.householderQ();
+    const Eigen::Matrix3d r = qr.matrixQR().triangularView<Eigen::Upper>();
+    for (int k = 0; k < 3; ++k) {
+      if (r(k, k) < 0.0) q.col(k) = -q.col(k);
+    }
+    EXPECT_LT((QfRetraction<3>(Eigen::Matrix3d::Zero(), m) - q).norm(), 1e-9) << trial;
+  }
+  const Eigen::Matrix2d y = Rotation2(0.4);
+  const Eigen::Matrix2d xi = ProjectToTangent<2>(y, Eigen::Matrix2d::Constant(0.1));
+  EXPECT_TRUE(QfRetraction<2>(y, xi).isApprox(Rotation2(Angle(y + xi)), 1e-12));
 }
 
 TEST(AsappTest, SmallStepsDecreaseTheCost) {

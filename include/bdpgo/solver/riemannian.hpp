@@ -12,7 +12,8 @@ template <int D>
 RotationMatrix<D> ProjectToTangent(const RotationMatrix<D>& y, const RotationMatrix<D>& gradient);
 
 // The QF retraction: the Q factor of the QR decomposition of Y + ξ, with R's diagonal positive.
-// It keeps the sign of det(Y + ξ), so a rotation stays a rotation for small steps.
+// It keeps the sign of det(Y + ξ), so a rotation stays a rotation for small steps. Y + ξ must have
+// full rank (any gradient step smaller than 1 in norm from an orthogonal Y has).
 template <int D>
 RotationMatrix<D> QfRetraction(const RotationMatrix<D>& y, const RotationMatrix<D>& step);
 
