@@ -172,6 +172,22 @@ Status DgsRobot<D>::Factor(int block, const std::vector<bool>& active) {
 }
 
 template <int D>
+template <int Rows, typename Contribution>
+Result<double> DgsRobot<D>::Step(const std::vector<bool>& updated,
+                                 double relaxation,
+                                 Contribution contribution) {
+  if (num_unknowns_ == 0) return 0.0;
+  const std::vector<bool> active = ActiveMask(updated);
+  BDPGO_RETURN_IF_ERROR(Factor(Rows, active));
+  Eigen::MatrixXd rhs = internal_rhs_;
+  for (std::size_t s = 0; s < couplings_.size(); ++s) {
+    const Coupling& c = couplings_[s];
+    if (active[s] && c.slot >= 0) rhs.middleRows<Rows>(Rows * c.slot) += contribution(c);
+  }
+  return SolveAndRelax(rhs, relaxation);
+}
+
+template <int D>
 double DgsRobot<D>::SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation) {
   const Eigen::MatrixXd solved = factorization_->solve(rhs);
   const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
@@ -246,16 +262,9 @@ template <int D>
 Result<double> DgsRobot<D>::RotationStep(const std::vector<bool>& updated,
                                          std::span<const RotationBlock<D>> shared,
                                          double relaxation) {
-  if (num_unknowns_ == 0) return 0.0;
-  const std::vector<bool> active = ActiveMask(updated);
-  BDPGO_RETURN_IF_ERROR(Factor(D, active));
-  Eigen::MatrixXd rhs = internal_rhs_;
-  for (std::size_t s = 0; s < couplings_.size(); ++s) {
-    const Coupling& c = couplings_[s];
-    if (!active[s] || c.slot < 0) continue;
-    rhs.middleRows<D>(D * c.slot) += c.coupling * shared[c.borrowed];
-  }
-  return SolveAndRelax(rhs, relaxation);
+  return Step<D>(updated, relaxation, [&](const Coupling& c) -> RotationBlock<D> {
+    return c.coupling * shared[c.borrowed];
+  });
 }
 
 template <int D>
@@ -331,17 +340,9 @@ template <int D>
 Result<double> DgsRobot<D>::PoseStep(const std::vector<bool>& updated,
                                      std::span<const Tangent<D>> shared,
                                      double relaxation) {
-  constexpr int kT = kTangentDim<D>;
-  if (num_unknowns_ == 0) return 0.0;
-  const std::vector<bool> active = ActiveMask(updated);
-  BDPGO_RETURN_IF_ERROR(Factor(kT, active));
-  Eigen::MatrixXd rhs = internal_rhs_;
-  for (std::size_t s = 0; s < couplings_.size(); ++s) {
-    const Coupling& c = couplings_[s];
-    if (!active[s] || c.slot < 0) continue;
-    rhs.middleRows<kT>(kT * c.slot) -= c.constant + c.coupling * shared[c.borrowed];
-  }
-  return SolveAndRelax(rhs, relaxation);
+  return Step<kTangentDim<D>>(updated, relaxation, [&](const Coupling& c) -> Tangent<D> {
+    return -(c.constant + c.coupling * shared[c.borrowed]);
+  });
 }
 
 template <int D>

@@ -92,6 +92,12 @@ class DgsRobot {
   // Factors the local matrix (blocks of `block` rows per unknown pose) for the active set, unless
   // the current factorization is for that set already.
   Status Factor(int block, const std::vector<bool>& active);
+  // One step of either stage: factors for the active set, adds contribution(c) (a block of
+  // `Rows` rows) to the right-hand side for every active separator c, solves and relaxes.
+  template <int Rows, typename Contribution>
+  Result<double> Step(const std::vector<bool>& updated,
+                      double relaxation,
+                      Contribution contribution);
   // Solves for the right-hand side, relaxes, returns the change (see RotationStep).
   double SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation);
   // Writes the own unknowns (blocks of `Rows` rows) into the shared copies.
