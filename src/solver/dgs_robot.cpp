@@ -285,6 +285,19 @@ void DgsRobot<D>::ProjectRotations(std::span<Pose<D>> poses) const {
 // --- Stage 2 -------------------------------------------------------------------------------------
 
 template <int D>
+ChordalResidualVector<D> DgsRobot<D>::Linearize(const Edge<D>& edge,
+                                                std::span<const Pose<D>> linearization,
+                                                ChordalJacobian<D>* jacobian_from,
+                                                ChordalJacobian<D>* jacobian_to) const {
+  return ChordalResidual<D>(linearization[edge.from],
+                            linearization[edge.to],
+                            edge.measurement,
+                            EdgeWeight(edge, weighting_),
+                            jacobian_from,
+                            jacobian_to);
+}
+
+template <int D>
 void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
   constexpr int kT = kTangentDim<D>;
   internal_matrix_.clear();
@@ -293,12 +306,7 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
   ChordalJacobian<D> jj;
   for (EdgeIndex e : problem_.internal) {
     const Edge<D>& edge = graph_.edge(e);
-    const ChordalResidualVector<D> r = ChordalResidual<D>(linearization[edge.from],
-                                                          linearization[edge.to],
-                                                          edge.measurement,
-                                                          EdgeWeight(edge, weighting_),
-                                                          &ji,
-                                                          &jj);
+    const ChordalResidualVector<D> r = Linearize(edge, linearization, &ji, &jj);
     const int si = SlotOf(edge.from);
     const int sj = SlotOf(edge.to);
     if (si >= 0) {
@@ -319,12 +327,7 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
   }
   for (Coupling& c : couplings_) {
     const Edge<D>& edge = graph_.edge(c.edge);
-    const ChordalResidualVector<D> r = ChordalResidual<D>(linearization[edge.from],
-                                                          linearization[edge.to],
-                                                          edge.measurement,
-                                                          EdgeWeight(edge, weighting_),
-                                                          &ji,
-                                                          &jj);
+    const ChordalResidualVector<D> r = Linearize(edge, linearization, &ji, &jj);
     const bool own_from = edge.from == c.own;
     const ChordalJacobian<D>& j_own = own_from ? ji : jj;
     const ChordalJacobian<D>& j_borrowed = own_from ? jj : ji;

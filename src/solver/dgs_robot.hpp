@@ -103,6 +103,11 @@ class DgsRobot {
   // Writes the own unknowns (blocks of `Rows` rows) into the shared copies.
   template <int Rows, typename Block>
   void Publish(std::span<Block> shared) const;
+  // The edge's weighted chordal residual at the linearization point, with its Jacobians.
+  ChordalResidualVector<D> Linearize(const Edge<D>& edge,
+                                     std::span<const Pose<D>> linearization,
+                                     ChordalJacobian<D>* jacobian_from,
+                                     ChordalJacobian<D>* jacobian_to) const;
   // Numbers the free own poses (slot_) in a fill-reducing elimination order.
   void NumberUnknownsInEliminationOrder();
   // The position of an own vertex in problem_.own.
