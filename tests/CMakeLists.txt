@@ -33,5 +33,42 @@ bdpgo_add_test(endtoend_test
   DEPS bdpgo::io nlohmann_json::nlohmann_json)
 add_dependencies(endtoend_test bdpgo)
 bdpgo_add_test(sim_test
-  SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp
+  SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp sim/swarm_simulation_test.cpp
   DEPS bdpgo::sim)
+bdpgo_add_test(swarm_test
+  SOURCES swarm/agent_test.cpp swarm/dpgo_session_test.cpp swarm/keyframe_store_test.cpp
+          swarm/membership_test.cpp swarm/messages_test.cpp
+  DEPS bdpgo::swarm)
+
+# The Agent must know nothing of the middleware (only net_lcm links LCM).
+function(bdpgo_collect_link_libraries target out)
+  set(seen ${${out}})
+  foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+    get_target_property(libraries ${target} ${property})
+    if(NOT libraries)
+      continue()
+    endif()
+    foreach(library IN LISTS libraries)
+      # Static libraries list private dependencies as $<LINK_ONLY:x>.
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" library "${library}")
+      if(library IN_LIST seen)
+        continue()
+      endif()
+      list(APPEND seen ${library})
+      if(TARGET ${library})
+        get_target_property(aliased ${library} ALIASED_TARGET)
+        bdpgo_collect_link_libraries(${library} seen)
+        if(aliased)
+          bdpgo_collect_link_libraries(${aliased} seen)
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+set(swarm_dependencies "")
+bdpgo_collect_link_libraries(bdpgo_swarm swarm_dependencies)
+add_test(NAME SwarmLinksNoMiddleware
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:bdpgo_swarm>
+                 "-DDEPENDENCIES=${swarm_dependencies}"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_no_middleware.cmake)

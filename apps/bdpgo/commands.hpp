@@ -13,6 +13,7 @@ void AddDemoCommand(CLI::App* app, int* exit_code);
 void AddBenchCommand(CLI::App* app, int* exit_code);
 void AddPartitionCommand(CLI::App* app, int* exit_code);
 void AddScenarioCommand(CLI::App* app, int* exit_code);
+void AddSimulateCommand(CLI::App* app, int* exit_code);
 // Registers `partition` under the `bench` command.
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code);
 // Registers `dgs` and `asapp` under the `bench` command.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   bdpgo::cli::AddGenerateCommand(&app, &exit_code);
   bdpgo::cli::AddSolveCommand(&app, &exit_code);
   bdpgo::cli::AddScenarioCommand(&app, &exit_code);
+  bdpgo::cli::AddSimulateCommand(&app, &exit_code);
   bdpgo::cli::AddPartitionCommand(&app, &exit_code);
   bdpgo::cli::AddDemoCommand(&app, &exit_code);
   bdpgo::cli::AddBenchCommand(&app, &exit_code);

@@ -72,6 +72,14 @@ RepartInput ProvisionalOldParts(const Adjacency& graph, std::span<const PartId> 
   return input;
 }
 
+bool HasEmptyPart(const std::vector<SCOTCH_Num>& parts, std::size_t num_parts) {
+  std::vector<bool> used(num_parts, false);
+  for (SCOTCH_Num p : parts) {
+    if (p >= 0 && static_cast<std::size_t>(p) < num_parts) used[static_cast<std::size_t>(p)] = true;
+  }
+  return std::find(used.begin(), used.end(), false) != used.end();
+}
+
 class ScotchBackend final : public Backend {
  public:
   explicit ScotchBackend(const RepartitionOptions& options) : options_(options) {
@@ -95,6 +103,9 @@ class ScotchBackend final : public Backend {
     const bool has_old_parts =
         std::any_of(old_labels.begin(), old_labels.end(), [](PartId p) { return p != kNoPart; });
     RepartInput input = ProvisionalOldParts(graph, old_labels);
+    // graphRepart also crashes (13 of 40 random inputs) when a part has no old vertex, as when
+    // a robot joins the swarm; decline, and the Repartitioner falls back to METIS + relabel.
+    if (has_old_parts && HasEmptyPart(input.old, num_parts)) return std::nullopt;
     std::vector<SCOTCH_Num> parts(static_cast<std::size_t>(n), 0);
     SCOTCH_Graph plain;
     SCOTCH_Graph bound;

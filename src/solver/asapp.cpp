@@ -8,6 +8,7 @@
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/core/event_queue.hpp>
 #include <bdpgo/solver/asapp.hpp>
+#include <bdpgo/solver/asapp_local.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 #include <bdpgo/solver/robot_problem.hpp>
 
@@ -22,21 +23,6 @@ constexpr EnumNames<StepTiming, 2> kTimingNames = {{
 }};
 
 constexpr std::size_t kBytesPerPose = 32;
-
-// A Gershgorin bound on the largest eigenvalue of the Hessian of f: per pose, Σ over its edges
-// of 4·max(κ, τ)·(1 + ‖t̃‖)², the row sum of its blocks.
-template <int D>
-double LipschitzBound(const PoseGraph<D>& graph, ChordalWeighting weighting) {
-  std::vector<double> row(graph.num_vertices(), 0.0);
-  for (const Edge<D>& e : graph.edges()) {
-    const ChordalWeight w = EdgeWeight(e, weighting);
-    const double scale = 1.0 + e.measurement.translation().norm();
-    const double block = 4.0 * std::max(w.kappa, w.tau) * scale * scale;
-    row[e.from] += block;
-    row[e.to] += block;
-  }
-  return row.empty() ? 0.0 : *std::max_element(row.begin(), row.end());
-}
 
 // The rank-d variables rounded to SE(d), then moved rigidly so that `anchor` is back at
 // `anchor_pose` (the cost does not see the gauge; the user's frame does).
@@ -197,10 +183,9 @@ Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
   Result<std::vector<Pose<D>>> start = StartingPoses(graph, owner, num_robots, options, &summary);
   if (!start.ok()) return start.status();
   summary.initial = EvaluateCosts<D>(graph, *start);
-  const double lipschitz = LipschitzBound(graph, options.weighting);
-  result.step_size = options.step_size > 0.0 ? options.step_size
-                     : lipschitz > 0.0       ? options.step_scale / lipschitz
-                                             : 0.0;
+  result.step_size = options.step_size > 0.0
+                         ? options.step_size
+                         : AsappStepSize(graph, options.weighting, options.step_scale);
   AsappRun<D> run(graph, owner, std::move(*problems), *start, options, result.step_size);
   const Stopwatch wall;
   run.Run();

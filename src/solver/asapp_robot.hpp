@@ -8,16 +8,13 @@
 
 #include <bdpgo/core/costs.hpp>
 #include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/solver/asapp_local.hpp>
 #include <bdpgo/solver/robot_problem.hpp>
 
 namespace bdpgo::solver::detail {
 
-// A pose of the rank-d relaxation: Y ∈ O(d), p ∈ ℝ^d.
 template <int D>
-struct Variable {
-  RotationMatrix<D> y = RotationMatrix<D>::Identity();
-  Vector<D> p = Vector<D>::Zero();
-};
+using Variable = AsappVariable<D>;
 
 template <int D>
 using PoseMessage = std::vector<std::pair<VertexIndex, Variable<D>>>;

@@ -47,6 +47,13 @@ class DgsRobot {
   // Borrowed poses behind the active separators: what one step reads from the other robots.
   [[nodiscard]] std::size_t ActiveBorrowed(const std::vector<bool>& updated) const;
 
+  // Whether the local system is solvable with these blocks updated: with flagged
+  // initialization a block that borders only blocks yet to update is tied to nothing. Valid once
+  // a stage has begun.
+  [[nodiscard]] bool CanStep(const std::vector<bool>& updated) const {
+    return CheckAnchored(ActiveMask(updated)).ok();
+  }
+
   // --- Stage 1 ---
   // Starts from the rotations of `poses` (own entries).
   void BeginRotationStage(std::span<const Pose<D>> poses);

@@ -127,6 +127,30 @@ TEST_P(RepartitionerTest, InputsWithFewOrNoOldPartsArePartitionedByTheBackendIts
   EXPECT_EQ(none.migrated, 0u);
 }
 
+TEST_P(RepartitionerTest, APartWithoutOldVerticesIsFilled) {
+  // A robot joining the swarm brings an empty part. Scotch 7.0.3's graphRepart crashes on
+  // inputs like this one (a path folded into rows of 30 with rungs between the rows; four full
+  // parts and an empty fifth), so its wrapper defers to METIS.
+  constexpr std::size_t kColumns = 30;
+  constexpr std::size_t n = 822;
+  Adjacency graph;
+  graph.offsets.push_back(0);
+  for (std::size_t v = 0; v < n; ++v) {
+    for (std::size_t w : {v - kColumns, v - 1, v + 1, v + kColumns}) {
+      if (w < n) graph.targets.push_back(static_cast<VertexIndex>(w));
+    }
+    graph.offsets.push_back(static_cast<std::uint32_t>(graph.targets.size()));
+  }
+  std::vector<PartId> old(n, kNoPart);
+  for (std::size_t v = 0; v < 800; ++v) old[v] = static_cast<PartId>(v / 200);
+  const RepartitionResult r = Make()->Repartition(graph, old, 5);
+  EXPECT_LE(MaxPartOverAverage(r.labels, 5), 1.03 + 1e-9);
+  EXPECT_GT(std::count(r.labels.begin(), r.labels.end(), PartId{4}), 0);
+  if (GetParam() == RepartitionBackend::kScotch) {
+    EXPECT_EQ(r.backend, "metis");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends,
                          RepartitionerTest,
                          ::testing::Values(RepartitionBackend::kScotch,

@@ -1,0 +1,20 @@
+# A test: the swarm module (the Agent) links no middleware. Run as
+#   cmake -DLIBRARY=<libbdpgo_swarm.a> -DDEPENDENCIES=<list> -P check_no_middleware.cmake
+# DEPENDENCIES are every library bdpgo_swarm links, transitively; LIBRARY's symbols are read too.
+set(pattern "lcm|glib|zmq|dds|ros")
+foreach(dependency IN LISTS DEPENDENCIES)
+  string(TOLOWER "${dependency}" lower)
+  if(lower MATCHES "${pattern}")
+    message(FATAL_ERROR "bdpgo_swarm links ${dependency}, a middleware")
+  endif()
+endforeach()
+execute_process(COMMAND nm -C --undefined-only "${LIBRARY}" OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm could not read ${LIBRARY}")
+endif()
+string(REGEX MATCH "[^\n]*(lcm_|zmq_)[^\n]*" offending "${symbols}")
+if(offending)
+  message(FATAL_ERROR "bdpgo_swarm uses a middleware symbol: ${offending}")
+endif()
+list(LENGTH DEPENDENCIES count)
+message(STATUS "bdpgo_swarm links ${count} libraries, none of them middleware")
