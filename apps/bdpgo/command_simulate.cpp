@@ -47,7 +47,8 @@ bool ParseRobot(std::string_view text, RobotId* robot) {
 Result<sim::RobotFailure> ParseFailure(const std::string& text) {
   const std::size_t at = text.find('@');
   sim::RobotFailure failure;
-  if (at == std::string::npos || !ParseRobot(std::string_view(text).substr(0, at), &failure.robot) ||
+  if (at == std::string::npos ||
+      !ParseRobot(std::string_view(text).substr(0, at), &failure.robot) ||
       !ParseNumber(std::string_view(text).substr(at + 1), &failure.time_s)) {
     return Status::InvalidArgument(
         fmt::format("--fail {}: expected ROBOT@SECONDS, e.g. 2@120", text));
@@ -112,7 +113,8 @@ int RunSimulate(SimulateCommandOptions options) {
     const auto progress = [&](double fraction) {
       while (shown < kSteps && fraction * kSteps >= static_cast<double>(shown)) {
         ++shown;
-        bar.Step(fmt::format("simulated {:.0f} %", 100.0 * static_cast<double>(shown - 1) / kSteps));
+        bar.Step(
+            fmt::format("simulated {:.0f} %", 100.0 * static_cast<double>(shown - 1) / kSteps));
       }
     };
     Result<sim::SimulationReport> report = sim::SimulateSwarm(sc, options.simulation, progress);
@@ -148,7 +150,8 @@ void AddSimulateCommand(CLI::App* app, int* exit_code) {
   command->add_option("--range", s.network.range_m, "Ad hoc radio range, m")->capture_default_str();
   command->add_option("--loss", s.network.loss, "Random loss of each delivery, in [0, 1)")
       ->capture_default_str();
-  command->add_option("--latency", s.network.latency_s, "Latency per hop, s")->capture_default_str();
+  command->add_option("--latency", s.network.latency_s, "Latency per hop, s")
+      ->capture_default_str();
   command->add_option("--bandwidth", s.network.bandwidth, "Bytes per second per robot; 0: no limit")
       ->capture_default_str();
   command->add_option("--fail", options->failures, "Robot failure, ROBOT@SECONDS (repeatable)");
@@ -164,21 +167,34 @@ void AddSimulateCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   command->add_option("--solve-period", s.agent.solve_period_s, "Seconds between DPGO sessions")
       ->capture_default_str();
-  command->add_option("--interval", s.agent.repartition_interval, "Keyframes between repartitions (dn)")
+  command
+      ->add_option(
+          "--interval", s.agent.repartition_interval, "Keyframes between repartitions (dn)")
       ->capture_default_str();
   command->add_option("--settle", s.settle_s, "Simulated seconds after the last keyframe")
       ->capture_default_str();
-  command->add_option("--round-timeout", s.agent.session.round_timeout_s,
-                      "Seconds a DGS round waits for a peer's values")
+  command
+      ->add_option("--round-timeout",
+                   s.agent.session.round_timeout_s,
+                   "Seconds a DGS round waits for a peer's values")
       ->capture_default_str();
-  command->add_option("--dgs-threshold", options->dgs_threshold,
-                      "DGS change threshold of both stages (the paper's protocol: 0.1)")
+  command
+      ->add_option("--dgs-threshold",
+                   options->dgs_threshold,
+                   "DGS change threshold of both stages (the paper's protocol: 0.1)")
       ->capture_default_str();
-  command->add_option("--asapp-duration", s.agent.session.asapp_duration_s,
-                      "Seconds of ASAPP steps after DGS in each session (solver asapp)")
+  command
+      ->add_option("--relaxation",
+                   s.agent.session.relaxation,
+                   "DGS relaxation γ in (0, 2): SOR when above 1")
       ->capture_default_str();
-  command->add_flag("--no-reference", options->no_reference,
-                    "Skip the central solve of each sub-swarm's graph");
+  command
+      ->add_option("--asapp-duration",
+                   s.agent.session.asapp_duration_s,
+                   "Seconds of ASAPP steps after DGS in each session (solver asapp)")
+      ->capture_default_str();
+  command->add_flag(
+      "--no-reference", options->no_reference, "Skip the central solve of each sub-swarm's graph");
   AddOdometryOption(command, &options->scenario);
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunSimulate(*options); });

@@ -22,12 +22,18 @@ Table SubswarmTable(const sim::SimulationReport& report) {
                {"optimum", "optimum_cost", 4},
                {"gap", "relative_gap", 4}});
   for (const sim::SubswarmReport& s : report.subswarms) {
-    const double fraction = report.total_keyframes == 0
-                                ? 0.0
-                                : static_cast<double>(s.keyframes) /
-                                      static_cast<double>(report.total_keyframes);
-    table.AddRow({MemberList(s.members), s.keyframes, fraction, s.connected ? "yes" : "no",
-                  s.members_agree ? "yes" : "no", s.final_cost, s.optimum_cost, s.relative_gap});
+    const double fraction =
+        report.total_keyframes == 0
+            ? 0.0
+            : static_cast<double>(s.keyframes) / static_cast<double>(report.total_keyframes);
+    table.AddRow({MemberList(s.members),
+                  s.keyframes,
+                  fraction,
+                  s.connected ? "yes" : "no",
+                  s.members_agree ? "yes" : "no",
+                  s.final_cost,
+                  s.optimum_cost,
+                  s.relative_gap});
   }
   return table;
 }
@@ -58,16 +64,22 @@ Table AgentTable(const sim::SimulationReport& report) {
                {"timeouts", "session_timeouts"},
                {"dropped invalid", "dropped_invalid"}});
   for (const sim::AgentReport& a : report.agents) {
-    table.AddRow({a.robot, a.alive ? "yes" : "no", a.keyframes, a.partition.epoch,
-                  a.partition.main, a.statistics.repartitions, a.statistics.sessions_started,
-                  a.statistics.sessions_joined, a.statistics.sessions_declined,
-                  a.statistics.session_iterations,
-                  a.statistics.sessions_completed == 0
-                      ? 0.0
-                      : a.statistics.session_seconds /
-                            static_cast<double>(a.statistics.sessions_completed),
-                  a.statistics.session_timeouts,
-                  a.statistics.dropped_invalid});
+    table.AddRow(
+        {a.robot,
+         a.alive ? "yes" : "no",
+         a.keyframes,
+         a.partition.epoch,
+         a.partition.main,
+         a.statistics.repartitions,
+         a.statistics.sessions_started,
+         a.statistics.sessions_joined,
+         a.statistics.sessions_declined,
+         a.statistics.session_iterations,
+         a.statistics.sessions_completed == 0
+             ? 0.0
+             : a.statistics.session_seconds / static_cast<double>(a.statistics.sessions_completed),
+         a.statistics.session_timeouts,
+         a.statistics.dropped_invalid});
   }
   return table;
 }
@@ -118,12 +130,19 @@ nlohmann::json SimulationJson(const sim::SimulationReport& report) {
 void PrintSimulation(const sim::SimulationReport& report) {
   fmt::print(
       "{} robots, {} network, method {}, solver {}: {:.1f} simulated s in {:.1f} s of wall time\n",
-      report.robots, report.network, report.method, report.solver, report.simulated_s,
+      report.robots,
+      report.network,
+      report.method,
+      report.solver,
+      report.simulated_s,
       report.wall_s);
   fmt::print(
       "{} keyframes made; smallest coverage of a live robot {:.3f}; {} DPGO sessions, {} "
       "repartitions; {} invalid messages dropped\n\n",
-      report.total_keyframes, report.coverage_min, report.dpgo_sessions, report.repartitions,
+      report.total_keyframes,
+      report.coverage_min,
+      report.dpgo_sessions,
+      report.repartitions,
       report.dropped_invalid_messages);
   fmt::print("Sub-swarms at the end (cost: chordal, SE-Sync weights):\n{}\n",
              SubswarmTable(report).ToMarkdown());

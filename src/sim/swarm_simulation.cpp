@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 
 #include <bdpgo/core/clock.hpp>
+#include <bdpgo/sim/swarm_simulation.hpp>
 #include <bdpgo/solver/central.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 #include <bdpgo/solver/summary.hpp>
-#include <bdpgo/sim/swarm_simulation.hpp>
 
 namespace bdpgo::sim {
 namespace {
@@ -39,8 +39,9 @@ class Trajectories {
   [[nodiscard]] Vector<3> At(RobotId robot, double time) const {
     const auto& track = track_[robot];
     if (track.empty()) return Vector<3>::Zero();
-    auto it = std::upper_bound(track.begin(), track.end(), time,
-                               [](double t, const auto& sample) { return t < sample.first; });
+    auto it = std::upper_bound(track.begin(), track.end(), time, [](double t, const auto& sample) {
+      return t < sample.first;
+    });
     return it == track.begin() ? track.front().second : std::prev(it)->second;
   }
 
@@ -54,8 +55,10 @@ std::vector<swarm::EdgeRecord<D>> EdgeRecords(const Scenario<D>& scenario,
   std::vector<swarm::EdgeRecord<D>> edges;
   for (EdgeIndex e : event.edges) {
     const Edge<D>& edge = scenario.graph.edge(e);
-    edges.push_back({scenario.graph.vertex(edge.from).id, scenario.graph.vertex(edge.to).id,
-                     edge.measurement, edge.information});
+    edges.push_back({scenario.graph.vertex(edge.from).id,
+                     scenario.graph.vertex(edge.to).id,
+                     edge.measurement,
+                     edge.information});
   }
   return edges;
 }
@@ -115,7 +118,6 @@ SubswarmReport ReportSubswarm(const swarm::Agent<D>& main,
            agents[r].partition_digest == agents[members.front()].partition_digest;
   });
   const std::vector<Pose<D>> estimates = graph.Poses();
-  report.final_cost = solver::EvaluateCosts<D>(graph, estimates).chordal;
   if (central_reference && graph.num_edges() > 0) {
     solver::CentralOptions central;
     central.cost = solver::CostType::kChordal;
@@ -142,7 +144,9 @@ class SwarmRun {
         trajectories_(scenario, reference),
         robots_(scenario.path_lengths.size()),
         network_(
-            robots_, options.network, queue_,
+            robots_,
+            options.network,
+            queue_,
             [this](RobotId r, double t) { return trajectories_.At(r, t); },
             [this](RobotId to, const swarm::Message<D>& m) { agents_[to]->Receive(m); }),
         alive_(robots_, true) {
@@ -195,7 +199,8 @@ class SwarmRun {
     SimulationReport report;
     report.robots = robots_;
     report.simulated_s = end_;
-    for (RobotId r = 0; r < robots_; ++r) report.agents.push_back(ReportAgent(*agents_[r], alive_[r]));
+    for (RobotId r = 0; r < robots_; ++r)
+      report.agents.push_back(ReportAgent(*agents_[r], alive_[r]));
     report.total_keyframes = made_;
     report.coverage_min = 1.0;
     for (const AgentReport& a : report.agents) {
@@ -208,8 +213,8 @@ class SwarmRun {
       }
     }
     for (const std::vector<RobotId>& members : network_.Components(end_)) {
-      report.subswarms.push_back(ReportSubswarm(*agents_[members.front()], members,
-                                                report.agents, options_.central_reference));
+      report.subswarms.push_back(ReportSubswarm(
+          *agents_[members.front()], members, report.agents, options_.central_reference));
     }
     report.traffic = network_.traffic();
     return report;
@@ -235,8 +240,8 @@ class SwarmRun {
     const Vertex<D>& vertex = scenario_.graph.vertex(event.vertex);
     if (!alive_[vertex.id.robot()]) return;
     ++made_;
-    const Status added =
-        agents_[vertex.id.robot()]->AddLocalKeyframe(vertex.id, vertex.pose, EdgeRecords(scenario_, event));
+    const Status added = agents_[vertex.id.robot()]->AddLocalKeyframe(
+        vertex.id, vertex.pose, EdgeRecords(scenario_, event));
     if (!added.ok() && failure_.ok()) failure_ = added;
   }
 
@@ -276,15 +281,20 @@ Status SimulationOptions::Validate(std::size_t robots) const {
   for (const RobotFailure& f : failures) {
     if (f.robot >= robots || !(f.time_s >= 0.0)) {
       return Status::InvalidArgument(fmt::format(
-          "failure of robot {} at {:g} s: the swarm has robots 0..{} and times are >= 0", f.robot,
-          f.time_s, robots - 1));
+          "failure of robot {} at {:g} s: the swarm has robots 0..{} and times are >= 0",
+          f.robot,
+          f.time_s,
+          robots - 1));
     }
   }
   for (const LinkCut& c : cuts) {
     if (c.robot >= robots || !(c.from_s >= 0.0) || !(c.to_s >= c.from_s)) {
       return Status::InvalidArgument(fmt::format(
           "cut of robot {} from {:g} s to {:g} s: the swarm has robots 0..{}, 0 <= from <= to",
-          c.robot, c.from_s, c.to_s, robots - 1));
+          c.robot,
+          c.from_s,
+          c.to_s,
+          robots - 1));
     }
   }
   return Status::Ok();
@@ -296,7 +306,11 @@ Result<SimulationReport> SimulateSwarm(const Scenario<D>& scenario,
                                        const std::function<void(double)>& progress) {
   const std::size_t robots = scenario.path_lengths.size();
   BDPGO_RETURN_IF_ERROR(options.Validate(robots));
-  Result<std::vector<Pose<D>>> reference = solver::ChordalInitialization(scenario.graph);
+  // Positions matter to the ad hoc network only.
+  Result<std::vector<Pose<D>>> reference =
+      options.network.mode == NetworkMode::kAdhoc
+          ? solver::ChordalInitialization(scenario.graph)
+          : Result<std::vector<Pose<D>>>(scenario.graph.Poses());
   if (!reference.ok()) return reference.status();
   const Stopwatch wall;
   SwarmRun<D> run(scenario, options, *reference);

@@ -70,9 +70,8 @@ std::vector<std::pair<VertexIndex, AsappVariable<D>>> AsappLocal<D>::BoundaryVal
   for (auto& [robot, message] : state_->robot->Outbox()) {
     values.insert(values.end(), message.begin(), message.end());
   }
-  std::sort(values.begin(), values.end(), [](const auto& a, const auto& b) {
-    return a.first < b.first;
-  });
+  std::sort(
+      values.begin(), values.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   values.erase(std::unique(values.begin(),
                            values.end(),
                            [](const auto& a, const auto& b) { return a.first == b.first; }),

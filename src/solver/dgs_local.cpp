@@ -35,7 +35,8 @@ struct DgsLocal<D>::State {
     for (auto& block : own) {
       if (!block.HasUnknowns()) continue;
       const std::vector<bool>& flags = flagged ? fresh : everything;
-      if (flagged && !block.CanStep(flags)) {
+      // A block that has stepped in this stage stays tied down: its flags only grow.
+      if (flagged && !fresh[block.block()] && !block.CanStep(flags)) {
         ++report.waiting;
         continue;
       }
@@ -83,8 +84,7 @@ Result<DgsLocal<D>> DgsLocal<D>::Create(const PoseGraph<D>& graph,
   }
   for (std::uint32_t b = 0; b < state->blocks.size(); ++b) {
     if (state->robot_of_block[b] != robot) continue;
-    state->own.emplace_back(
-        graph, state->blocks[b], b, state->block_of, state->anchors, weighting);
+    state->own.emplace_back(graph, state->blocks[b], b, state->block_of, state->anchors, weighting);
   }
   state->fresh.assign(state->blocks.size(), false);
   const RobotProblem& mine = (*problems)[robot];
@@ -134,7 +134,8 @@ const std::vector<VertexIndex>& DgsLocal<D>::borrowed() const {
 template <int D>
 void DgsLocal<D>::BeginRotationStage() {
   State& s = *state_;
-  for (VertexIndex v = 0; v < s.poses.size(); ++v) s.rotations[v] = s.poses[v].rotation().transpose();
+  for (VertexIndex v = 0; v < s.poses.size(); ++v)
+    s.rotations[v] = s.poses[v].rotation().transpose();
   for (auto& block : s.own) block.BeginRotationStage(s.poses);
   s.BeginStage();
 }

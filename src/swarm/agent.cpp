@@ -17,6 +17,11 @@ constexpr EnumNames<AgentMethod, 2> kMethodNames = {{
 
 // Invalid messages are logged in full this many times per agent, then only counted.
 constexpr std::size_t kLoggedInvalid = 5;
+// A session id is (main robot << kSessionMainShift) | the main's session count.
+constexpr int kSessionMainShift = 48;
+// A robot's result goes out this many more times, this far apart.
+constexpr int kResultRepeats = 4;
+constexpr double kResultRepeatPeriod = 0.3;
 
 std::size_t IndexOf(const std::vector<RobotId>& sorted, RobotId r) {
   auto it = std::lower_bound(sorted.begin(), sorted.end(), r);
@@ -66,7 +71,9 @@ Agent<D>::Agent(const AgentOptions& options, Transport<D>& transport, const Cloc
       stamp_{0, options.id},
       partition_members_{options.id},
       peer_known_(options.swarm_size, std::vector<std::uint64_t>(options.swarm_size, 0)),
-      peer_stamp_(options.swarm_size) {
+      peer_stamp_(options.swarm_size),
+      adopted_session_(options.swarm_size, 0),
+      next_result_pull_(options.swarm_size, 0.0) {
   BDPGO_ASSERT(options.Validate().ok(), "agent options are validated by the caller");
   next_heartbeat_ = clock.Now();
   next_solve_ = clock.Now() + options.solve_period_s;
@@ -128,9 +135,12 @@ Status Agent<D>::AddLocalKeyframe(KeyframeId id,
                                   const Pose<D>& pose,
                                   std::vector<EdgeRecord<D>> edges) {
   if (id.robot() != options_.id || id.sequence() != store_.known()[options_.id]) {
-    return Status::InvalidArgument(fmt::format(
-        "robot {}: new keyframe {} is not the next of this robot (r{}:{})", options_.id,
-        id.ToString(), options_.id, store_.known()[options_.id]));
+    return Status::InvalidArgument(
+        fmt::format("robot {}: new keyframe {} is not the next of this robot (r{}:{})",
+                    options_.id,
+                    id.ToString(),
+                    options_.id,
+                    store_.known()[options_.id]));
   }
   KeyframeRecord<D> record{id, pose, std::move(edges), options_.id, stamp_};
   KeyframeBatch<D> batch{{record}};
@@ -169,6 +179,14 @@ void Agent<D>::Handle(RobotId sender, const Heartbeat& m, double now) {
   membership_.OnHeartbeat(sender, m.incarnation, m.neighbours, now);
   peer_known_[sender] = m.known;
   peer_stamp_[sender] = m.partition;
+  // Anti-entropy of results: a lost result would leave stale poses to start the next session
+  // from, which DGS's change thresholds do not forgive.
+  if (m.result_session != 0 && IsNewerResult(sender, m.result_session) &&
+      now >= next_result_pull_[sender]) {
+    next_result_pull_[sender] = now + options_.pull_period_s;
+    Send(sender, PullRequest{PullVector(), false, true});
+    ++statistics_.pulls_sent;
+  }
   newest_epoch_seen_ = std::max(newest_epoch_seen_, m.partition.epoch);
 }
 
@@ -186,8 +204,8 @@ void Agent<D>::Handle(RobotId sender, const PullRequest& m, double /*now*/) {
   for (KeyframeId id : store_.Select(missing, options_.pull_batch))
     batch.keyframes.push_back(store_.Record(id));
   if (!batch.keyframes.empty()) Send(sender, std::move(batch));
-  if (m.partition && options_.method == AgentMethod::kProposed)
-    Send(sender, CurrentPartition());
+  if (m.partition && options_.method == AgentMethod::kProposed) Send(sender, CurrentPartition());
+  if (m.result && last_result_) Send(sender, *last_result_);
 }
 
 template <int D>
@@ -209,6 +227,7 @@ void Agent<D>::Decline(std::uint64_t session) {
 template <int D>
 void Agent<D>::Handle(RobotId sender, const DpgoStart& m, double now) {
   if (!std::binary_search(m.members.begin(), m.members.end(), options_.id)) return;
+  if (session_ && session_->id() == m.session) return;  // a repeat: we are in it already
   const bool same_partition = options_.method == AgentMethod::kBaseline || m.stamp == stamp_;
   std::optional<SessionGraph<D>> graph;
   if (same_partition) graph = store_.BuildSession(m.known, m.members);
@@ -231,8 +250,12 @@ void Agent<D>::Handle(RobotId sender, const PoseShare<D>& m, double now) {
 
 template <int D>
 void Agent<D>::Handle(RobotId sender, const DpgoDone<D>& m, double now) {
-  if (!m.declined) {
-    for (std::size_t k = 0; k < m.keyframes.size(); ++k) store_.SetEstimate(m.keyframes[k], m.poses[k]);
+  // Results are repeated (they may be lost); a repeat, or an older session's result arriving
+  // late, must not undo a newer one.
+  if (!m.declined && IsNewerResult(sender, m.session)) {
+    adopted_session_[sender] = m.session;
+    for (std::size_t k = 0; k < m.keyframes.size(); ++k)
+      store_.SetEstimate(m.keyframes[k], m.poses[k]);
   }
   if (session_ && session_->id() == m.session) {
     session_->OnDone(sender, m.declined, now);
@@ -257,12 +280,32 @@ void Agent<D>::Tick() {
     session_->Tick(now);
     FinishSessionIfDone();
   }
+  RepeatStart(now);
+  RepeatResult(now);
+}
+
+template <int D>
+bool Agent<D>::IsNewerResult(RobotId robot, std::uint64_t session) const {
+  const std::uint64_t adopted = adopted_session_[robot];
+  return session > adopted || (session >> kSessionMainShift) != (adopted >> kSessionMainShift);
+}
+
+template <int D>
+void Agent<D>::RepeatResult(double now) {
+  if (!last_result_ || repeats_left_ == 0 || now < next_repeat_) return;
+  --repeats_left_;
+  next_repeat_ = now + kResultRepeatPeriod;
+  Send(kBroadcast, *last_result_);
 }
 
 template <int D>
 void Agent<D>::SendHeartbeat() {
   Send(kBroadcast,
-       Heartbeat{options_.incarnation, membership_.alive(), store_.known(), stamp_});
+       Heartbeat{options_.incarnation,
+                 membership_.alive(),
+                 store_.known(),
+                 stamp_,
+                 last_result_ ? last_result_->session : 0});
 }
 
 template <int D>
@@ -290,7 +333,8 @@ void Agent<D>::Pull(double now) {
   for (RobotId peer : membership_.alive()) {
     std::size_t surplus = 0;
     const MissingKeyframes missing = Diff(known, peer_known_[peer]);
-    for (std::size_t r = 0; r < missing.from.size(); ++r) surplus += missing.to[r] - missing.from[r];
+    for (std::size_t r = 0; r < missing.from.size(); ++r)
+      surplus += missing.to[r] - missing.from[r];
     const bool newer = IsNewer(peer_stamp_[peer], stamp_);
     if (surplus > best_surplus || (best == options_.id && newer)) {
       best_surplus = surplus;
@@ -406,9 +450,15 @@ void Agent<D>::MaybeStartSession(double now) {
   if (membership_.main() != options_.id || !membership_.stable(now) || now < next_solve_) return;
   if (session_ && !session_->done() && now - session_started_ < options_.session_timeout_s) return;
   const std::vector<RobotId>& members = membership_.members();
-  if (options_.method == AgentMethod::kProposed && partition_members_ != members) return;
+  if (options_.method == AgentMethod::kProposed) {
+    if (partition_members_ != members) return;
+    // Every member must hold our partition (a lost push is pulled again), or it would decline.
+    for (RobotId r : members) {
+      if (r != options_.id && !(peer_stamp_[r] == stamp_)) return;
+    }
+  }
   DpgoStart start;
-  start.session = (std::uint64_t{options_.id} << 48) | ++sessions_;
+  start.session = (std::uint64_t{options_.id} << kSessionMainShift) | ++sessions_;
   start.stamp = stamp_;
   start.members = members;
   start.known = Snapshot();
@@ -420,17 +470,40 @@ void Agent<D>::MaybeStartSession(double now) {
   start.ownership_digest = graph->ownership_digest;
   // The start goes out before our first values, which the members need to have joined for.
   Send(kBroadcast, start);
-  if (BeginSession(start, std::move(*graph), now)) ++statistics_.sessions_started;
+  if (BeginSession(start, std::move(*graph), now)) {
+    ++statistics_.sessions_started;
+    start_ = start;
+    next_start_repeat_ = now + options_.session.resend_s;
+  }
+}
+
+template <int D>
+void Agent<D>::RepeatStart(double now) {
+  // The start may have been lost; a member that never joins would hold up every round.
+  if (!start_ || !in_session() || session_->id() != start_->session || now < next_start_repeat_)
+    return;
+  if (session_->HeardFromEveryone()) {
+    start_.reset();
+    return;
+  }
+  next_start_repeat_ = now + options_.session.resend_s;
+  Send(kBroadcast, *start_);
 }
 
 template <int D>
 bool Agent<D>::BeginSession(const DpgoStart& start, SessionGraph<D> graph, double now) {
   auto session = DpgoSession<D>::Create(
-      start, options_.id, std::move(graph), options_.session,
-      [this](Payload<D> payload) { Send(kBroadcast, std::move(payload)); }, now);
+      start,
+      options_.id,
+      std::move(graph),
+      options_.session,
+      [this](Payload<D> payload) { Send(kBroadcast, std::move(payload)); },
+      now);
   if (!session.ok()) {
-    spdlog::warn("robot {}: cannot take part in DPGO session {}: {}", options_.id,
-                 start.session, session.status().message());
+    spdlog::warn("robot {}: cannot take part in DPGO session {}: {}",
+                 options_.id,
+                 start.session,
+                 session.status().message());
     ++statistics_.session_failures;
     Decline(start.session);
     return false;
@@ -446,19 +519,24 @@ template <int D>
 void Agent<D>::FinishSessionIfDone() {
   if (!session_ || !session_->done() || session_collected_) return;
   session_collected_ = true;
+  repeats_left_ = kResultRepeats;
+  next_repeat_ = clock_.Now() + kResultRepeatPeriod;
   const SessionStatistics& run = session_->statistics();
   statistics_.session_timeouts += run.timeouts;
   statistics_.session_absent_robots += run.absent_robots;
-  statistics_.session_iterations +=
-      static_cast<std::size_t>(run.rotation_iterations + run.pose_iterations + run.asapp_iterations);
+  statistics_.session_iterations += static_cast<std::size_t>(
+      run.rotation_iterations + run.pose_iterations + run.asapp_iterations);
   const DpgoDone<D>& result = session_->result();
   if (result.declined) {
     if (session_->failure()) {
-      spdlog::warn("robot {}: DPGO session {} failed: {}", options_.id, session_->id(),
+      spdlog::warn("robot {}: DPGO session {} failed: {}",
+                   options_.id,
+                   session_->id(),
                    *session_->failure());
       ++statistics_.session_failures;
     }
   } else {
+    last_result_ = result;
     last_completed_start_ = session_started_;
     last_completed_keyframes_ = session_->keyframes();
     ++statistics_.sessions_completed;

@@ -101,12 +101,14 @@ struct DpgoSession<D>::State {
   std::vector<bool> participating;    // by robot id
   std::vector<int> rank;              // by robot id: the place in the turn order
   std::vector<RobotId> earlier_neighbours;
-  std::vector<Progress> progress;  // by robot id
+  std::vector<Progress> progress;               // by robot id
   std::vector<std::vector<double>> changes[2];  // [rotation|pose][robot][sweep], NaN: unknown
   std::vector<bool> absent;
+  std::vector<bool> got_exchange;  // by robot: its linearization point arrived
   std::vector<int> misses;
 
   std::optional<PoseShare<D>> last_share;
+  std::optional<PoseShare<D>> exchange_share;
   double last_sent = 0.0;
   double now_hint = 0.0;  // the time of the call being handled
 
@@ -124,9 +126,15 @@ struct DpgoSession<D>::State {
   // Whether every robot of `robots` (absent ones aside) has reached (s, t); after a timeout,
   // counts the missing ones and goes on.
   bool WaitFor(const std::vector<RobotId>& robots, SessionStage s, int t, double now) {
+    return WaitUntil(
+        robots, [&](RobotId r) { return Reached(r, s, t); }, now);
+  }
+
+  template <typename Ready>
+  bool WaitUntil(const std::vector<RobotId>& robots, Ready ready, double now) {
     std::vector<RobotId> missing;
     for (RobotId r : robots) {
-      if (r != self && !absent[r] && !Reached(r, s, t)) missing.push_back(r);
+      if (r != self && !absent[r] && !ready(r)) missing.push_back(r);
     }
     if (missing.empty()) return true;
     if (now - wait_since < options.round_timeout_s) return false;
@@ -204,14 +212,25 @@ struct DpgoSession<D>::State {
     }
     last_share = share;
     last_sent = now_hint;
+    if (s == SessionStage::kExchange) exchange_share = share;
     broadcast(std::move(share));
   }
 
-  // Sends the last values again if this robot has been kept waiting (they may have been lost).
+  // Sends the last values again if this robot has been kept waiting (they may have been lost),
+  // and its linearization point while a robot has not begun the pose stage.
   void ResendIfWaiting(double now) {
     if (!last_share || stage == SessionStage::kDone || now - last_sent < options.resend_s) return;
+    const PoseShare<D> last = *last_share;
+    if (exchange_share && stage != SessionStage::kExchange) {
+      const bool someone_behind =
+          std::any_of(participants.begin(), participants.end(), [&](RobotId r) {
+            return r != self && !absent[r] && progress[r] < At(SessionStage::kPose, 0);
+          });
+      if (someone_behind) broadcast(*exchange_share);
+    }
+    broadcast(last);
+    last_share = last;
     last_sent = now;
-    broadcast(*last_share);
   }
 
   void Fail(const Status& status, double now) {
@@ -227,10 +246,10 @@ struct DpgoSession<D>::State {
                                        : dgs->PoseStep(flagged, options.relaxation);
     if (!step.ok()) return Fail(step.status(), now);
     if (!std::isfinite(step->change)) {
-      return Fail(Status::FailedPrecondition(fmt::format(
-                      "robot {}: DGS diverged in sweep {} of session {}", self, iteration,
-                      start.session)),
-                  now);
+      return Fail(
+          Status::FailedPrecondition(fmt::format(
+              "robot {}: DGS diverged in sweep {} of session {}", self, iteration, start.session)),
+          now);
     }
     // A robot with blocks still waiting has not converged, whatever the others did.
     const double change = step->waiting > 0 ? kWaiting : step->change;
@@ -259,15 +278,18 @@ struct DpgoSession<D>::State {
     std::vector<Pose<D>> initial;
     initial.reserve(session.graph.num_vertices());
     for (VertexIndex v = 0; v < session.graph.num_vertices(); ++v) initial.push_back(dgs->pose(v));
-    Result<solver::AsappLocal<D>> local = solver::AsappLocal<D>::Create(
-        session.graph, session.owner, participating.size(), self, ChordalWeighting::kSeSync,
-        initial);
+    Result<solver::AsappLocal<D>> local = solver::AsappLocal<D>::Create(session.graph,
+                                                                        session.owner,
+                                                                        participating.size(),
+                                                                        self,
+                                                                        ChordalWeighting::kSeSync,
+                                                                        initial);
     if (!local.ok()) return Fail(local.status(), now);
     asapp.emplace(std::move(*local));
     for (const auto& [v, value] : early_asapp) asapp->Receive(v, value);
     early_asapp.clear();
-    asapp_step = solver::AsappStepSize(session.graph, ChordalWeighting::kSeSync,
-                                       options.asapp_step_scale);
+    asapp_step =
+        solver::AsappStepSize(session.graph, ChordalWeighting::kSeSync, options.asapp_step_scale);
     asapp_end = now + options.asapp_duration_s;
     wait_since = now;
     stage = SessionStage::kAsapp;
@@ -321,7 +343,11 @@ struct DpgoSession<D>::State {
           Act(now);
           continue;
         case SessionStage::kExchange:
-          if (!WaitFor(participants, SessionStage::kExchange, 0, now)) return;
+          // The linearization point itself, not just progress past it: a robot that lost
+          // a neighbour's exchange would linearize its separators elsewhere.
+          if (!WaitUntil(
+                  participants, [&](RobotId r) { return got_exchange[r]; }, now))
+            return;
           dgs->BeginPoseStage();
           stage = SessionStage::kPose;
           iteration = 0;
@@ -334,23 +360,27 @@ struct DpgoSession<D>::State {
     }
   }
 
-  void Apply(const PoseShare<D>& share, std::size_t k, VertexIndex v) {
+  void Apply(RobotId share_sender, const PoseShare<D>& share, std::size_t k, VertexIndex v) {
     const double* values = share.values.data() + k * ValuesPerPose<D>(share.stage);
     switch (share.stage) {
       case SessionStage::kRotation:
         dgs->SetBorrowedRotation(v, ReadMatrix<D>(values));
         break;
       case SessionStage::kExchange:
-        dgs->SetBorrowedPose(
-            v, Pose<D>(ProjectToRotation<D>(ReadMatrix<D>(values)),
-                       Eigen::Map<const Vector<D>>(values + D * D)));
+        dgs->SetBorrowedPose(v,
+                             Pose<D>(ProjectToRotation<D>(ReadMatrix<D>(values)),
+                                     Eigen::Map<const Vector<D>>(values + D * D)));
         break;
       case SessionStage::kPose:
-        dgs->SetBorrowedIncrement(v, Eigen::Map<const Tangent<D>>(values));
+        // Increments mean nothing without the point they are taken at: separators to a robot
+        // whose linearization never arrived stay out of this stage.
+        if (got_exchange[share_sender]) {
+          dgs->SetBorrowedIncrement(v, Eigen::Map<const Tangent<D>>(values));
+        }
         break;
       case SessionStage::kAsapp: {
         const solver::AsappVariable<D> value{ReadMatrix<D>(values),
-                                              Eigen::Map<const Vector<D>>(values + D * D)};
+                                             Eigen::Map<const Vector<D>>(values + D * D)};
         if (asapp) {
           asapp->Receive(v, value);
         } else {
@@ -366,11 +396,11 @@ struct DpgoSession<D>::State {
 
 template <int D>
 Result<std::unique_ptr<DpgoSession<D>>> DpgoSession<D>::Create(const DpgoStart& start,
-                                                              RobotId self,
-                                                              SessionGraph<D> graph,
-                                                              const SessionOptions& options,
-                                                              Broadcast broadcast,
-                                                              double now) {
+                                                               RobotId self,
+                                                               SessionGraph<D> graph,
+                                                               const SessionOptions& options,
+                                                               Broadcast broadcast,
+                                                               double now) {
   BDPGO_RETURN_IF_ERROR(options.Validate());
   auto s = std::make_unique<State>();
   s->start = start;
@@ -396,14 +426,15 @@ Result<std::unique_ptr<DpgoSession<D>>> DpgoSession<D>::Create(const DpgoStart& 
   }
   if (!s->participants.empty()) {
     const std::vector<bool> anchors = solver::GaugeAnchors(s->session.graph);
-    const auto anchor = static_cast<VertexIndex>(
-        std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
+    const auto anchor =
+        static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
     s->rank = TurnRanks(links, s->participants, s->session.owner[anchor]);
   }
   s->progress.assign(swarm_size, Progress{});
   s->changes[0].resize(swarm_size);
   s->changes[1].resize(swarm_size);
   s->absent.assign(swarm_size, false);
+  s->got_exchange.assign(swarm_size, false);
   s->misses.assign(swarm_size, 0);
   s->wait_since = now;
   s->now_hint = now;
@@ -444,14 +475,22 @@ template <int D>
 void DpgoSession<D>::OnShare(RobotId sender, const PoseShare<D>& share, double now) {
   State& s = *state_;
   if (s.stage == SessionStage::kDone || sender >= s.participating.size() ||
-      !s.participating[sender] || s.absent[sender] || sender == s.self) {
+      !s.participating[sender] || sender == s.self) {
     return;
   }
+  // A robot given up on that speaks again is back: its values count and it is waited for.
+  s.absent[sender] = false;
   s.now_hint = now;
   const Progress at{static_cast<int>(share.stage), static_cast<int>(share.iteration)};
-  if (at <= s.progress[sender]) return;  // late or repeated
-  s.progress[sender] = at;
+  const bool missed_exchange = share.stage == SessionStage::kExchange && !s.got_exchange[sender];
+  if (at <= s.progress[sender] && !missed_exchange) return;  // late or repeated
+  s.progress[sender] = std::max(s.progress[sender], at);
   s.misses[sender] = 0;
+  if (share.stage == SessionStage::kExchange) {
+    s.got_exchange[sender] = true;
+    // The sender still waits at the exchange, perhaps for ours, which it may have lost.
+    if (s.exchange_share && s.stage != SessionStage::kExchange) s.broadcast(*s.exchange_share);
+  }
   if (share.stage == SessionStage::kRotation || share.stage == SessionStage::kPose)
     s.RecordChange(share.stage, sender, static_cast<int>(share.iteration), share.change);
   for (std::size_t k = 0; k < share.keyframes.size(); ++k) {
@@ -460,7 +499,7 @@ void DpgoSession<D>::OnShare(RobotId sender, const PoseShare<D>& share, double n
       ++s.statistics.ignored_values;
       continue;
     }
-    if (s.dgs) s.Apply(share, k, *v);
+    if (s.dgs) s.Apply(sender, share, k, *v);
   }
   s.Advance(now);
 }
@@ -492,6 +531,14 @@ template <int D>
 bool DpgoSession<D>::done() const {
   return state_->stage == SessionStage::kDone;
 }
+template <int D>
+bool DpgoSession<D>::HeardFromEveryone() const {
+  const State& s = *state_;
+  return std::all_of(s.participants.begin(), s.participants.end(), [&](RobotId r) {
+    return r == s.self || s.absent[r] || s.progress[r] >= At(SessionStage::kRotation, 0);
+  });
+}
+
 template <int D>
 const std::optional<std::string>& DpgoSession<D>::failure() const {
   return state_->failure;

@@ -31,8 +31,8 @@ class Checker {
 
   [[nodiscard]] Status Robot(RobotId robot, const char* field) const {
     if (robot < swarm_size_) return Status::Ok();
-    return Fail(fmt::format("{} names robot {}, not one of the swarm's {}", field, robot,
-                            swarm_size_));
+    return Fail(
+        fmt::format("{} names robot {}, not one of the swarm's {}", field, robot, swarm_size_));
   }
   [[nodiscard]] Status Keyframe(KeyframeId id, const char* field) const {
     return Robot(id.robot(), field);
@@ -48,8 +48,8 @@ class Checker {
   [[nodiscard]] Status VersionVector(const std::vector<std::uint64_t>& known,
                                      const char* field) const {
     if (known.size() == swarm_size_) return Status::Ok();
-    return Fail(fmt::format("{} has {} entries for a swarm of {}", field, known.size(),
-                            swarm_size_));
+    return Fail(
+        fmt::format("{} has {} entries for a swarm of {}", field, known.size(), swarm_size_));
   }
   template <int D>
   [[nodiscard]] Status PoseValue(const Pose<D>& pose, const char* field) const {
@@ -65,8 +65,8 @@ class Checker {
   }
   template <int D>
   [[nodiscard]] Status InformationValue(const Information<D>& information) const {
-    if (!information.allFinite() || (information - information.transpose()).norm() >
-                                        1e-9 * (1.0 + information.norm())) {
+    if (!information.allFinite() ||
+        (information - information.transpose()).norm() > 1e-9 * (1.0 + information.norm())) {
       return Fail("an edge's information matrix is not finite and symmetric");
     }
     const Eigen::LLT<Eigen::MatrixXd> llt(information);
@@ -93,11 +93,12 @@ Status CheckRecord(const Checker& check, const KeyframeRecord<D>& record) {
     BDPGO_RETURN_IF_ERROR(check.Keyframe(edge.from, "an edge end"));
     BDPGO_RETURN_IF_ERROR(check.Keyframe(edge.to, "an edge end"));
     if (edge.from == edge.to || (edge.from != record.id && edge.to != record.id)) {
-      return Checker::Fail(fmt::format("keyframe {} carries an edge {} -> {} that does not "
-                                       "join it to another keyframe",
-                                       record.id.ToString(),
-                                       edge.from.ToString(),
-                                       edge.to.ToString()));
+      return Checker::Fail(
+          fmt::format("keyframe {} carries an edge {} -> {} that does not "
+                      "join it to another keyframe",
+                      record.id.ToString(),
+                      edge.from.ToString(),
+                      edge.to.ToString()));
     }
     BDPGO_RETURN_IF_ERROR(check.PoseValue<D>(edge.measurement, "an edge measurement"));
     BDPGO_RETURN_IF_ERROR(check.InformationValue<D>(edge.information));
@@ -126,14 +127,15 @@ struct PayloadChecker {
     BDPGO_RETURN_IF_ERROR(check.Robot(m.stamp.main, "partition stamp"));
     BDPGO_RETURN_IF_ERROR(check.Robots(m.members, "partition members"));
     if (m.keyframes.size() != m.parts.size()) {
-      return Checker::Fail(fmt::format("partition has {} keyframes but {} parts",
-                                       m.keyframes.size(), m.parts.size()));
+      return Checker::Fail(fmt::format(
+          "partition has {} keyframes but {} parts", m.keyframes.size(), m.parts.size()));
     }
     for (std::size_t k = 0; k < m.parts.size(); ++k) {
       BDPGO_RETURN_IF_ERROR(check.Keyframe(m.keyframes[k], "a partition keyframe"));
       if (!std::binary_search(m.members.begin(), m.members.end(), m.parts[k])) {
         return Checker::Fail(fmt::format("partition gives keyframe {} to robot {}, not a member",
-                                         m.keyframes[k].ToString(), m.parts[k]));
+                                         m.keyframes[k].ToString(),
+                                         m.parts[k]));
       }
     }
     return Status::Ok();
@@ -154,12 +156,13 @@ struct PayloadChecker {
     }
     if (m.values.size() != m.keyframes.size() * ValuesPerPose<D>(m.stage)) {
       return Checker::Fail(fmt::format("pose share has {} values for {} keyframes of stage {}",
-                                       m.values.size(), m.keyframes.size(), ToString(m.stage)));
+                                       m.values.size(),
+                                       m.keyframes.size(),
+                                       ToString(m.stage)));
     }
     for (KeyframeId id : m.keyframes) BDPGO_RETURN_IF_ERROR(check.Keyframe(id, "a shared pose"));
-    const bool finite = std::all_of(m.values.begin(), m.values.end(), [](double x) {
-      return std::isfinite(x);
-    });
+    const bool finite =
+        std::all_of(m.values.begin(), m.values.end(), [](double x) { return std::isfinite(x); });
     if (!finite || !std::isfinite(m.change)) {
       return Checker::Fail("pose share holds a non-finite number");
     }
@@ -167,8 +170,8 @@ struct PayloadChecker {
   }
   Status operator()(const DpgoDone<D>& m) const {
     if (m.keyframes.size() != m.poses.size()) {
-      return Checker::Fail(fmt::format("session result has {} keyframes but {} poses",
-                                       m.keyframes.size(), m.poses.size()));
+      return Checker::Fail(fmt::format(
+          "session result has {} keyframes but {} poses", m.keyframes.size(), m.poses.size()));
     }
     for (std::size_t k = 0; k < m.poses.size(); ++k) {
       BDPGO_RETURN_IF_ERROR(check.Keyframe(m.keyframes[k], "a result keyframe"));
@@ -188,14 +191,14 @@ std::size_t RecordSize(const KeyframeRecord<D>& record) {
 template <int D>
 struct PayloadSize {
   std::size_t operator()(const Heartbeat& m) const {
-    return kNumber * (1 + m.neighbours.size() + m.known.size() + 2);
+    return kNumber * (2 + m.neighbours.size() + m.known.size() + 2);
   }
   std::size_t operator()(const KeyframeBatch<D>& m) const {
     std::size_t bytes = kNumber;
     for (const auto& record : m.keyframes) bytes += RecordSize(record);
     return bytes;
   }
-  std::size_t operator()(const PullRequest& m) const { return kNumber * m.known.size() + 1; }
+  std::size_t operator()(const PullRequest& m) const { return kNumber * m.known.size() + 2; }
   std::size_t operator()(const PartitionUpdate& m) const {
     return kNumber * (2 + m.members.size() + m.keyframes.size() * 2);
   }
@@ -255,14 +258,15 @@ template <int D>
 Status ValidateMessage(const Message<D>& message, std::size_t swarm_size) {
   const Checker check(swarm_size);
   BDPGO_RETURN_IF_ERROR(check.Robot(message.sender, "the sender"));
-  if (message.target != kBroadcast) BDPGO_RETURN_IF_ERROR(check.Robot(message.target, "the target"));
+  if (message.target != kBroadcast)
+    BDPGO_RETURN_IF_ERROR(check.Robot(message.target, "the target"));
   return std::visit(PayloadChecker<D>{check}, message.payload);
 }
 
-#define BDPGO_INSTANTIATE_MESSAGES(D)                                 \
-  template std::size_t ValuesPerPose<D>(SessionStage);                \
-  template const char* TypeName<D>(const Message<D>&);                \
-  template std::size_t WireSize<D>(const Message<D>&);                \
+#define BDPGO_INSTANTIATE_MESSAGES(D)                  \
+  template std::size_t ValuesPerPose<D>(SessionStage); \
+  template const char* TypeName<D>(const Message<D>&); \
+  template std::size_t WireSize<D>(const Message<D>&); \
   template Status ValidateMessage<D>(const Message<D>&, std::size_t);
 BDPGO_INSTANTIATE_MESSAGES(2)
 BDPGO_INSTANTIATE_MESSAGES(3)

@@ -20,8 +20,12 @@ AgentOptions Quick() {
 }
 
 // `rounds` ladder keyframes per live robot, one round every 0.5 s, then `settle` seconds.
-void Grow(AgentSwarm<2>* swarm, std::size_t robots, SequenceId from, SequenceId to,
-          const std::vector<bool>& alive, double settle = 5.0) {
+void Grow(AgentSwarm<2>* swarm,
+          std::size_t robots,
+          SequenceId from,
+          SequenceId to,
+          const std::vector<bool>& alive,
+          double settle = 5.0) {
   for (SequenceId s = from; s < to; ++s) {
     testing::AddLadderRound(swarm, robots, s, alive);
     swarm->Run(0.5);
@@ -71,7 +75,7 @@ TEST(AgentTest, AFailedRobotsPartsGoToTheSurvivorsAndItsKeyframesStay) {
     const Agent<2>& agent = swarm.agent(r);
     EXPECT_EQ(agent.membership().members(), (Robots{0, 2}));
     EXPECT_EQ(agent.partition_members(), (Robots{0, 2}));
-    EXPECT_EQ(PartsOf(agent, 1), 0u);  // redistributed
+    EXPECT_EQ(PartsOf(agent, 1), 0u);          // redistributed
     EXPECT_EQ(agent.store().known()[1], 20u);  // its keyframes that reached us are kept
     EXPECT_EQ(agent.GraphKeyframes().size(), 80u);
   }

@@ -55,6 +55,22 @@ TEST(DpgoSessionTest, NetworkedDgsReachesTheInProcessCost) {
   EXPECT_NEAR(Cost(graph, networked), expected, 0.05 * expected);
 }
 
+TEST(DpgoSessionTest, LostValuesAreSentAgain) {
+  const PoseGraph<2> graph = City(1.0, 600);
+  std::vector<RobotId> owner(graph.num_vertices());
+  for (std::size_t v = 0; v < owner.size(); ++v)
+    owner[v] = static_cast<RobotId>(10 * v / owner.size());
+  const double reliable =
+      Cost(graph, testing::RunSession(graph, owner, 10, SessionSolver::kDgs, Information()));
+  // With the paper's latency and every tenth (fifth) delivery lost, resends repair the rounds.
+  for (const auto& [loss, tolerance] : {std::pair{0.1, 0.02}, std::pair{0.2, 0.1}}) {
+    const testing::LinkModel link{.loss = loss, .latency_s = 0.02, .tick_s = 0.05};
+    const double lossy = Cost(
+        graph, testing::RunSession(graph, owner, 10, SessionSolver::kDgs, Information(), link));
+    EXPECT_NEAR(lossy, reliable, tolerance * reliable) << "loss " << loss;
+  }
+}
+
 TEST(DpgoSessionTest, NoiseFreeGraphReachesZeroCost) {
   // Unit weights: the information of noise-free measurements is astronomically large.
   const PoseGraph<2> graph = City(1e-9);

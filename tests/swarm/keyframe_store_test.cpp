@@ -5,14 +5,18 @@
 namespace bdpgo::swarm {
 namespace {
 
-KeyframeRecord<2> Record(RobotId robot, SequenceId sequence, RobotId part = 0,
+KeyframeRecord<2> Record(RobotId robot,
+                         SequenceId sequence,
+                         RobotId part = 0,
                          PartitionStamp stamp = {}) {
   KeyframeRecord<2> record;
   record.id = KeyframeId(robot, sequence);
   record.part = part;
   record.stamp = stamp;
   if (sequence > 0) {
-    record.edges.push_back({KeyframeId(robot, sequence - 1), record.id, Pose<2>::Identity(),
+    record.edges.push_back({KeyframeId(robot, sequence - 1),
+                            record.id,
+                            Pose<2>::Identity(),
                             Information<2>::Identity()});
   }
   return record;

@@ -38,10 +38,10 @@ std::vector<std::pair<Message<2>, std::string>> BadMessages() {
   bad.push_back({Keyframe(r), "part"});
   bad.push_back({{1, kBroadcast, Heartbeat{1, {0}, {0, 0}, {}}}, "entries"});
   bad.push_back({{1, kBroadcast, Heartbeat{1, {2, 0}, {0, 0, 0}, {}}}, "ascending"});
-  bad.push_back({{1, kBroadcast, PartitionUpdate{{3, 0}, {0, 1}, {KeyframeId(0, 0)}, {}}},
-                 "parts"});
-  bad.push_back({{1, kBroadcast, PartitionUpdate{{3, 0}, {0, 1}, {KeyframeId(0, 0)}, {2}}},
-                 "not a member"});
+  bad.push_back(
+      {{1, kBroadcast, PartitionUpdate{{3, 0}, {0, 1}, {KeyframeId(0, 0)}, {}}}, "parts"});
+  bad.push_back(
+      {{1, kBroadcast, PartitionUpdate{{3, 0}, {0, 1}, {KeyframeId(0, 0)}, {2}}}, "not a member"});
   PoseShare<2> share{1, SessionStage::kRotation, 0, 0.0, {KeyframeId(0, 0)}, {1, 0, 0}};
   bad.push_back({{1, kBroadcast, share}, "values"});
   share.values = {1, 0, 0, kNaN};

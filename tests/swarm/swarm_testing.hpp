@@ -24,19 +24,31 @@ swarm::SessionGraph<D> SessionOver(const PoseGraph<D>& graph, const std::vector<
   return session;
 }
 
-// Runs one DPGO session on `robots` robots that pass messages to each other at once; returns
-// the poses of the whole graph from each owner's result.
+// How the robots of RunSession reach each other: each delivery lost with probability `loss`,
+// `latency_s` late; the robots tick every `tick_s`.
+struct LinkModel {
+  double loss = 0.0;
+  double latency_s = 0.0;
+  double tick_s = 0.01;
+};
+
+// Runs one DPGO session on `robots` robots; returns the poses of the whole graph from each
+// owner's result.
 template <int D>
 std::vector<Pose<D>> RunSession(const PoseGraph<D>& graph,
                                 const std::vector<RobotId>& owner,
                                 std::size_t robots,
                                 swarm::SessionSolver solver,
-                                const swarm::SessionOptions& options) {
+                                const swarm::SessionOptions& options,
+                                const LinkModel& link = {}) {
+  Rng rng(7);
   struct Mail {
     RobotId sender;
+    double at;
     swarm::Payload<D> payload;
   };
   std::deque<Mail> mail;
+  double now = 0.0;
   swarm::DpgoStart start;
   start.session = 1;
   start.known.assign(robots, 0);
@@ -45,30 +57,41 @@ std::vector<Pose<D>> RunSession(const PoseGraph<D>& graph,
   std::vector<std::unique_ptr<swarm::DpgoSession<D>>> sessions;
   for (RobotId r = 0; r < robots; ++r) {
     sessions.push_back(ValueOrDie(swarm::DpgoSession<D>::Create(
-        start, r, SessionOver(graph, owner), options,
-        [&mail, r](swarm::Payload<D> p) { mail.push_back({r, std::move(p)}); }, 0.0)));
+        start,
+        r,
+        SessionOver(graph, owner),
+        options,
+        [&, r](swarm::Payload<D> p) {
+          mail.push_back({r, now + link.latency_s, std::move(p)});
+        },
+        0.0)));
   }
-  double now = 0.0;
   const auto all_done = [&] {
     for (const auto& s : sessions) {
       if (!s->done()) return false;
     }
     return true;
   };
+  constexpr double kStep = 0.001;
+  double next_tick = link.tick_s;
   while (!all_done()) {
-    while (!mail.empty()) {
+    while (!mail.empty() && mail.front().at <= now) {
       Mail m = std::move(mail.front());
       mail.pop_front();
       for (RobotId r = 0; r < robots; ++r) {
         if (r == m.sender) continue;
+        if (link.loss > 0.0 && rng.Uniform() < link.loss) continue;
         if (const auto* share = std::get_if<swarm::PoseShare<D>>(&m.payload))
           sessions[r]->OnShare(m.sender, *share, now);
         if (const auto* done = std::get_if<swarm::DpgoDone<D>>(&m.payload))
           sessions[r]->OnDone(m.sender, done->declined, now);
       }
     }
-    now += 0.01;
-    for (auto& s : sessions) s->Tick(now);
+    now += kStep;
+    if (now >= next_tick) {
+      next_tick += link.tick_s;
+      for (auto& s : sessions) s->Tick(now);
+    }
     if (now > 1e4) ADD_FAILURE() << "the session never ended";
     if (now > 1e4) break;
   }
@@ -172,19 +195,25 @@ inline swarm::KeyframeRecord<2> LadderKeyframe(RobotId r, SequenceId s) {
   const double angle = 0.02 * static_cast<double>((s * 7 + r * 3) % 5);
   record.pose = Pose<2>(Eigen::Rotation2Dd(angle).toRotationMatrix(), truth(r, s).translation());
   if (s > 0) {
-    record.edges.push_back({KeyframeId(r, s - 1), record.id,
-                            truth(r, s - 1).Between(truth(r, s)), Information<2>::Identity()});
+    record.edges.push_back({KeyframeId(r, s - 1),
+                            record.id,
+                            truth(r, s - 1).Between(truth(r, s)),
+                            Information<2>::Identity()});
   }
   if (r > 0) {
-    record.edges.push_back({KeyframeId(r - 1, s), record.id,
-                            truth(r - 1, s).Between(truth(r, s)), Information<2>::Identity()});
+    record.edges.push_back({KeyframeId(r - 1, s),
+                            record.id,
+                            truth(r - 1, s).Between(truth(r, s)),
+                            Information<2>::Identity()});
   }
   return record;
 }
 
 // Every live robot adds its next ladder keyframe; one round per call.
 template <int D>
-void AddLadderRound(AgentSwarm<D>* swarm, std::size_t robots, SequenceId s,
+void AddLadderRound(AgentSwarm<D>* swarm,
+                    std::size_t robots,
+                    SequenceId s,
                     const std::vector<bool>& alive) {
   for (RobotId r = 0; r < robots; ++r) {
     if (!alive[r]) continue;

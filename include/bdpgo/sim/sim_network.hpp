@@ -28,19 +28,19 @@ bool FromString(std::string_view name, NetworkMode* mode);
 
 struct NetworkOptions {
   NetworkMode mode = NetworkMode::kRouter;
-  double range_m = 10.0;     // adhoc only, > 0
-  double latency_s = 0.02;   // per hop, ≥ 0 (the paper's scripts: 20 ms)
-  double loss = 0.0;         // per delivery, in [0, 1)
-  double bandwidth = 0.0;    // bytes per second per sender; 0: unlimited
+  double range_m = 10.0;    // adhoc only, > 0
+  double latency_s = 0.02;  // per hop, ≥ 0 (the paper's scripts: 20 ms)
+  double loss = 0.0;        // per delivery, in [0, 1)
+  double bandwidth = 0.0;   // bytes per second per sender; 0: unlimited
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
 };
 
 struct TrafficCount {
-  std::size_t messages = 0;   // sent (a broadcast counts once)
-  std::size_t bytes = 0;      // sent
+  std::size_t messages = 0;  // sent (a broadcast counts once)
+  std::size_t bytes = 0;     // sent
   std::size_t deliveries = 0;
-  std::size_t lost = 0;       // deliveries dropped by random loss
+  std::size_t lost = 0;  // deliveries dropped by random loss
 };
 
 template <int D>

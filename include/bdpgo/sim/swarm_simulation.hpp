@@ -1,10 +1,11 @@
 // A swarm of N agents (swarm/agent.hpp) over a SimNetwork, fed by a scenario: each robot's
 // keyframes reach its agent at their scenario times, robots tick every `tick_s` (staggered), fail
 // and lose links on schedule. After the last keyframe the run goes on until every sub-swarm has
-// optimized all it holds (see SimulationOptions::settle_s), then the report describes each sub-swarm the network has at the end: its members, the keyframes its
-// graph holds out of all that were made, whether that graph is connected, and its cost against
-// the centralized optimum on the same keyframes. Everything is simulated time and one seeded
-// generator, so the same inputs give the same report (wall times aside).
+// optimized all it holds (see SimulationOptions::settle_s), then the report describes each
+// sub-swarm the network has at the end: its members, the keyframes its graph holds out of all that
+// were made, whether that graph is connected, and its cost against the centralized optimum on the
+// same keyframes. Everything is simulated time and one seeded generator, so the same inputs give
+// the same report (wall times aside).
 #pragma once
 
 #include <functional>

@@ -20,8 +20,8 @@ using RotationCopy = Eigen::Matrix<double, D, D>;  // a relaxed rotation (stage 
 
 // What one step of a robot did.
 struct DgsStep {
-  double change = 0.0;          // ‖x_new − x_old‖ over the blocks that stepped
-  std::size_t waiting = 0;      // own blocks that nothing fresh ties down yet (flagged init.)
+  double change = 0.0;      // ‖x_new − x_old‖ over the blocks that stepped
+  std::size_t waiting = 0;  // own blocks that nothing fresh ties down yet (flagged init.)
 };
 
 template <int D>

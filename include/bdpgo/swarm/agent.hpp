@@ -51,15 +51,16 @@ struct AgentOptions {
   std::uint64_t incarnation = 1;  // new on every start of the process
   double heartbeat_period_s = 0.1;
   MembershipOptions membership;
-  double pull_period_s = 0.5;     // at most one pull per period
-  std::size_t pull_batch = 1000;  // keyframes per answer to a pull
+  double pull_period_s = 0.5;             // at most one pull per period
+  std::size_t pull_batch = 1000;          // keyframes per answer to a pull
   std::size_t repartition_interval = 50;  // dn
   double growth_trigger = 0.05;
   partition::FennelOptions fennel = {
       .nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   partition::RepartitionOptions repartition = {.backend = partition::RepartitionBackend::kUraPick};
   double solve_period_s = 10.0;  // NeedSolvePGO's rate
-  double session_timeout_s = 60.0;  // the main starts afresh after this long
+  // A safety net only: every wait of a session times out, so sessions end by themselves.
+  double session_timeout_s = 600.0;  // the main starts afresh after this long
   SessionOptions session;
   [[nodiscard]] Status Validate() const;
 };
@@ -130,7 +131,8 @@ class Agent {
   void FinishSessionIfDone();
   void Adopt(const PartitionUpdate& update);
   void UpdateFennelParameters();
-  [[nodiscard]] RobotId PlaceNewKeyframe(const std::vector<EdgeRecord<D>>& edges, KeyframeId id) const;
+  [[nodiscard]] RobotId PlaceNewKeyframe(const std::vector<EdgeRecord<D>>& edges,
+                                         KeyframeId id) const;
   [[nodiscard]] std::vector<std::uint64_t> Snapshot() const;
   [[nodiscard]] PartitionUpdate CurrentPartition() const;
 
@@ -142,6 +144,12 @@ class Agent {
   void Handle(RobotId sender, const PoseShare<D>& m, double now);
   void Handle(RobotId sender, const DpgoDone<D>& m, double now);
   void Decline(std::uint64_t session);
+  // As main: sends the session's start again until every member has been heard from.
+  void RepeatStart(double now);
+  // Whether `session` is a later result of `robot` than the one adopted.
+  [[nodiscard]] bool IsNewerResult(RobotId robot, std::uint64_t session) const;
+  // Sends this robot's last result again, a few times after the session (results may be lost).
+  void RepeatResult(double now);
 
   AgentOptions options_;
   Transport<D>& transport_;
@@ -165,6 +173,13 @@ class Agent {
   std::unique_ptr<DpgoSession<D>> session_;
   double session_started_ = 0.0;
   bool session_collected_ = false;
+  std::optional<DpgoStart> start_;  // of the session this robot started, until all joined
+  double next_start_repeat_ = 0.0;
+  int repeats_left_ = 0;
+  double next_repeat_ = 0.0;
+  std::vector<std::uint64_t> adopted_session_;  // by robot: the last session whose result we took
+  std::vector<double> next_result_pull_;        // by robot
+  std::optional<DpgoDone<D>> last_result_;      // this robot's latest completed result
   double last_completed_start_ = -std::numeric_limits<double>::infinity();
   std::size_t last_completed_keyframes_ = 0;
   AgentStatistics statistics_;

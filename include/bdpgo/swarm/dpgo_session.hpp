@@ -14,8 +14,9 @@
 //
 // Faults. A robot kept waiting sends its last values again every `resend_s`, which repairs lost
 // messages (the others ignore copies they have). It waits at most `round_timeout_s` for a value,
-// then goes on with the last copy it has; a robot that misses `absent_after` rounds in a row is treated as gone for the rest of the
-// session. A robot that sees another already in a later stage ends its own stage. So a robot
+// then goes on with the last copy it has; a robot that misses `absent_after` rounds in a row is
+// no longer waited for, until it is heard from again. A robot that sees another already in a
+// later stage ends its own stage. So a robot
 // that vanishes, or a lost message, delays a session but never stops it.
 #pragma once
 
@@ -58,9 +59,9 @@ struct SessionStatistics {
   int rotation_iterations = 0;
   int pose_iterations = 0;
   int asapp_iterations = 0;
-  std::size_t timeouts = 0;         // waits that ended without every value
-  std::size_t absent_robots = 0;    // members given up on
-  std::size_t ignored_values = 0;   // shared values for poses the sender does not own
+  std::size_t timeouts = 0;        // waits that ended without every value
+  std::size_t absent_robots = 0;   // members given up on
+  std::size_t ignored_values = 0;  // shared values for poses the sender does not own
 };
 
 template <int D>
@@ -87,6 +88,8 @@ class DpgoSession {
   void Tick(double now);
 
   [[nodiscard]] bool done() const;
+  // Every other robot with poses has been heard from in this session (or given up on).
+  [[nodiscard]] bool HeardFromEveryone() const;
   // Why the session ended early for this robot (a singular local system), if it did.
   [[nodiscard]] const std::optional<std::string>& failure() const;
   // The own poses at the end (the start values if it failed), as sent in DpgoDone.

@@ -22,9 +22,9 @@ namespace bdpgo::swarm {
 template <int D>
 struct SessionGraph {
   PoseGraph<D> graph;
-  std::vector<RobotId> owner;             // by dense index
-  std::size_t additional_edges = 0;       // added so that every part is connected
-  std::uint64_t ownership_digest = 0;     // of (keyframe, owner), before the additional edges
+  std::vector<RobotId> owner;          // by dense index
+  std::size_t additional_edges = 0;    // added so that every part is connected
+  std::uint64_t ownership_digest = 0;  // of (keyframe, owner), before the additional edges
 };
 
 // Keyframe ranges one robot lacks and another holds: for robot r, sequences in [from[r], to[r]).
@@ -81,8 +81,8 @@ class KeyframeStore {
   // `members` goes to the part of its first neighbour that is, or else to members.front(); then
   // the connectivity fix joins each part's pieces. Returns nothing if a keyframe of the snapshot
   // is not held.
-  [[nodiscard]] std::optional<SessionGraph<D>> BuildSession(std::span<const std::uint64_t> snapshot,
-                                                            const std::vector<RobotId>& members) const;
+  [[nodiscard]] std::optional<SessionGraph<D>> BuildSession(
+      std::span<const std::uint64_t> snapshot, const std::vector<RobotId>& members) const;
 
  private:
   struct Entry {

@@ -58,12 +58,15 @@ struct Heartbeat {
   std::vector<RobotId> neighbours;
   std::vector<std::uint64_t> known;  // one entry per robot of the swarm
   PartitionStamp partition;
+  std::uint64_t result_session = 0;  // the session of the sender's latest result (0: none)
 };
 
-// Asks the target for every keyframe beyond `known`, and its partition if `partition` is set.
+// Asks the target for every keyframe beyond `known`, its partition if `partition` is set, and
+// its latest DPGO result if `result` is set.
 struct PullRequest {
   std::vector<std::uint64_t> known;
   bool partition = false;
+  bool result = false;
 };
 
 struct PartitionUpdate {
@@ -81,8 +84,8 @@ bool FromString(std::string_view name, SessionSolver* solver);
 struct DpgoStart {
   std::uint64_t session = 0;
   PartitionStamp stamp;
-  std::vector<RobotId> members;      // ascending
-  std::vector<std::uint64_t> known;  // the snapshot, one entry per robot of the swarm
+  std::vector<RobotId> members;        // ascending
+  std::vector<std::uint64_t> known;    // the snapshot, one entry per robot of the swarm
   std::uint64_t ownership_digest = 0;  // of (keyframe, owner) over the snapshot
   SessionSolver solver = SessionSolver::kDgs;
 };
