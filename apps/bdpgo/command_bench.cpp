@@ -133,6 +133,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   central->callback([options, exit_code] { *exit_code = RunBenchCentral(*options); });
   AddBenchPartitionCommand(bench, exit_code);
   AddBenchSolverCommands(bench, exit_code);
+  AddBenchSplitCommand(bench, exit_code);
 }
 
 }  // namespace bdpgo::cli

@@ -18,5 +18,7 @@ void AddSimulateCommand(CLI::App* app, int* exit_code);
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code);
 // Registers `dgs` and `asapp` under the `bench` command.
 void AddBenchSolverCommands(CLI::App* bench, int* exit_code);
+// Registers `split` (the network-split experiment) under the `bench` command.
+void AddBenchSplitCommand(CLI::App* bench, int* exit_code);
 
 }  // namespace bdpgo::cli

@@ -118,6 +118,7 @@ SubswarmReport ReportSubswarm(const swarm::Agent<D>& main,
            agents[r].partition_digest == agents[members.front()].partition_digest;
   });
   const std::vector<Pose<D>> estimates = graph.Poses();
+  report.final_cost = solver::EvaluateCosts<D>(graph, estimates).chordal;
   if (central_reference && graph.num_edges() > 0) {
     solver::CentralOptions central;
     central.cost = solver::CostType::kChordal;

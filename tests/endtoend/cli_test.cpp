@@ -411,5 +411,33 @@ TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {
   EXPECT_EQ(Run("partition --robots 6 " + scenario).exit_code, 2);
 }
 
+TEST_F(CliTest, SimulateReportsTheSubSwarms) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 300 -o " + graph).exit_code, 0);
+  const CliRun run = Run("simulate " + graph + " --robots 4 --loss 0.05 --fail 3@40 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  ExpectKeys(json,
+             {"subswarms",
+              "total_keyframes",
+              "coverage_min",
+              "dropped_invalid_messages",
+              "dpgo_sessions",
+              "traffic",
+              "agents"});
+  ASSERT_EQ(json["subswarms"].size(), 1u);
+  ExpectKeys(json["subswarms"][0], {"members", "keyframes", "connected"});
+  EXPECT_EQ(json["subswarms"][0]["members"], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(json["subswarms"][0]["keyframes"], json["total_keyframes"]);
+  EXPECT_EQ(json["coverage_min"], 1.0);
+  EXPECT_GT(json["dpgo_sessions"].get<int>(), 0);
+  EXPECT_EQ(json["agents"][3]["alive"], false);
+  EXPECT_NE(run.err.find("[10/10] simulated 90 %"), std::string::npos) << run.err;
+  const CliRun bad = Run("simulate " + graph + " --robots 4 --fail 7@10");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("robot 7"), std::string::npos) << bad.err;
+  EXPECT_EQ(Run("simulate " + graph + " --cut 1@oops").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace bdpgo

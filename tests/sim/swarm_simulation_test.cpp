@@ -35,6 +35,7 @@ TEST(SwarmSimulationTest, OnARouterEveryAgentEndsWithEveryKeyframeAndOnePartitio
   EXPECT_TRUE(s.members_agree);  // the same keyframes and the same parts everywhere
   EXPECT_GT(r.dpgo_sessions, 0u);
   EXPECT_GT(s.optimum_cost, 0.0);
+  EXPECT_GE(s.final_cost, s.optimum_cost * (1.0 - 1e-9));  // no estimate beats the optimum
   EXPECT_LT(s.relative_gap, 0.05);
   for (const AgentReport& a : r.agents) EXPECT_EQ(a.partition, r.agents[0].partition);
 }
@@ -48,6 +49,7 @@ TEST(SwarmSimulationTest, RandomLossIsRepairedByAntiEntropy) {
   EXPECT_GT(r.traffic.at("keyframes").lost, 0u);
   EXPECT_GT(r.traffic.at("pull").messages, 0u);
   ASSERT_EQ(r.subswarms.size(), 1u);
+  EXPECT_GE(r.subswarms[0].final_cost, r.subswarms[0].optimum_cost * (1.0 - 1e-9));
   EXPECT_LT(r.subswarms[0].relative_gap, 0.05);
 }
 
