@@ -34,8 +34,10 @@ struct Case {
   swarm::AgentMethod method;
 };
 
-sim::SimulationOptions CaseOptions(const Case& c, const BenchSplitOptions& options,
-                                   std::uint64_t seed, double last_keyframe_s) {
+sim::SimulationOptions CaseOptions(const Case& c,
+                                   const BenchSplitOptions& options,
+                                   std::uint64_t seed,
+                                   double last_keyframe_s) {
   sim::SimulationOptions s;
   s.agent.method = c.method;
   s.agent.repartition.seed = seed;
@@ -61,15 +63,23 @@ void AddRow(Table* table, std::uint64_t seed, const Case& c, const sim::Simulati
     worst_gap = std::max(worst_gap, s.relative_gap);
   }
   const double total = static_cast<double>(std::max<std::size_t>(r.total_keyframes, 1));
-  table->AddRow({seed, c.name, swarm::ToString(c.method), fmt::format("{}", fmt::join(groups, " ")),
-                 fmt::format("{}", fmt::join(held, " / ")), r.total_keyframes,
+  table->AddRow({seed,
+                 c.name,
+                 swarm::ToString(c.method),
+                 fmt::format("{}", fmt::join(groups, " ")),
+                 fmt::format("{}", fmt::join(held, " / ")),
+                 r.total_keyframes,
                  static_cast<double>(*std::min_element(held.begin(), held.end())) / total,
-                 r.coverage_min, all_connected ? "yes" : "no", worst_gap, r.dpgo_sessions,
+                 r.coverage_min,
+                 all_connected ? "yes" : "no",
+                 worst_gap,
+                 r.dpgo_sessions,
                  r.wall_s});
 }
 
 int RunBenchSplit(const BenchSplitOptions& options) {
-  const std::filesystem::path intel = std::filesystem::path(options.data_dir) / "input_INTEL_g2o.g2o";
+  const std::filesystem::path intel =
+      std::filesystem::path(options.data_dir) / "input_INTEL_g2o.g2o";
   Result<AnyPoseGraph> graph = LoadGraph(intel, io::ReadOptions{});
   if (!graph.ok()) return ReportError(graph.status());
   if (options.seeds < 1) return ReportError(Status::InvalidArgument("--seeds must be >= 1"));
@@ -112,13 +122,20 @@ int RunBenchSplit(const BenchSplitOptions& options) {
     if (const Status s = table.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   if (options.common.json) {
-    PrintJson({{"dataset", intel.string()}, {"machine", DescribeMachine()}, {"rows", table.ToJson()}});
+    PrintJson(
+        {{"dataset", intel.string()}, {"machine", DescribeMachine()}, {"rows", table.ToJson()}});
   } else {
     fmt::print(
-        "The network-split experiment: Intel, {} robots; split = ad hoc network with {:g} m range;\n"
+        "The network-split experiment: Intel, {} robots; split = ad hoc network with {:g} m "
+        "range;\n"
         "failure = router network, robot {} fails halfway. Gap: chordal cost (SE-Sync weights) of\n"
-        "each sub-swarm's estimate over the central optimum on the same keyframes.\nMachine: {}\n\n{}",
-        options.robots, options.range_m, options.failed_robot, DescribeMachine(), table.ToMarkdown());
+        "each sub-swarm's estimate over the central optimum on the same keyframes.\nMachine: "
+        "{}\n\n{}",
+        options.robots,
+        options.range_m,
+        options.failed_robot,
+        DescribeMachine(),
+        table.ToMarkdown());
   }
   return kExitOk;
 }

@@ -171,7 +171,12 @@ void AddSimulateCommand(CLI::App* app, int* exit_code) {
       ->add_option(
           "--interval", s.agent.repartition_interval, "Keyframes between repartitions (dn)")
       ->capture_default_str();
-  command->add_option("--settle", s.settle_s, "Simulated seconds after the last keyframe")
+  command
+      ->add_option(
+          "--settle",
+          s.settle_s,
+          "Simulated seconds at least after the last keyframe (then until every sub-swarm has "
+          "optimized all it holds)")
       ->capture_default_str();
   command
       ->add_option("--round-timeout",
@@ -186,7 +191,7 @@ void AddSimulateCommand(CLI::App* app, int* exit_code) {
   command
       ->add_option("--relaxation",
                    s.agent.session.relaxation,
-                   "DGS relaxation γ in (0, 2): SOR when above 1")
+                   "DGS relaxation γ in (0, 2): SOR above 1 (1.3 diverged on Intel)")
       ->capture_default_str();
   command
       ->add_option("--asapp-duration",
