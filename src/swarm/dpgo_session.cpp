@@ -105,6 +105,11 @@ struct DpgoSession<D>::State {
   std::vector<std::vector<double>> changes[2];  // [rotation|pose][robot][sweep], NaN: unknown
   std::vector<bool> absent;
   std::vector<bool> got_exchange;  // by robot: its linearization point arrived
+  struct Resolved {
+    std::vector<KeyframeId> keyframes;
+    std::vector<VertexIndex> vertices;
+  };
+  std::vector<Resolved> resolved;  // by robot
   std::vector<int> misses;
 
   std::optional<PoseShare<D>> last_share;
@@ -360,6 +365,20 @@ struct DpgoSession<D>::State {
     }
   }
 
+  // The vertices of a share's keyframes (kInvalidVertex where the sender does not own one). A
+  // robot sends the same keyframes sweep after sweep, so the last answer per sender is kept.
+  const std::vector<VertexIndex>& Resolve(RobotId sender, const std::vector<KeyframeId>& ids) {
+    Resolved& cached = resolved[sender];
+    if (cached.keyframes == ids) return cached.vertices;
+    cached.keyframes = ids;
+    cached.vertices.clear();
+    for (KeyframeId id : ids) {
+      const std::optional<VertexIndex> v = session.graph.FindVertex(id);
+      cached.vertices.push_back(v && session.owner[*v] == sender ? *v : kInvalidVertex);
+    }
+    return cached.vertices;
+  }
+
   void Apply(RobotId share_sender, const PoseShare<D>& share, std::size_t k, VertexIndex v) {
     const double* values = share.values.data() + k * ValuesPerPose<D>(share.stage);
     switch (share.stage) {
@@ -435,6 +454,7 @@ Result<std::unique_ptr<DpgoSession<D>>> DpgoSession<D>::Create(const DpgoStart& 
   s->changes[1].resize(swarm_size);
   s->absent.assign(swarm_size, false);
   s->got_exchange.assign(swarm_size, false);
+  s->resolved.resize(swarm_size);
   s->misses.assign(swarm_size, 0);
   s->wait_since = now;
   s->now_hint = now;
@@ -493,13 +513,13 @@ void DpgoSession<D>::OnShare(RobotId sender, const PoseShare<D>& share, double n
   }
   if (share.stage == SessionStage::kRotation || share.stage == SessionStage::kPose)
     s.RecordChange(share.stage, sender, static_cast<int>(share.iteration), share.change);
-  for (std::size_t k = 0; k < share.keyframes.size(); ++k) {
-    const std::optional<VertexIndex> v = s.session.graph.FindVertex(share.keyframes[k]);
-    if (!v || s.session.owner[*v] != sender) {
+  const std::vector<VertexIndex>& vertices = s.Resolve(sender, share.keyframes);
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    if (vertices[k] == kInvalidVertex) {
       ++s.statistics.ignored_values;
       continue;
     }
-    if (s.dgs) s.Apply(sender, share, k, *v);
+    if (s.dgs) s.Apply(sender, share, k, vertices[k]);
   }
   s.Advance(now);
 }

@@ -58,7 +58,11 @@ struct AgentOptions {
   partition::FennelOptions fennel = {
       .nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   partition::RepartitionOptions repartition = {.backend = partition::RepartitionBackend::kUraPick};
-  double solve_period_s = 10.0;  // NeedSolvePGO's rate
+  // NeedSolvePGO's rate. Sessions of large graphs last longer than this, so it sets how much
+  // of the robots' CPU DPGO takes: at 30 s the Grid (8000 keyframes, 10 robots) simulates in
+  // 96–117 s, at 20 s in 128 s, at 10 s in 137 s. On Intel 20 s ended closer to F*
+  // (0.02–1.3 % against 0.05–6.5 % at 30 s; docs/swarm.md).
+  double solve_period_s = 30.0;
   // A safety net only: every wait of a session times out, so sessions end by themselves.
   double session_timeout_s = 600.0;  // the main starts afresh after this long
   SessionOptions session;
