@@ -238,9 +238,9 @@ struct DpgoSession<D>::State {
     last_sent = now;
   }
 
-  void Fail(const Status& status, double now) {
+  void Fail(const Status& status) {
     failure = status.message();
-    Finish(now);
+    Finish();
   }
 
   // One DGS sweep of this robot.
@@ -249,12 +249,10 @@ struct DpgoSession<D>::State {
     Result<solver::DgsStep> step = stage == SessionStage::kRotation
                                        ? dgs->RotationStep(flagged, options.relaxation)
                                        : dgs->PoseStep(flagged, options.relaxation);
-    if (!step.ok()) return Fail(step.status(), now);
+    if (!step.ok()) return Fail(step.status());
     if (!std::isfinite(step->change)) {
-      return Fail(
-          Status::FailedPrecondition(fmt::format(
-              "robot {}: DGS diverged in sweep {} of session {}", self, iteration, start.session)),
-          now);
+      return Fail(Status::FailedPrecondition(fmt::format(
+          "robot {}: DGS diverged in sweep {} of session {}", self, iteration, start.session)));
     }
     // A robot with blocks still waiting has not converged, whatever the others did.
     const double change = step->waiting > 0 ? kWaiting : step->change;
@@ -276,7 +274,7 @@ struct DpgoSession<D>::State {
     }
     dgs->Retract();
     if (start.solver == SessionSolver::kAsapp) return StartAsapp(now);
-    Finish(now);
+    Finish();
   }
 
   void StartAsapp(double now) {
@@ -289,7 +287,7 @@ struct DpgoSession<D>::State {
                                                                         self,
                                                                         ChordalWeighting::kSeSync,
                                                                         initial);
-    if (!local.ok()) return Fail(local.status(), now);
+    if (!local.ok()) return Fail(local.status());
     asapp.emplace(std::move(*local));
     for (const auto& [v, value] : early_asapp) asapp->Receive(v, value);
     early_asapp.clear();
@@ -302,7 +300,7 @@ struct DpgoSession<D>::State {
   }
 
   void AsappTick(double now) {
-    if (now >= asapp_end) return Finish(now);
+    if (now >= asapp_end) return Finish();
     // Every robot first sends its DGS result, so the first steps read consistent copies.
     if (!asapp_ready) {
       if (!WaitFor(participants, SessionStage::kAsapp, 0, now)) return;
@@ -313,7 +311,7 @@ struct DpgoSession<D>::State {
     Share(stage, statistics.asapp_iterations, 0.0);
   }
 
-  void Finish(double /*now*/) {
+  void Finish() {
     stage = SessionStage::kDone;
     result.session = start.session;
     result.declined = failure.has_value();
@@ -461,7 +459,7 @@ Result<std::unique_ptr<DpgoSession<D>>> DpgoSession<D>::Create(const DpgoStart& 
   auto session = std::unique_ptr<DpgoSession>(new DpgoSession(std::move(s)));
   State& st = *session->state_;
   if (self >= swarm_size || !st.participating[self]) {
-    st.Finish(now);  // nothing of ours to optimize
+    st.Finish();  // nothing of ours to optimize
     return session;
   }
   Result<solver::DgsLocal<D>> local = solver::DgsLocal<D>::Create(
