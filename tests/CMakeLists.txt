@@ -33,7 +33,8 @@ bdpgo_add_test(endtoend_test
   DEPS bdpgo::io nlohmann_json::nlohmann_json)
 add_dependencies(endtoend_test bdpgo)
 bdpgo_add_test(sim_test
-  SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp sim/swarm_simulation_test.cpp
+  SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp sim/sim_network_test.cpp
+          sim/swarm_simulation_test.cpp
   DEPS bdpgo::sim)
 bdpgo_add_test(swarm_test
   SOURCES swarm/agent_test.cpp swarm/dpgo_session_test.cpp swarm/keyframe_store_test.cpp
