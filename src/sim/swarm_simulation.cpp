@@ -63,28 +63,6 @@ std::vector<swarm::EdgeRecord<D>> EdgeRecords(const Scenario<D>& scenario,
   return edges;
 }
 
-// The graph an agent's sub-swarm holds, at the agent's estimates.
-template <int D>
-PoseGraph<D> HeldGraph(const swarm::Agent<D>& agent) {
-  PoseGraph<D> graph;
-  const std::vector<KeyframeId> ids = agent.GraphKeyframes();
-  for (KeyframeId id : ids) {
-    const Result<VertexIndex> added = graph.AddVertex(id, *agent.store().Estimate(id));
-    BDPGO_ASSERT(added.ok(), "held keyframes are distinct");
-  }
-  for (KeyframeId id : ids) {
-    for (const swarm::EdgeRecord<D>& e : agent.store().Record(id).edges) {
-      const std::optional<VertexIndex> from = graph.FindVertex(e.from);
-      const std::optional<VertexIndex> to = graph.FindVertex(e.to);
-      if (!from || !to) continue;
-      Edge<D> edge{*from, *to, e.measurement, e.information, ClassifyEdge(e.from, e.to)};
-      const Result<EdgeIndex> added = graph.AddEdge(edge);
-      BDPGO_ASSERT(added.ok(), "validated edges join distinct keyframes");
-    }
-  }
-  return graph;
-}
-
 template <int D>
 AgentReport ReportAgent(const swarm::Agent<D>& agent, bool alive) {
   AgentReport report;
@@ -109,7 +87,7 @@ SubswarmReport ReportSubswarm(const swarm::Agent<D>& main,
                               bool central_reference) {
   SubswarmReport report;
   report.members = members;
-  PoseGraph<D> graph = HeldGraph(main);
+  PoseGraph<D> graph = main.Graph();
   report.keyframes = graph.num_vertices();
   report.edges = graph.num_edges();
   report.connected = ConnectedComponents(BuildAdjacency(graph)).count <= 1;

@@ -88,14 +88,22 @@ bool Agent<D>::in_session() const {
 }
 
 template <int D>
+bool Agent<D>::InGraph(KeyframeId id) const {
+  if (options_.method == AgentMethod::kProposed) return true;
+  const std::vector<RobotId>& members = membership_.members();
+  return std::binary_search(members.begin(), members.end(), id.robot());
+}
+
+template <int D>
 std::vector<KeyframeId> Agent<D>::GraphKeyframes() const {
   std::vector<KeyframeId> ids = store_.Keyframes();
-  if (options_.method == AgentMethod::kProposed) return ids;
-  const std::vector<RobotId>& members = membership_.members();
-  std::erase_if(ids, [&](KeyframeId id) {
-    return !std::binary_search(members.begin(), members.end(), id.robot());
-  });
+  std::erase_if(ids, [&](KeyframeId id) { return !InGraph(id); });
   return ids;
+}
+
+template <int D>
+PoseGraph<D> Agent<D>::Graph() const {
+  return store_.GraphOf([&](KeyframeId id) { return InGraph(id); });
 }
 
 template <int D>

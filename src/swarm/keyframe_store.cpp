@@ -166,6 +166,28 @@ typename KeyframeStore<D>::Structure KeyframeStore<D>::BuildStructure() const {
 }
 
 template <int D>
+PoseGraph<D> KeyframeStore<D>::GraphOf(const std::function<bool(KeyframeId)>& include) const {
+  PoseGraph<D> graph;
+  for (const auto& [id, entry] : entries_) {
+    if (!include(id)) continue;
+    const Result<VertexIndex> added = graph.AddVertex(id, entry.estimate);
+    BDPGO_ASSERT(added.ok(), "held keyframes are distinct");
+  }
+  for (const auto& [id, entry] : entries_) {
+    if (!include(id)) continue;
+    for (const EdgeRecord<D>& e : entry.edges) {
+      const std::optional<VertexIndex> from = graph.FindVertex(e.from);
+      const std::optional<VertexIndex> to = graph.FindVertex(e.to);
+      if (!from || !to) continue;
+      const Result<EdgeIndex> added =
+          graph.AddEdge({*from, *to, e.measurement, e.information, ClassifyEdge(e.from, e.to)});
+      BDPGO_ASSERT(added.ok(), "validated edges join distinct held keyframes");
+    }
+  }
+  return graph;
+}
+
+template <int D>
 std::optional<SessionGraph<D>> KeyframeStore<D>::BuildSession(
     std::span<const std::uint64_t> snapshot, const std::vector<RobotId>& members) const {
   BDPGO_ASSERT(!members.empty(), "a session has members");
@@ -173,28 +195,11 @@ std::optional<SessionGraph<D>> KeyframeStore<D>::BuildSession(
     if (r >= known_.size() || known_[r] < snapshot[r]) return std::nullopt;
   }
   SessionGraph<D> session;
-  const auto is_member = [&](RobotId r) {
-    return std::binary_search(members.begin(), members.end(), r);
-  };
-  for (const auto& [id, entry] : entries_) {
-    if (!Within(id, snapshot)) continue;
-    const Result<VertexIndex> added = session.graph.AddVertex(id, entry.estimate);
-    BDPGO_ASSERT(added.ok(), "held keyframes are distinct");
-    session.owner.push_back(is_member(entry.part) ? entry.part : kBroadcast);
-  }
-  for (const auto& [id, entry] : entries_) {
-    if (!Within(id, snapshot)) continue;
-    for (const EdgeRecord<D>& e : entry.edges) {
-      if (!Within(e.from, snapshot) || !Within(e.to, snapshot)) continue;
-      Edge<D> edge;
-      edge.from = *session.graph.FindVertex(e.from);
-      edge.to = *session.graph.FindVertex(e.to);
-      edge.measurement = e.measurement;
-      edge.information = e.information;
-      edge.kind = ClassifyEdge(e.from, e.to);
-      const Result<EdgeIndex> added = session.graph.AddEdge(edge);
-      BDPGO_ASSERT(added.ok(), "validated edges join distinct held keyframes");
-    }
+  session.graph = GraphOf([&](KeyframeId id) { return Within(id, snapshot); });
+  for (const Vertex<D>& vertex : session.graph.vertices()) {
+    const RobotId part = entries_.at(vertex.id).part;
+    session.owner.push_back(std::binary_search(members.begin(), members.end(), part) ? part
+                                                                                     : kBroadcast);
   }
   // Keyframes of parts that are not members (robots out of reach) go to a neighbour's part.
   const Adjacency adjacency = BuildAdjacency(session.graph);

@@ -17,7 +17,9 @@ struct Line {
 
   SimNetwork<2> Network(const NetworkOptions& options) {
     return SimNetwork<2>(
-        x.size(), options, queue,
+        x.size(),
+        options,
+        queue,
         [this](RobotId r, double) { return Vector<3>(x[r], 0.0, 0.0); },
         [this](RobotId to, const swarm::Message<2>&) { deliveries.emplace_back(to, queue.now()); });
   }

@@ -119,8 +119,12 @@ class Agent {
   // The keyframes of this robot's sub-swarm graph: every keyframe held (proposed), or those made
   // by the robots in reach (baseline).
   [[nodiscard]] std::vector<KeyframeId> GraphKeyframes() const;
+  // That graph, at this robot's estimates.
+  [[nodiscard]] PoseGraph<D> Graph() const;
 
  private:
+  // Whether a held keyframe belongs to this robot's sub-swarm graph (see GraphKeyframes).
+  [[nodiscard]] bool InGraph(KeyframeId id) const;
   void Send(RobotId target, Payload<D> payload);
   void SendHeartbeat();
   // The version vector a pull sends: what this robot holds of the keyframes it wants.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -75,6 +76,10 @@ class KeyframeStore {
     std::vector<RobotId> parts;
   };
   [[nodiscard]] Structure BuildStructure() const;
+
+  // The graph of the held keyframes that `include` accepts (ascending ids, so the same dense
+  // order on every robot), with the edges among them, at the current estimates.
+  [[nodiscard]] PoseGraph<D> GraphOf(const std::function<bool(KeyframeId)>& include) const;
 
   // The graph of the keyframes within `snapshot` (a version vector; robots whose entry is 0
   // contribute nothing), starting from the current estimates. A keyframe whose part is not in
