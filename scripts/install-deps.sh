@@ -8,7 +8,8 @@ PACKAGES=(
   libeigen3-dev libsuitesparse-dev libceres-dev libgoogle-glog-dev libgflags-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libmetis-dev libscotch-dev liblcm-dev liblcm-bin
+  libmetis-dev libscotch-dev liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
+  iproute2 nftables
   clang-format
 )
 

@@ -36,3 +36,26 @@ bdpgo_add_module(swarm
 bdpgo_add_module(sim
   SOURCES sim/scenario.cpp sim/scenario_io.cpp sim/sim_network.cpp sim/swarm_simulation.cpp
   DEPS bdpgo::io bdpgo::solver bdpgo::swarm)
+
+# net_lcm: the only module that links LCM (found by pkg-config: Debian ships no CMake config).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+find_program(LCM_GEN lcm-gen REQUIRED)
+set(lcm_generated ${PROJECT_BINARY_DIR}/generated)
+set(lcm_packet_header ${lcm_generated}/bdpgo_lcm/packet_t.hpp)
+add_custom_command(
+  OUTPUT ${lcm_packet_header}
+  COMMAND ${LCM_GEN} --cpp --cpp-hpath ${lcm_generated} ${PROJECT_SOURCE_DIR}/msgs/packet_t.lcm
+  DEPENDS ${PROJECT_SOURCE_DIR}/msgs/packet_t.lcm
+  COMMENT "lcm-gen msgs/packet_t.lcm")
+add_custom_target(bdpgo_lcm_types DEPENDS ${lcm_packet_header})
+
+bdpgo_add_module(net_lcm
+  SOURCES net_lcm/chunking.cpp net_lcm/lcm_link.cpp net_lcm/lcm_transport.cpp
+          net_lcm/replay_window.cpp net_lcm/swarm_key.cpp net_lcm/wire_codec.cpp
+  DEPS bdpgo::swarm spdlog::spdlog Threads::Threads)
+add_dependencies(bdpgo_net_lcm bdpgo_lcm_types)
+# Generated code is not ours: its include path is a system one, so its warnings stay quiet.
+target_include_directories(bdpgo_net_lcm SYSTEM PRIVATE ${lcm_generated})
+target_link_libraries(bdpgo_net_lcm PRIVATE PkgConfig::LCM PkgConfig::SODIUM)

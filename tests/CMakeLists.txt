@@ -40,6 +40,10 @@ bdpgo_add_test(swarm_test
   SOURCES swarm/agent_test.cpp swarm/dpgo_session_test.cpp swarm/keyframe_store_test.cpp
           swarm/membership_test.cpp swarm/messages_test.cpp
   DEPS bdpgo::swarm)
+bdpgo_add_test(net_lcm_test
+  SOURCES net_lcm/chunking_test.cpp net_lcm/replay_window_test.cpp net_lcm/swarm_key_test.cpp
+          net_lcm/wire_codec_test.cpp
+  DEPS bdpgo::net_lcm)
 
 # The Agent must know nothing of the middleware (only net_lcm links LCM).
 function(bdpgo_collect_link_libraries target out)

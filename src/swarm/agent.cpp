@@ -72,6 +72,8 @@ Agent<D>::Agent(const AgentOptions& options, Transport<D>& transport, const Cloc
       partition_members_{options.id},
       peer_known_(options.swarm_size, std::vector<std::uint64_t>(options.swarm_size, 0)),
       peer_stamp_(options.swarm_size),
+      peer_result_session_(options.swarm_size, 0),
+      peer_front_end_done_(options.swarm_size, false),
       adopted_session_(options.swarm_size, 0),
       next_result_pull_(options.swarm_size, 0.0) {
   BDPGO_ASSERT(options.Validate().ok(), "agent options are validated by the caller");
@@ -187,6 +189,8 @@ void Agent<D>::Handle(RobotId sender, const Heartbeat& m, double now) {
   membership_.OnHeartbeat(sender, m.incarnation, m.neighbours, now);
   peer_known_[sender] = m.known;
   peer_stamp_[sender] = m.partition;
+  peer_result_session_[sender] = m.result_session;
+  peer_front_end_done_[sender] = m.front_end_done;
   // Anti-entropy of results: a lost result would leave stale poses to start the next session
   // from, which DGS's change thresholds do not forgive.
   if (m.result_session != 0 && IsNewerResult(sender, m.result_session) &&
@@ -313,7 +317,8 @@ void Agent<D>::SendHeartbeat() {
                  membership_.alive(),
                  store_.known(),
                  stamp_,
-                 last_result_ ? last_result_->session : 0});
+                 last_result_ ? last_result_->session : 0,
+                 front_end_done_});
 }
 
 template <int D>
@@ -471,9 +476,10 @@ void Agent<D>::MaybeStartSession(double now) {
   start.members = members;
   start.known = Snapshot();
   start.solver = options_.solver;
+  next_solve_ = now + options_.solve_period_s;
+  if (RepeatsLastSession(start)) return;
   std::optional<SessionGraph<D>> graph = store_.BuildSession(start.known, members);
   BDPGO_ASSERT(graph.has_value(), "the main holds every keyframe of its own snapshot");
-  next_solve_ = now + options_.solve_period_s;
   if (graph->graph.num_vertices() == 0) return;
   start.ownership_digest = graph->ownership_digest;
   // The start goes out before our first values, which the members need to have joined for.
@@ -481,8 +487,32 @@ void Agent<D>::MaybeStartSession(double now) {
   if (BeginSession(start, std::move(*graph), now)) {
     ++statistics_.sessions_started;
     start_ = start;
+    last_start_ = start;
     next_start_repeat_ = now + options_.session.resend_s;
   }
+}
+
+template <int D>
+bool Agent<D>::RepeatsLastSession(const DpgoStart& start) const {
+  // DGS stops when a sweep changes less than its thresholds, so a session from its own result
+  // over the same graph stops at once: it would cost the swarm a round of messages for nothing.
+  if (!last_start_ || !last_result_ || last_result_->session != last_start_->session) return false;
+  return last_start_->known == start.known && last_start_->members == start.members &&
+         last_start_->stamp == start.stamp && last_start_->solver == start.solver;
+}
+
+template <int D>
+bool Agent<D>::SwarmIdle() const {
+  if (!front_end_done_ || in_session() || !last_result_) return false;
+  if (!membership_.stable(clock_.Now())) return false;
+  if (last_completed_keyframes_ != GraphKeyframes().size()) return false;
+  for (RobotId peer : membership_.members()) {
+    if (peer == options_.id) continue;
+    if (!peer_front_end_done_[peer] || peer_known_[peer] != store_.known() ||
+        !(peer_stamp_[peer] == stamp_) || peer_result_session_[peer] != last_result_->session)
+      return false;
+  }
+  return true;
 }
 
 template <int D>

@@ -191,7 +191,7 @@ std::size_t RecordSize(const KeyframeRecord<D>& record) {
 template <int D>
 struct PayloadSize {
   std::size_t operator()(const Heartbeat& m) const {
-    return kNumber * (2 + m.neighbours.size() + m.known.size() + 2);
+    return kNumber * (2 + m.neighbours.size() + m.known.size() + 2) + 1;
   }
   std::size_t operator()(const KeyframeBatch<D>& m) const {
     std::size_t bytes = kNumber;

@@ -102,6 +102,14 @@ class Agent {
   Status AddLocalKeyframe(KeyframeId id, const Pose<D>& pose, std::vector<EdgeRecord<D>> edges);
   void Receive(const Message<D>& message);
   void Tick();
+  // The robot's front end will make no more keyframes (the mission is over); heartbeats say so.
+  void FinishFrontEnd() { front_end_done_ = true; }
+  [[nodiscard]] bool front_end_done() const { return front_end_done_; }
+  // Nothing is left to do in this robot's sub-swarm: every member's front end is done, all hold
+  // the same keyframes and partition, no session runs, and the last one covered every keyframe
+  // and ended on every member. Members see this within a heartbeat of each other, so a process
+  // can exit on it without its leaving start a repartition among the others.
+  [[nodiscard]] bool SwarmIdle() const;
 
   [[nodiscard]] RobotId id() const { return options_.id; }
   [[nodiscard]] const KeyframeStore<D>& store() const { return store_; }
@@ -133,6 +141,8 @@ class Agent {
   void MaybeRepartition(double now);
   void Repartition();
   void MaybeStartSession(double now);
+  // Whether `start` is the last session this robot started, over the same graph, and it ended.
+  [[nodiscard]] bool RepeatsLastSession(const DpgoStart& start) const;
   // Sets up this robot's side of a session; on failure declines it and returns false.
   bool BeginSession(const DpgoStart& start, SessionGraph<D> graph, double now);
   // Takes the own result of a session that has ended into the estimates, once.
@@ -174,6 +184,9 @@ class Agent {
   std::uint64_t membership_at_repartition_ = 0;
   std::vector<std::vector<std::uint64_t>> peer_known_;  // from heartbeats, by robot
   std::vector<PartitionStamp> peer_stamp_;
+  std::vector<std::uint64_t> peer_result_session_;
+  std::vector<bool> peer_front_end_done_;
+  bool front_end_done_ = false;
   double next_heartbeat_ = 0.0;
   double next_pull_ = 0.0;
   double next_solve_ = 0.0;
@@ -181,7 +194,8 @@ class Agent {
   std::unique_ptr<DpgoSession<D>> session_;
   double session_started_ = 0.0;
   bool session_collected_ = false;
-  std::optional<DpgoStart> start_;  // of the session this robot started, until all joined
+  std::optional<DpgoStart> start_;       // of the session this robot started, until all joined
+  std::optional<DpgoStart> last_start_;  // of the last session this robot started
   double next_start_repeat_ = 0.0;
   int repeats_left_ = 0;
   double next_repeat_ = 0.0;

@@ -59,6 +59,7 @@ struct Heartbeat {
   std::vector<std::uint64_t> known;  // one entry per robot of the swarm
   PartitionStamp partition;
   std::uint64_t result_session = 0;  // the session of the sender's latest result (0: none)
+  bool front_end_done = false;       // the sender's front end will make no more keyframes
 };
 
 // Asks the target for every keyframe beyond `known`, its partition if `partition` is set, and
