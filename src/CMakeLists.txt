@@ -39,7 +39,7 @@ bdpgo_add_module(sim
 
 # net_lcm: the only module that links LCM (found by pkg-config: Debian ships no CMake config).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET GLOBAL lcm)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_program(LCM_GEN lcm-gen REQUIRED)
 set(lcm_generated ${PROJECT_BINARY_DIR}/generated)

@@ -44,6 +44,15 @@ bdpgo_add_test(net_lcm_test
   SOURCES net_lcm/chunking_test.cpp net_lcm/replay_window_test.cpp net_lcm/swarm_key_test.cpp
           net_lcm/wire_codec_test.cpp
   DEPS bdpgo::net_lcm)
+# Over real multicast: one ctest entry that runs the binary in a private network namespace.
+add_executable(net_lcm_link_test net_lcm/lcm_link_test.cpp)
+target_link_libraries(net_lcm_link_test PRIVATE bdpgo_testing bdpgo::net_lcm PkgConfig::LCM
+                                                GTest::gtest_main)
+bdpgo_configure_target(net_lcm_link_test)
+add_test(NAME NetLcmLinkInPrivateNetns
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/net_lcm/in_private_netns.sh
+                 $<TARGET_FILE:net_lcm_link_test>)
+set_tests_properties(NetLcmLinkInPrivateNetns PROPERTIES TIMEOUT 120)
 
 # The Agent must know nothing of the middleware (only net_lcm links LCM).
 function(bdpgo_collect_link_libraries target out)

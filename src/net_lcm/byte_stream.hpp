@@ -50,8 +50,8 @@ class ByteReader {
     std::uint32_t value = 0;
     if (!Get(&value, field)) return false;
     if (static_cast<std::uint64_t>(value) * element_bytes > remaining()) {
-      return Fail(fmt::format("{}: {} elements do not fit in the {} bytes left", field, value,
-                              remaining()));
+      return Fail(fmt::format(
+          "{}: {} elements do not fit in the {} bytes left", field, value, remaining()));
     }
     *count = value;
     return true;

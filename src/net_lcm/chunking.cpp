@@ -1,8 +1,8 @@
-#include <bdpgo/net_lcm/chunking.hpp>
-
 #include <algorithm>
 
 #include <fmt/format.h>
+
+#include <bdpgo/net_lcm/chunking.hpp>
 
 namespace bdpgo::net_lcm {
 
@@ -31,12 +31,13 @@ Status Reassembler::Check(const Chunk& chunk, const Pending* pending) const {
     return Status::InvalidArgument(fmt::format("chunk {} of {}", chunk.index, chunk.count));
   if (chunk.message_size > options_.max_message_bytes) {
     return Status::InvalidArgument(fmt::format("a message of {} bytes, over the limit of {}",
-                                               chunk.message_size, options_.max_message_bytes));
+                                               chunk.message_size,
+                                               options_.max_message_bytes));
   }
   if (chunk.data.size() > chunk.message_size || chunk.count > chunk.message_size + 1)
     return Status::InvalidArgument("a chunk larger than its message");
-  if (pending && (pending->chunks.size() != chunk.count ||
-                  pending->message_size != chunk.message_size))
+  if (pending &&
+      (pending->chunks.size() != chunk.count || pending->message_size != chunk.message_size))
     return Status::InvalidArgument("a chunk whose count or size differs from its message's");
   if (pending && pending->bytes + chunk.data.size() > chunk.message_size)
     return Status::InvalidArgument("chunks that add up to more than their message");
@@ -107,8 +108,11 @@ std::vector<Nack> Reassembler::DueNacks(double now) {
       continue;
     }
     if (now - p.last_activity < options_.nack_delay_s) continue;
-    Nack nack{current->first.sender, current->first.role, current->first.incarnation,
-              current->first.message_id, {}};
+    Nack nack{current->first.sender,
+              current->first.role,
+              current->first.incarnation,
+              current->first.message_id,
+              {}};
     for (std::uint32_t i = 0; i < p.received.size(); ++i) {
       if (!p.received[i]) nack.missing.push_back(i);
     }
@@ -145,8 +149,7 @@ const Outbox::Entry* Outbox::Find(std::uint64_t message_id) const {
 }
 
 void Outbox::Expire(double now) {
-  while (!kept_.empty() &&
-         (bytes_ > max_bytes_ || now - kept_.begin()->second.at > retain_s_)) {
+  while (!kept_.empty() && (bytes_ > max_bytes_ || now - kept_.begin()->second.at > retain_s_)) {
     bytes_ -= kept_.begin()->second.message.size();
     kept_.erase(kept_.begin());
   }

@@ -1,17 +1,17 @@
-#include <bdpgo/net_lcm/lcm_link.hpp>
-
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <lcm/lcm-cpp.hpp>
 #include <mutex>
 #include <regex>
 #include <thread>
 
 #include <fmt/format.h>
-#include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
 #include <bdpgo/core/clock.hpp>
+#include <bdpgo/core/rng.hpp>
+#include <bdpgo/net_lcm/lcm_link.hpp>
 #include <bdpgo/net_lcm/replay_window.hpp>
 #include <bdpgo/swarm/messages.hpp>
 
@@ -60,11 +60,14 @@ Status LinkOptions::Validate() const {
   }
   if (role != kAgentRole && role != kFrontEndRole) return Status::InvalidArgument("link role");
   if (!std::regex_match(channel_prefix, std::regex("[A-Za-z0-9_]+")))
-    return Status::InvalidArgument(fmt::format(
-        "--channel-prefix {}: letters, digits and underscores only", channel_prefix));
+    return Status::InvalidArgument(
+        fmt::format("--channel-prefix {}: letters, digits and underscores only", channel_prefix));
   if (chunk_bytes < 64 || chunk_bytes > 60000)
-    return Status::InvalidArgument(fmt::format("--chunk-bytes {}: must be in 64…60000", chunk_bytes));
+    return Status::InvalidArgument(
+        fmt::format("--chunk-bytes {}: must be in 64…60000", chunk_bytes));
   if (queue_capacity < 1) return Status::InvalidArgument("LCM queue capacity: must be ≥ 1");
+  if (!(send_loss >= 0.0 && send_loss < 1.0))
+    return Status::InvalidArgument(fmt::format("send loss {}: must be in [0, 1)", send_loss));
   if (!(outbox_retain_s > 0.0) || outbox_bytes == 0)
     return Status::InvalidArgument("outbox: must keep messages for some time and bytes");
   return reassembly.Validate();
@@ -77,6 +80,7 @@ struct LcmLink::State {
         incarnation(incarnation_value),
         header_bytes(HeaderBytes()),
         outbox(o.outbox_retain_s, o.outbox_bytes),
+        loss_rng(o.seed),
         reassembler(o.reassembly) {}
 
   std::string Channel(WireKind kind) const { return options.channel_prefix + ChannelSuffix(kind); }
@@ -93,17 +97,26 @@ struct LcmLink::State {
       stats.last_rejected = why;
     }
     if (total <= kLoggedRejections) {
-      spdlog::warn("robot {}: dropped a packet: {}{}", options.robot, why,
+      spdlog::warn("robot {}: dropped a packet: {}{}",
+                   options.robot,
+                   why,
                    total == kLoggedRejections ? " (further drops are only counted)" : "");
     }
   }
 
   // --- Sending (any thread, under send_mutex) ---
-  void SendPacket(WireKind kind, RobotId target, std::uint64_t message_id, std::uint32_t index,
-                  std::uint32_t count, std::size_t message_size,
+  void SendPacket(WireKind kind,
+                  RobotId target,
+                  std::uint64_t message_id,
+                  std::uint32_t index,
+                  std::uint32_t count,
+                  std::size_t message_size,
                   std::span<const std::uint8_t> data);
-  void SendChunks(WireKind kind, RobotId target, std::uint64_t message_id,
-                  std::span<const std::uint8_t> message, const std::vector<std::uint32_t>* only);
+  void SendChunks(WireKind kind,
+                  RobotId target,
+                  std::uint64_t message_id,
+                  std::span<const std::uint8_t> message,
+                  const std::vector<std::uint32_t>* only);
 
   // --- Receiving (the handler thread) ---
   void OnPacket(const lcm::ReceiveBuffer* buffer, const std::string& channel);
@@ -121,6 +134,7 @@ struct LcmLink::State {
   std::uint64_t next_sequence = 1;
   std::uint64_t next_message_id = 1;
   Outbox outbox;
+  Rng loss_rng;
   std::vector<std::uint8_t> send_buffer;
 
   Reassembler reassembler;
@@ -137,9 +151,13 @@ struct LcmLink::State {
   std::thread thread;
 };
 
-void LcmLink::State::SendPacket(WireKind kind, RobotId target, std::uint64_t message_id,
-                                std::uint32_t index, std::uint32_t count,
-                                std::size_t message_size, std::span<const std::uint8_t> data) {
+void LcmLink::State::SendPacket(WireKind kind,
+                                RobotId target,
+                                std::uint64_t message_id,
+                                std::uint32_t index,
+                                std::uint32_t count,
+                                std::size_t message_size,
+                                std::span<const std::uint8_t> data) {
   packet_t p;
   p.sender = static_cast<std::int32_t>(options.robot);
   p.target = target == swarm::kBroadcast ? -1 : static_cast<std::int32_t>(target);
@@ -160,6 +178,9 @@ void LcmLink::State::SendPacket(WireKind kind, RobotId target, std::uint64_t mes
     const Mac mac = options.key->Sign(std::span(send_buffer.data(), encoded));
     std::copy(mac.begin(), mac.end(), send_buffer.begin() + static_cast<std::ptrdiff_t>(encoded));
   }
+  if (options.send_loss > 0.0 && loss_rng.Uniform() < options.send_loss) {
+    return Count([](LinkStatistics& s) { ++s.packets_dropped_on_purpose; });
+  }
   lcm.publish(Channel(kind), send_buffer.data(), static_cast<unsigned>(send_buffer.size()));
   Count([&](LinkStatistics& s) {
     ++s.packets_sent;
@@ -167,7 +188,9 @@ void LcmLink::State::SendPacket(WireKind kind, RobotId target, std::uint64_t mes
   });
 }
 
-void LcmLink::State::SendChunks(WireKind kind, RobotId target, std::uint64_t message_id,
+void LcmLink::State::SendChunks(WireKind kind,
+                                RobotId target,
+                                std::uint64_t message_id,
                                 std::span<const std::uint8_t> message,
                                 const std::vector<std::uint32_t>* only) {
   const auto chunks = SplitIntoChunks(message, options.chunk_bytes);
@@ -204,7 +227,8 @@ void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
   const std::size_t signed_bytes = header_bytes + data_size;
   const std::size_t trailer = length - signed_bytes;
   packet_t p;
-  if (p.decode(bytes, 0, static_cast<int>(signed_bytes)) < 0 || (trailer != 0 && trailer != kMacBytes)) {
+  if (p.decode(bytes, 0, static_cast<int>(signed_bytes)) < 0 ||
+      (trailer != 0 && trailer != kMacBytes)) {
     return Reject(&LinkStatistics::rejected_malformed,
                   fmt::format("a datagram on {} does not decode as a packet", channel));
   }
@@ -217,7 +241,12 @@ void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
     return Reject(&LinkStatistics::rejected_malformed,
                   fmt::format("a packet on {} names robot {} (target {}, role {}, kind {}) "
                               "outside the swarm's {} robots or the known kinds",
-                              channel, p.sender, p.target, p.role, p.kind, options.swarm_size));
+                              channel,
+                              p.sender,
+                              p.target,
+                              p.role,
+                              p.kind,
+                              options.swarm_size));
   }
   const auto sender = static_cast<RobotId>(p.sender);
   if (sender == options.robot && p.role == options.role) {
@@ -227,19 +256,24 @@ void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
     return Count([](LinkStatistics& s) { ++s.ignored_other_target; });
   }
   if (options.key &&
-      (trailer != kMacBytes ||
-       !options.key->Verify(std::span(bytes, signed_bytes), std::span(bytes + signed_bytes, kMacBytes)))) {
+      (trailer != kMacBytes || !options.key->Verify(std::span(bytes, signed_bytes),
+                                                    std::span(bytes + signed_bytes, kMacBytes)))) {
     return Reject(&LinkStatistics::rejected_unauthenticated,
-                  fmt::format("a packet claiming to be from robot {} on {} has {}", sender,
-                              channel, trailer == kMacBytes ? "a wrong MAC" : "no MAC"));
+                  fmt::format("a packet claiming to be from robot {} on {} has {}",
+                              sender,
+                              channel,
+                              trailer == kMacBytes ? "a wrong MAC" : "no MAC"));
   }
-  const Freshness freshness = window.Accept(sender, static_cast<std::uint8_t>(p.role),
+  const Freshness freshness = window.Accept(sender,
+                                            static_cast<std::uint8_t>(p.role),
                                             static_cast<std::uint64_t>(p.incarnation),
                                             static_cast<std::uint64_t>(p.sequence));
   if (freshness != Freshness::kFresh) {
     return Reject(&LinkStatistics::rejected_replayed,
-                  fmt::format("robot {} sent packet {} of incarnation {} before ({})", sender,
-                              p.sequence, p.incarnation,
+                  fmt::format("robot {} sent packet {} of incarnation {} before ({})",
+                              sender,
+                              p.sequence,
+                              p.incarnation,
                               freshness == Freshness::kReplayed ? "replayed" : "old incarnation"));
   }
   if (*kind == WireKind::kNack) return OnNack(p);
@@ -247,21 +281,23 @@ void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
     return Deliver(p, std::move(p.data));
   }
   if (p.chunk_count < 1 || p.chunk_index < 0 || p.message_size < 0) {
-    return Reject(&LinkStatistics::rejected_malformed,
-                  fmt::format("robot {} sent chunk {} of {}", sender, p.chunk_index, p.chunk_count));
+    return Reject(
+        &LinkStatistics::rejected_malformed,
+        fmt::format("robot {} sent chunk {} of {}", sender, p.chunk_index, p.chunk_count));
   }
-  const MessageKey key{sender, static_cast<std::uint8_t>(p.role),
+  const MessageKey key{sender,
+                       static_cast<std::uint8_t>(p.role),
                        static_cast<std::uint64_t>(p.incarnation),
                        static_cast<std::uint64_t>(p.message_id)};
   const Chunk chunk{static_cast<std::uint32_t>(p.chunk_index),
                     static_cast<std::uint32_t>(p.chunk_count),
-                    static_cast<std::uint32_t>(p.message_size), p.data};
-  Result<std::optional<std::vector<std::uint8_t>>> whole =
-      reassembler.Add(key, chunk, clock.Now());
+                    static_cast<std::uint32_t>(p.message_size),
+                    p.data};
+  Result<std::optional<std::vector<std::uint8_t>>> whole = reassembler.Add(key, chunk, clock.Now());
   if (!whole.ok()) {
-    return Reject(&LinkStatistics::rejected_malformed,
-                  fmt::format("robot {}'s message {}: {}", sender, p.message_id,
-                              whole.status().message()));
+    return Reject(
+        &LinkStatistics::rejected_malformed,
+        fmt::format("robot {}'s message {}: {}", sender, p.message_id, whole.status().message()));
   }
   if (whole->has_value()) Deliver(p, std::move(**whole));
 }

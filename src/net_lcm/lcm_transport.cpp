@@ -1,7 +1,7 @@
-#include <bdpgo/net_lcm/lcm_transport.hpp>
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <bdpgo/net_lcm/lcm_transport.hpp>
 
 namespace bdpgo::net_lcm {
 namespace {
@@ -37,9 +37,11 @@ void LcmTransport<D>::Sort(Delivery delivery, Inbox<D>* inbox) {
   const bool from_front_end = delivery.role == kFrontEndRole;
   if (from_front_end != IsFrontEndKind(delivery.kind) ||
       (from_front_end && delivery.sender != link_->options().robot)) {
-    return Reject(delivery, fmt::format("a {} message from the {} of robot {}",
-                                        ChannelSuffix(delivery.kind),
-                                        from_front_end ? "front end" : "agent", delivery.sender));
+    return Reject(delivery,
+                  fmt::format("a {} message from the {} of robot {}",
+                              ChannelSuffix(delivery.kind),
+                              from_front_end ? "front end" : "agent",
+                              delivery.sender));
   }
   if (delivery.kind == WireKind::kFrontEndKeyframe) {
     Result<FrontEndKeyframe<D>> keyframe = DecodeFrontEndKeyframe<D>(delivery.bytes);
@@ -62,8 +64,10 @@ void LcmTransport<D>::Sort(Delivery delivery, Inbox<D>* inbox) {
 template <int D>
 void LcmTransport<D>::Reject(const Delivery& delivery, const std::string& why) {
   if (++rejected_payloads_ <= kLoggedRejections)
-    spdlog::warn("robot {}: dropped a message from robot {}: {}", link_->options().robot,
-                 delivery.sender, why);
+    spdlog::warn("robot {}: dropped a message from robot {}: {}",
+                 link_->options().robot,
+                 delivery.sender,
+                 why);
 }
 
 template class LcmTransport<2>;

@@ -2,7 +2,9 @@
 
 namespace bdpgo::net_lcm {
 
-Freshness ReplayWindow::Accept(RobotId sender, std::uint8_t role, std::uint64_t incarnation,
+Freshness ReplayWindow::Accept(RobotId sender,
+                               std::uint8_t role,
+                               std::uint64_t incarnation,
                                std::uint64_t sequence) {
   auto [it, first] = senders_.try_emplace({sender, role});
   Sender& s = it->second;

@@ -1,11 +1,11 @@
-#include <bdpgo/net_lcm/swarm_key.hpp>
-
 #include <fstream>
 #include <iterator>
+#include <sodium.h>
 #include <vector>
 
 #include <fmt/format.h>
-#include <sodium.h>
+
+#include <bdpgo/net_lcm/swarm_key.hpp>
 
 namespace bdpgo::net_lcm {
 namespace {
@@ -23,10 +23,11 @@ Status InitializeSodium() {
 Result<SwarmKey> SwarmKey::FromSecret(std::span<const std::uint8_t> secret) {
   BDPGO_RETURN_IF_ERROR(InitializeSodium());
   if (secret.size() < kMinSecretBytes) {
-    return Status::InvalidArgument(fmt::format(
-        "a swarm key needs at least {} bytes of secret, this one has {}; make one with "
-        "`head -c 32 /dev/urandom > swarm.key`",
-        kMinSecretBytes, secret.size()));
+    return Status::InvalidArgument(
+        fmt::format("a swarm key needs at least {} bytes of secret, this one has {}; make one with "
+                    "`head -c 32 /dev/urandom > swarm.key`",
+                    kMinSecretBytes,
+                    secret.size()));
   }
   SwarmKey key;
   crypto_hash_sha256(key.key_.data(), secret.data(), secret.size());
@@ -39,7 +40,8 @@ Result<SwarmKey> SwarmKey::Load(const std::filesystem::path& path) {
   const std::vector<std::uint8_t> secret((std::istreambuf_iterator<char>(in)),
                                          std::istreambuf_iterator<char>());
   Result<SwarmKey> key = FromSecret(secret);
-  if (!key.ok()) return Status::InvalidArgument(fmt::format("{}: {}", path.string(), key.status().message()));
+  if (!key.ok())
+    return Status::InvalidArgument(fmt::format("{}: {}", path.string(), key.status().message()));
   return key;
 }
 

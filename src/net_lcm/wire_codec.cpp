@@ -1,6 +1,6 @@
-#include <bdpgo/net_lcm/wire_codec.hpp>
-
 #include <fmt/format.h>
+
+#include <bdpgo/net_lcm/wire_codec.hpp>
 
 #include "net_lcm/byte_stream.hpp"
 
@@ -23,9 +23,9 @@ constexpr const char* kSuffixes[kNumWireKinds] = {
     "HB", "KF", "PULL", "PART", "START", "POSE", "DONE", "NACK", "FE_KF", "FE_END"};
 
 template <int D>
-constexpr std::size_t kPoseNumbers = D * D + D;
+constexpr std::size_t kPoseNumbers = D* D + D;
 template <int D>
-constexpr std::size_t kInformationNumbers = kTangentDim<D> * (kTangentDim<D> + 1) / 2;
+constexpr std::size_t kInformationNumbers = kTangentDim<D>*(kTangentDim<D> + 1) / 2;
 
 // --- Writing ---
 
@@ -273,7 +273,7 @@ bool Read(ByteReader& r, DpgoDone<D>* m) {
   if (!ReadDimension<D>(r) || !r.Get(&m->session, "session") ||
       !ReadFlag(r, &m->declined, "declined") || !Read(r, &m->keyframes, "keyframes"))
     return false;
-  if (m->keyframes.size() * 8 * kPoseNumbers<D> > r.remaining())
+  if (m->keyframes.size() * 8 * kPoseNumbers < D >> r.remaining())
     return r.Fail("poses: fewer than one per keyframe");
   m->poses.resize(m->keyframes.size());
   for (Pose<D>& pose : m->poses) Read<D>(r, &pose, "poses");
@@ -325,14 +325,22 @@ std::vector<std::uint8_t> EncodePayload(const Payload<D>& payload) {
 template <int D>
 Result<Payload<D>> DecodePayload(WireKind kind, std::span<const std::uint8_t> bytes) {
   switch (kind) {
-    case WireKind::kHeartbeat: return DecodeAs<D, Heartbeat>(bytes, kind);
-    case WireKind::kKeyframes: return DecodeAs<D, KeyframeBatch<D>>(bytes, kind);
-    case WireKind::kPull: return DecodeAs<D, PullRequest>(bytes, kind);
-    case WireKind::kPartition: return DecodeAs<D, PartitionUpdate>(bytes, kind);
-    case WireKind::kDpgoStart: return DecodeAs<D, DpgoStart>(bytes, kind);
-    case WireKind::kPoseShare: return DecodeAs<D, PoseShare<D>>(bytes, kind);
-    case WireKind::kDpgoDone: return DecodeAs<D, DpgoDone<D>>(bytes, kind);
-    default: break;
+    case WireKind::kHeartbeat:
+      return DecodeAs<D, Heartbeat>(bytes, kind);
+    case WireKind::kKeyframes:
+      return DecodeAs<D, KeyframeBatch<D>>(bytes, kind);
+    case WireKind::kPull:
+      return DecodeAs<D, PullRequest>(bytes, kind);
+    case WireKind::kPartition:
+      return DecodeAs<D, PartitionUpdate>(bytes, kind);
+    case WireKind::kDpgoStart:
+      return DecodeAs<D, DpgoStart>(bytes, kind);
+    case WireKind::kPoseShare:
+      return DecodeAs<D, PoseShare<D>>(bytes, kind);
+    case WireKind::kDpgoDone:
+      return DecodeAs<D, DpgoDone<D>>(bytes, kind);
+    default:
+      break;
   }
   return Status::InvalidArgument(
       fmt::format("a {} message is not an agent's message", ChannelSuffix(kind)));
@@ -396,11 +404,11 @@ Result<FrontEndEnd> DecodeFrontEndEnd(std::span<const std::uint8_t> bytes) {
   return Finish(r, end, WireKind::kFrontEndEnd);
 }
 
-#define BDPGO_INSTANTIATE(D)                                                                    \
-  template WireKind KindOf<D>(const Payload<D>&);                                               \
-  template std::vector<std::uint8_t> EncodePayload<D>(const Payload<D>&);                       \
-  template Result<Payload<D>> DecodePayload<D>(WireKind, std::span<const std::uint8_t>);        \
-  template std::vector<std::uint8_t> EncodeFrontEndKeyframe<D>(const FrontEndKeyframe<D>&);     \
+#define BDPGO_INSTANTIATE(D)                                                                \
+  template WireKind KindOf<D>(const Payload<D>&);                                           \
+  template std::vector<std::uint8_t> EncodePayload<D>(const Payload<D>&);                   \
+  template Result<Payload<D>> DecodePayload<D>(WireKind, std::span<const std::uint8_t>);    \
+  template std::vector<std::uint8_t> EncodeFrontEndKeyframe<D>(const FrontEndKeyframe<D>&); \
   template Result<FrontEndKeyframe<D>> DecodeFrontEndKeyframe<D>(std::span<const std::uint8_t>);
 BDPGO_INSTANTIATE(2)
 BDPGO_INSTANTIATE(3)

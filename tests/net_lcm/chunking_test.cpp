@@ -1,11 +1,10 @@
-#include <bdpgo/net_lcm/chunking.hpp>
-
 #include <algorithm>
 #include <numeric>
 
 #include <gtest/gtest.h>
 
 #include <bdpgo/core/rng.hpp>
+#include <bdpgo/net_lcm/chunking.hpp>
 
 namespace bdpgo::net_lcm {
 namespace {
@@ -16,10 +15,11 @@ std::vector<std::uint8_t> Message(std::size_t size) {
   return bytes;
 }
 
-Chunk ChunkOf(const std::vector<std::span<const std::uint8_t>>& chunks, std::uint32_t i,
+Chunk ChunkOf(const std::vector<std::span<const std::uint8_t>>& chunks,
+              std::uint32_t i,
               std::size_t size) {
-  return Chunk{i, static_cast<std::uint32_t>(chunks.size()), static_cast<std::uint32_t>(size),
-               chunks[i]};
+  return Chunk{
+      i, static_cast<std::uint32_t>(chunks.size()), static_cast<std::uint32_t>(size), chunks[i]};
 }
 
 TEST(ChunkingTest, SplitCoversTheMessageInOrder) {
@@ -37,7 +37,8 @@ TEST(ChunkingTest, ChunksInAnyOrderWithRepeatsGiveTheMessageOnce) {
   std::vector<std::uint32_t> order(chunks.size());
   std::iota(order.begin(), order.end(), 0u);
   Rng rng(3);
-  for (std::size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng.UniformIndex(i + 1)]);
+  for (std::size_t i = order.size() - 1; i > 0; --i)
+    std::swap(order[i], order[rng.UniformIndex(i + 1)]);
   order.insert(order.begin() + 10, order[3]);  // a repeat
   Reassembler reassembler{ReassemblyOptions{}};
   const MessageKey key{2, 0, 5, 9};

@@ -1,6 +1,6 @@
-#include <bdpgo/net_lcm/replay_window.hpp>
-
 #include <gtest/gtest.h>
+
+#include <bdpgo/net_lcm/replay_window.hpp>
 
 namespace bdpgo::net_lcm {
 namespace {

@@ -1,9 +1,9 @@
-#include <bdpgo/net_lcm/swarm_key.hpp>
-
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/net_lcm/swarm_key.hpp>
 
 #include "testing/testing.hpp"
 

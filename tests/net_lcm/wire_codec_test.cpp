@@ -1,8 +1,8 @@
-#include <bdpgo/net_lcm/wire_codec.hpp>
-
 #include <set>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/net_lcm/wire_codec.hpp>
 
 #include "swarm/swarm_testing.hpp"
 
@@ -33,7 +33,8 @@ TEST(WireCodecTest, HeartbeatRoundTrips) {
 TEST(WireCodecTest, KeyframesRoundTripWithTheirEdgesAndInformation) {
   swarm::KeyframeBatch<2> batch;
   batch.keyframes = {testing::LadderKeyframe(1, 3), testing::LadderKeyframe(0, 0)};
-  batch.keyframes[0].edges[0].information(0, 2) = batch.keyframes[0].edges[0].information(2, 0) = 0.25;
+  batch.keyframes[0].edges[0].information(0, 2) = batch.keyframes[0].edges[0].information(2, 0) =
+      0.25;
   batch.keyframes[0].part = 3;
   batch.keyframes[0].stamp = {6, 1};
   const auto got = std::get<swarm::KeyframeBatch<2>>(RoundTrip<2>(batch));
@@ -77,7 +78,8 @@ TEST(WireCodecTest, SessionMessagesRoundTripIn3D) {
   const auto u = std::get<swarm::PartitionUpdate>(RoundTrip<3>(update));
   EXPECT_EQ(u.keyframes, update.keyframes);
   EXPECT_EQ(u.parts, update.parts);
-  const auto pull = std::get<swarm::PullRequest>(RoundTrip<3>(swarm::PullRequest{{1, 2}, true, false}));
+  const auto pull =
+      std::get<swarm::PullRequest>(RoundTrip<3>(swarm::PullRequest{{1, 2}, true, false}));
   EXPECT_TRUE(pull.partition);
   EXPECT_FALSE(pull.result);
 }
@@ -95,7 +97,8 @@ TEST(WireCodecTest, TruncatedMessagesNameTheFieldThatEnds) {
 }
 
 TEST(WireCodecTest, AForgedHugeCountIsRefusedBeforeAnyAllocation) {
-  std::vector<std::uint8_t> bytes = EncodePayload<2>(Payload<2>(swarm::PullRequest{{1, 2}, false, false}));
+  std::vector<std::uint8_t> bytes =
+      EncodePayload<2>(Payload<2>(swarm::PullRequest{{1, 2}, false, false}));
   bytes[0] = bytes[1] = bytes[2] = bytes[3] = 0xff;  // 4 294 967 295 entries of `known`
   Result<Payload<2>> decoded = DecodePayload<2>(WireKind::kPull, bytes);
   ASSERT_FALSE(decoded.ok());
@@ -109,7 +112,8 @@ TEST(WireCodecTest, WrongDimensionTrailingBytesAndBadFlagsAreErrors) {
   const std::vector<std::uint8_t> bytes = EncodePayload<2>(Payload<2>(done));
   Result<Payload<3>> as3d = DecodePayload<3>(WireKind::kDpgoDone, bytes);
   ASSERT_FALSE(as3d.ok());
-  EXPECT_NE(as3d.status().message().find("the poses are 2D, the swarm's are 3D"), std::string::npos);
+  EXPECT_NE(as3d.status().message().find("the poses are 2D, the swarm's are 3D"),
+            std::string::npos);
 
   std::vector<std::uint8_t> longer = bytes;
   longer.push_back(0);

@@ -43,9 +43,9 @@ struct Chunk {
 struct ReassemblyOptions {
   double nack_delay_s = 0.1;  // silence on a message before its missing chunks are asked for
   int max_nack_rounds = 30;
-  double give_up_s = 15.0;                       // a message unfinished this long is dropped
-  std::size_t max_message_bytes = 16u << 20;     // LCM's own limit (comm.md §5)
-  std::size_t max_pending_bytes = 64u << 20;     // over all unfinished messages
+  double give_up_s = 15.0;                    // a message unfinished this long is dropped
+  std::size_t max_message_bytes = 16u << 20;  // LCM's own limit (comm.md §5)
+  std::size_t max_pending_bytes = 64u << 20;  // over all unfinished messages
   [[nodiscard]] Status Validate() const;
 };
 

@@ -41,6 +41,10 @@ struct LinkOptions {
   double outbox_retain_s = 15.0;  // how long chunked messages are kept to answer NACKs
   std::size_t outbox_bytes = 64u << 20;
   std::optional<SwarmKey> key;
+  // Drops this fraction of outgoing packets on purpose (seeded): loss experiments and tests on
+  // a network that loses nothing.
+  double send_loss = 0.0;
+  std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -56,6 +60,7 @@ struct Delivery {
 
 struct LinkStatistics {
   std::size_t packets_sent = 0;
+  std::size_t packets_dropped_on_purpose = 0;  // send_loss
   std::size_t bytes_sent = 0;
   std::size_t messages_sent = 0;
   std::size_t chunks_resent = 0;

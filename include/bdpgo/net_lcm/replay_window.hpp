@@ -23,7 +23,9 @@ class ReplayWindow {
   static constexpr std::size_t kWindow = 1024;
 
   // Records the packet if fresh. `role` tells a robot's agent from its front end.
-  Freshness Accept(RobotId sender, std::uint8_t role, std::uint64_t incarnation,
+  Freshness Accept(RobotId sender,
+                   std::uint8_t role,
+                   std::uint64_t incarnation,
                    std::uint64_t sequence);
 
  private:

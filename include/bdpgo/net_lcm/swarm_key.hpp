@@ -24,7 +24,8 @@ class SwarmKey {
   static Result<SwarmKey> FromSecret(std::span<const std::uint8_t> secret);
 
   [[nodiscard]] Mac Sign(std::span<const std::uint8_t> bytes) const;
-  [[nodiscard]] bool Verify(std::span<const std::uint8_t> bytes, std::span<const std::uint8_t> mac) const;
+  [[nodiscard]] bool Verify(std::span<const std::uint8_t> bytes,
+                            std::span<const std::uint8_t> mac) const;
 
  private:
   SwarmKey() = default;
