@@ -7,6 +7,7 @@
 
 #include <bdpgo/sim/swarm_simulation.hpp>
 
+#include "agent_options.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "partitioner_options.hpp"
@@ -21,10 +22,7 @@ struct SimulateCommandOptions {
   int robots = 10;
   std::uint64_t seed = 1;
   std::string network = "router";
-  std::string method = "proposed";
-  std::string solver = "dgs";
-  std::string weights = "information";
-  double dgs_threshold = swarm::SessionOptions{}.rotation_threshold;
+  AgentCliOptions agent;
   std::vector<std::string> failures;  // ROBOT@SECONDS
   std::vector<std::string> cuts;      // ROBOT@FROM:TO
   sim::SimulationOptions simulation;
@@ -83,14 +81,10 @@ Status FinishOptions(SimulateCommandOptions* options) {
     if (!cut.ok()) return cut.status();
     s.cuts.push_back(*cut);
   }
-  bool known = sim::FromString(options->network, &s.network.mode) &&
-               swarm::FromString(options->method, &s.agent.method) &&
-               swarm::FromString(options->solver, &s.agent.solver);
+  const bool known = sim::FromString(options->network, &s.network.mode);
   BDPGO_ASSERT(known, "the parser checks the choices");
-  s.agent.session.weighting =
-      options->weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
-  s.agent.session.rotation_threshold = options->dgs_threshold;
-  s.agent.session.pose_threshold = options->dgs_threshold;
+  FinishAgentOptions(&options->agent);
+  s.agent = options->agent.agent;
   s.network.seed = options->seed;
   s.agent.repartition.seed = options->seed;
   s.central_reference = !options->no_reference;
@@ -156,47 +150,13 @@ void AddSimulateCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   command->add_option("--fail", options->failures, "Robot failure, ROBOT@SECONDS (repeatable)");
   command->add_option("--cut", options->cuts, "Cut a robot's links, ROBOT@FROM:TO (repeatable)");
-  command->add_option("--method", options->method, "baseline or proposed")
-      ->check(CLI::IsMember({"baseline", "proposed"}))
-      ->capture_default_str();
-  command->add_option("--solver", options->solver, "dgs or asapp (initialized by DGS)")
-      ->check(CLI::IsMember({"dgs", "asapp"}))
-      ->capture_default_str();
-  command->add_option("--weights", options->weights, "DGS edge weights: information or unit")
-      ->check(CLI::IsMember({"information", "unit"}))
-      ->capture_default_str();
-  command->add_option("--solve-period", s.agent.solve_period_s, "Seconds between DPGO sessions")
-      ->capture_default_str();
-  command
-      ->add_option(
-          "--interval", s.agent.repartition_interval, "Keyframes between repartitions (dn)")
-      ->capture_default_str();
+  AddAgentOptions(command, &options->agent);
   command
       ->add_option(
           "--settle",
           s.settle_s,
           "Simulated seconds at least after the last keyframe (then until every sub-swarm has "
           "optimized all it holds)")
-      ->capture_default_str();
-  command
-      ->add_option("--round-timeout",
-                   s.agent.session.round_timeout_s,
-                   "Seconds a DGS round waits for a peer's values")
-      ->capture_default_str();
-  command
-      ->add_option("--dgs-threshold",
-                   options->dgs_threshold,
-                   "DGS change threshold of both stages (the paper's protocol: 0.1)")
-      ->capture_default_str();
-  command
-      ->add_option("--relaxation",
-                   s.agent.session.relaxation,
-                   "DGS relaxation γ in (0, 2): SOR above 1 (1.3 diverged on Intel)")
-      ->capture_default_str();
-  command
-      ->add_option("--asapp-duration",
-                   s.agent.session.asapp_duration_s,
-                   "Seconds of ASAPP steps after DGS in each session (solver asapp)")
       ->capture_default_str();
   command->add_flag(
       "--no-reference", options->no_reference, "Skip the central solve of each sub-swarm's graph");

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   bdpgo::cli::AddSolveCommand(&app, &exit_code);
   bdpgo::cli::AddScenarioCommand(&app, &exit_code);
   bdpgo::cli::AddSimulateCommand(&app, &exit_code);
+  bdpgo::cli::AddAgentCommand(&app, &exit_code);
+  bdpgo::cli::AddReplayCommand(&app, &exit_code);
   bdpgo::cli::AddPartitionCommand(&app, &exit_code);
   bdpgo::cli::AddDemoCommand(&app, &exit_code);
   bdpgo::cli::AddBenchCommand(&app, &exit_code);

@@ -50,20 +50,6 @@ class Trajectories {
 };
 
 template <int D>
-std::vector<swarm::EdgeRecord<D>> EdgeRecords(const Scenario<D>& scenario,
-                                              const KeyframeEvent& event) {
-  std::vector<swarm::EdgeRecord<D>> edges;
-  for (EdgeIndex e : event.edges) {
-    const Edge<D>& edge = scenario.graph.edge(e);
-    edges.push_back({scenario.graph.vertex(edge.from).id,
-                     scenario.graph.vertex(edge.to).id,
-                     edge.measurement,
-                     edge.information});
-  }
-  return edges;
-}
-
-template <int D>
 AgentReport ReportAgent(const swarm::Agent<D>& agent, bool alive) {
   AgentReport report;
   report.robot = agent.id();
@@ -220,7 +206,7 @@ class SwarmRun {
     if (!alive_[vertex.id.robot()]) return;
     ++made_;
     const Status added = agents_[vertex.id.robot()]->AddLocalKeyframe(
-        vertex.id, vertex.pose, EdgeRecords(scenario_, event));
+        vertex.id, vertex.pose, EventEdges(scenario_, event));
     if (!added.ok() && failure_.ok()) failure_ = added;
   }
 
@@ -308,5 +294,21 @@ template Result<SimulationReport> SimulateSwarm<2>(const Scenario<2>&,
 template Result<SimulationReport> SimulateSwarm<3>(const Scenario<3>&,
                                                    const SimulationOptions&,
                                                    const std::function<void(double)>&);
+
+template <int D>
+std::vector<swarm::EdgeRecord<D>> EventEdges(const Scenario<D>& scenario,
+                                             const KeyframeEvent& event) {
+  std::vector<swarm::EdgeRecord<D>> edges;
+  for (EdgeIndex e : event.edges) {
+    const Edge<D>& edge = scenario.graph.edge(e);
+    edges.push_back({scenario.graph.vertex(edge.from).id,
+                     scenario.graph.vertex(edge.to).id,
+                     edge.measurement,
+                     edge.information});
+  }
+  return edges;
+}
+template std::vector<swarm::EdgeRecord<2>> EventEdges(const Scenario<2>&, const KeyframeEvent&);
+template std::vector<swarm::EdgeRecord<3>> EventEdges(const Scenario<3>&, const KeyframeEvent&);
 
 }  // namespace bdpgo::sim

@@ -1,14 +1,14 @@
 // LcmLink and LcmTransport over real LCM UDP multicast. ctest runs this binary inside a private
 // network namespace (in_private_netns.sh), where multicast goes through loopback.
-#include <bdpgo/net_lcm/lcm_link.hpp>
-#include <bdpgo/net_lcm/lcm_transport.hpp>
-
 #include <chrono>
+#include <lcm/lcm-cpp.hpp>
 #include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <lcm/lcm-cpp.hpp>
+
+#include <bdpgo/net_lcm/lcm_link.hpp>
+#include <bdpgo/net_lcm/lcm_transport.hpp>
 
 #include "swarm/swarm_testing.hpp"
 
@@ -201,7 +201,7 @@ TEST(LcmLinkTest, GarbageAndForgedSizesAreCountedAndTheLinkGoesOn) {
   auto a = Open(Options(url, 0));
   auto b = Open(Options(url, 1));
   Recorder raw(url);
-  raw.Publish("BDPGO_HB", Bytes(7, 1));     // shorter than a packet header
+  raw.Publish("BDPGO_HB", Bytes(7, 1));  // shorter than a packet header
   std::vector<std::uint8_t> forged(200, 0);
   forged[8 + 4 + 4 + 1 + 8 + 8 + 1 + 8 + 4 + 4 + 4] = 0x7f;  // `size` = 2 GB
   raw.Publish("BDPGO_KF", forged);
@@ -232,9 +232,11 @@ TEST(LcmTransportTest, AgentsGetMessagesAndOnlyTheirOwnFrontEndsKeyframes) {
   front_end.role = kFrontEndRole;
   auto front = Open(front_end);
 
-  zero.Send(swarm::Message<2>{0, swarm::kBroadcast, swarm::Heartbeat{3, {1}, {1, 0, 0, 0}, {}, 0, false}});
+  zero.Send(swarm::Message<2>{
+      0, swarm::kBroadcast, swarm::Heartbeat{3, {1}, {1, 0, 0, 0}, {}, 0, false}});
   const swarm::KeyframeRecord<2> k = testing::LadderKeyframe(1, 0);
-  front->Publish(WireKind::kFrontEndKeyframe, 1,
+  front->Publish(WireKind::kFrontEndKeyframe,
+                 1,
                  EncodeFrontEndKeyframe<2>(FrontEndKeyframe<2>{k.id, k.pose, k.edges}));
   front->Publish(WireKind::kFrontEndEnd, 1, EncodeFrontEndEnd({1}));
   Inbox<2> inbox;

@@ -88,4 +88,10 @@ Result<SimulationReport> SimulateSwarm(const Scenario<D>& scenario,
                                        const SimulationOptions& options,
                                        const std::function<void(double)>& progress = {});
 
+// The edges a keyframe event delivers, as the robot's front end hands them to its agent (the
+// simulator, and bdpgo replay for a real agent).
+template <int D>
+std::vector<swarm::EdgeRecord<D>> EventEdges(const Scenario<D>& scenario,
+                                             const KeyframeEvent& event);
+
 }  // namespace bdpgo::sim
