@@ -32,6 +32,17 @@ bdpgo_add_test(endtoend_test
   SOURCES endtoend/cli_test.cpp
   DEPS bdpgo::io nlohmann_json::nlohmann_json)
 add_dependencies(endtoend_test bdpgo)
+# The swarm across network namespaces: 5 agent processes, cuts, a split, loss, a crash, an intruder.
+add_executable(swarm_intruder endtoend/swarm_intruder.cpp)
+target_link_libraries(swarm_intruder PRIVATE bdpgo::net_lcm PkgConfig::LCM nlohmann_json::nlohmann_json)
+bdpgo_configure_target(swarm_intruder)
+add_executable(swarm_e2e_check endtoend/swarm_e2e_check.cpp)
+target_link_libraries(swarm_e2e_check PRIVATE bdpgo::sim nlohmann_json::nlohmann_json)
+bdpgo_configure_target(swarm_e2e_check)
+add_test(NAME SwarmAcrossNetworkNamespaces
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/endtoend/swarm_netns_test.sh $<TARGET_FILE:bdpgo>
+                 $<TARGET_FILE:swarm_intruder> $<TARGET_FILE:swarm_e2e_check>)
+set_tests_properties(SwarmAcrossNetworkNamespaces PROPERTIES TIMEOUT 400)
 bdpgo_add_test(sim_test
   SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp sim/sim_network_test.cpp
           sim/swarm_simulation_test.cpp

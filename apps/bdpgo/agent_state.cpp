@@ -34,6 +34,17 @@ nlohmann::json SessionsJson(const swarm::AgentStatistics& s) {
           {"seconds", s.session_seconds}};
 }
 
+nlohmann::json PartitionsJson(const std::vector<PartitionChange>& changes) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const PartitionChange& c : changes) {
+    list.push_back({{"epoch", c.stamp.epoch},
+                    {"main", c.stamp.main},
+                    {"members", c.members},
+                    {"unix_s", c.unix_s}});
+  }
+  return list;
+}
+
 }  // namespace
 
 std::string KeyframesDigest(const std::vector<KeyframeId>& sorted_ids) {
@@ -57,11 +68,14 @@ nlohmann::json AgentReportJson(const swarm::Agent<D>& agent,
       {"robot", agent.id()},
       {"keyframes", agent.store().size()},
       {"keyframes_digest", KeyframesDigest(agent.store().Keyframes())},
+      {"known", agent.store().known()},
       {"graph_keyframes", graph.num_vertices()},
       {"graph_edges", graph.num_edges()},
       {"partition_epoch", agent.partition_stamp().epoch},
       {"partition_main", agent.partition_stamp().main},
       {"members", agent.membership().members()},
+      {"partition_members", agent.partition_members()},
+      {"partitions", PartitionsJson(run.partitions)},
       {"rejected_messages", transport.rejected() + stats.dropped_invalid},
       {"rejected",
        {{"malformed", link.rejected_malformed},
@@ -109,17 +123,21 @@ Status WriteAgentState(const swarm::Agent<D>& agent, const std::filesystem::path
   std::ofstream out(path);
   out << "keyframe,robot,sequence,part\n";
   for (KeyframeId id : agent.store().Keyframes()) {
-    out << fmt::format("{},{},{},{}\n", id.raw(), id.robot(), id.sequence(),
-                       *agent.store().PartOf(id));
+    out << fmt::format(
+        "{},{},{},{}\n", id.raw(), id.robot(), id.sequence(), *agent.store().PartOf(id));
   }
   if (!out) return Status::IoError(fmt::format("{}: cannot write", path.string()));
   return Status::Ok();
 }
 
-template nlohmann::json AgentReportJson(const swarm::Agent<2>&, const net_lcm::LcmTransport<2>&,
-                                        const AgentRun&, double);
-template nlohmann::json AgentReportJson(const swarm::Agent<3>&, const net_lcm::LcmTransport<3>&,
-                                        const AgentRun&, double);
+template nlohmann::json AgentReportJson(const swarm::Agent<2>&,
+                                        const net_lcm::LcmTransport<2>&,
+                                        const AgentRun&,
+                                        double);
+template nlohmann::json AgentReportJson(const swarm::Agent<3>&,
+                                        const net_lcm::LcmTransport<3>&,
+                                        const AgentRun&,
+                                        double);
 template Status WriteAgentState(const swarm::Agent<2>&, const std::filesystem::path&);
 template Status WriteAgentState(const swarm::Agent<3>&, const std::filesystem::path&);
 

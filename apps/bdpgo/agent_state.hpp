@@ -13,14 +13,22 @@
 
 namespace bdpgo::cli {
 
+// A partition this robot took, with when (wall clock).
+struct PartitionChange {
+  swarm::PartitionStamp stamp;
+  std::vector<RobotId> members;
+  double unix_s = 0.0;
+};
+
 // How the process is doing, beside the agent's own state.
 struct AgentRun {
-  double started = 0.0;             // steady seconds
-  double unix_minus_steady = 0.0;   // wall clock − steady clock, to report wall times
+  double started = 0.0;            // steady seconds
+  double unix_minus_steady = 0.0;  // wall clock − steady clock, to report wall times
   std::size_t front_end_keyframes = 0;
   std::size_t front_end_rejected = 0;  // keyframes the agent refused (named in the log)
   bool authenticated = false;
-  std::string exit_reason = "running";  // "idle" or "signal" at exit
+  std::string exit_reason = "running";      // "idle" or "signal" at exit
+  std::vector<PartitionChange> partitions;  // every change, oldest first
 };
 
 // A hash of the sorted keyframe ids, as 16 hex digits: equal on agents holding the same set.

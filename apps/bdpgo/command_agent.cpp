@@ -62,8 +62,10 @@ class FrontEndFeed {
         ++run->front_end_keyframes;
       } else {
         ++run->front_end_rejected;
-        spdlog::error("robot {}: the front end's keyframe {} is refused: {}", agent->id(),
-                      k.id.sequence(), added.message());
+        spdlog::error("robot {}: the front end's keyframe {} is refused: {}",
+                      agent->id(),
+                      k.id.sequence(),
+                      added.message());
       }
     }
     if (end_ && next_ >= end_->keyframes && !agent->front_end_done()) {
@@ -122,11 +124,18 @@ int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
       run.started;
   run.authenticated = link_options.key.has_value();
   if (!run.authenticated) {
-    spdlog::warn("robot {}: NO --swarm-key: the swarm is open, anyone on {} can send keyframes "
-                 "and partitions", options.id, options.url);
+    spdlog::warn(
+        "robot {}: NO --swarm-key: the swarm is open, anyone on {} can send keyframes "
+        "and partitions",
+        options.id,
+        options.url);
   }
-  spdlog::info("robot {} of {} ({}D) on {} (incarnation {})", options.id, options.robots, D,
-               options.url, incarnation);
+  spdlog::info("robot {} of {} ({}D) on {} (incarnation {})",
+               options.id,
+               options.robots,
+               D,
+               options.url,
+               incarnation);
   std::signal(SIGTERM, RequestStop);
   std::signal(SIGINT, RequestStop);
 
@@ -142,6 +151,9 @@ int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
     feed.Apply(&agent, &run);
     agent.Tick();
     const double now = clock.Now();
+    if (run.partitions.empty() || !(run.partitions.back().stamp == agent.partition_stamp()))
+      run.partitions.push_back(
+          {agent.partition_stamp(), agent.partition_members(), now + run.unix_minus_steady});
     if (g_stop_requested.load()) {
       run.exit_reason = "signal";
       break;
@@ -158,10 +170,16 @@ int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
     }
   }
   const nlohmann::json report = AgentReportJson(agent, transport, run, clock.Now());
-  spdlog::info("robot {}: exits ({}): {} keyframes, epoch {}, {} sessions, cost {:.6g}, {} "
-               "messages rejected", options.id, run.exit_reason, agent.store().size(),
-               agent.partition_stamp().epoch, agent.statistics().sessions_completed,
-               report["final_cost"].get<double>(), report["rejected_messages"].get<std::size_t>());
+  spdlog::info(
+      "robot {}: exits ({}): {} keyframes, epoch {}, {} sessions, cost {:.6g}, {} "
+      "messages rejected",
+      options.id,
+      run.exit_reason,
+      agent.store().size(),
+      agent.partition_stamp().epoch,
+      agent.statistics().sessions_completed,
+      report["final_cost"].get<double>(),
+      report["rejected_messages"].get<std::size_t>());
   if (!out.empty()) {
     if (Status s = WriteAgentState(agent, out); !s.ok()) return ReportError(s);
     if (Status s = WriteReport(report, out); !s.ok()) return ReportError(s);
@@ -201,24 +219,31 @@ void AddAgentCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   command->add_option("--url", options->url, "LCM URL of the swarm's multicast group")
       ->capture_default_str();
-  command->add_option("--swarm-key", options->swarm_key,
+  command->add_option("--swarm-key",
+                      options->swarm_key,
                       "File with the swarm's shared secret: every packet is signed and checked");
-  command->add_option("--out", options->out,
-                      "Folder for report.json, and graph.g2o and partition.csv at exit");
+  command->add_option(
+      "--out", options->out, "Folder for report.json, and graph.g2o and partition.csv at exit");
   command->add_option("--channel-prefix", options->channel_prefix, "Prefix of the LCM channels")
       ->capture_default_str();
   command->add_option("--chunk-bytes", options->chunk_bytes, "Payload bytes per datagram")
       ->capture_default_str();
-  command->add_option("--peer-timeout", options->peer_timeout_s,
-                      "Seconds of silence before a peer is gone (also the membership hysteresis)")
+  command
+      ->add_option("--peer-timeout",
+                   options->peer_timeout_s,
+                   "Seconds of silence before a peer is gone (also the membership hysteresis)")
       ->capture_default_str();
   command->add_option("--heartbeat-period", options->heartbeat_period_s, "Seconds")
       ->capture_default_str();
-  command->add_option("--idle-exit", options->idle_exit_s,
-                      "Exit after the swarm has been idle this long, the front end done; 0: never")
+  command
+      ->add_option("--idle-exit",
+                   options->idle_exit_s,
+                   "Exit after the swarm has been idle this long, the front end done; 0: never")
       ->capture_default_str();
-  command->add_option("--status-period", options->status_period_s,
-                      "Seconds between report.json updates; 0: only at exit")
+  command
+      ->add_option("--status-period",
+                   options->status_period_s,
+                   "Seconds between report.json updates; 0: only at exit")
       ->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the repartitions")->capture_default_str();
   AddAgentOptions(command, &options->agent);

@@ -29,7 +29,7 @@ struct ReplayCommandOptions {
   std::string channel_prefix = "BDPGO_";
   std::string swarm_key;
   double speed = 1.0;
-  double resend_s = 1.0;         // silence on acknowledgements before resending
+  double resend_s = 1.0;          // silence on acknowledgements before resending
   double agent_timeout_s = 30.0;  // no heartbeat from the agent this long: give up
   sim::ScenarioOptions scenario;
   io::ReadOptions read;
@@ -46,7 +46,8 @@ struct Acknowledged {
 template <int D>
 class Replay {
  public:
-  Replay(const sim::Scenario<D>& scenario, const ReplayCommandOptions& options,
+  Replay(const sim::Scenario<D>& scenario,
+         const ReplayCommandOptions& options,
          net_lcm::LcmLink& link)
       : scenario_(scenario), options_(options), link_(link) {
     for (const sim::KeyframeEvent& event : scenario.stream) {
@@ -61,8 +62,10 @@ class Replay {
     double last_progress = start;
     double next_end = start;
     std::uint64_t acked_before = 0;
-    spdlog::info("replay: robot {} makes {} keyframes over {:.1f} s", options_.robot,
-                 events_.size(), events_.empty() ? 0.0 : events_.back()->time / options_.speed);
+    spdlog::info("replay: robot {} makes {} keyframes over {:.1f} s",
+                 options_.robot,
+                 events_.size(),
+                 events_.empty() ? 0.0 : events_.back()->time / options_.speed);
     while (!acked_.end || acked_.keyframes < events_.size()) {
       Listen(clock.Now());
       const double now = clock.Now();
@@ -78,7 +81,8 @@ class Replay {
         last_progress = now;
       }
       if (sent_ == events_.size() && now >= next_end) {
-        link_.Publish(net_lcm::WireKind::kFrontEndEnd, options_.robot,
+        link_.Publish(net_lcm::WireKind::kFrontEndEnd,
+                      options_.robot,
                       net_lcm::EncodeFrontEndEnd({events_.size()}));
         next_end = now + 0.5;
       }
@@ -86,12 +90,17 @@ class Replay {
       if (now - heard > options_.agent_timeout_s) {
         return Status::FailedPrecondition(fmt::format(
             "no heartbeat from robot {}'s agent on {} for {:.0f} s ({} of {} keyframes taken)",
-            options_.robot, options_.url, options_.agent_timeout_s, acked_.keyframes,
+            options_.robot,
+            options_.url,
+            options_.agent_timeout_s,
+            acked_.keyframes,
             events_.size()));
       }
     }
     spdlog::info("replay: robot {}'s agent took all {} keyframes ({} resend rounds)",
-                 options_.robot, events_.size(), resend_rounds_);
+                 options_.robot,
+                 events_.size(),
+                 resend_rounds_);
     return Status::Ok();
   }
 
@@ -102,9 +111,10 @@ class Replay {
   void Send(std::size_t k) {
     const sim::KeyframeEvent& event = *events_[k];
     const Vertex<D>& vertex = scenario_.graph.vertex(event.vertex);
-    const net_lcm::FrontEndKeyframe<D> keyframe{vertex.id, vertex.pose,
-                                                sim::EventEdges(scenario_, event)};
-    link_.Publish(net_lcm::WireKind::kFrontEndKeyframe, options_.robot,
+    const net_lcm::FrontEndKeyframe<D> keyframe{
+        vertex.id, vertex.pose, sim::EventEdges(scenario_, event)};
+    link_.Publish(net_lcm::WireKind::kFrontEndKeyframe,
+                  options_.robot,
                   net_lcm::EncodeFrontEndKeyframe<D>(keyframe));
   }
 
@@ -179,8 +189,7 @@ void AddReplayCommand(CLI::App* app, int* exit_code) {
       "--speed 4");
   command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
       ->required();
-  command->add_option("--robot", options->robot, "The robot whose keyframes to replay")
-      ->required();
+  command->add_option("--robot", options->robot, "The robot whose keyframes to replay")->required();
   command->add_option("--robots", options->robots, "Robots of the swarm")->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the scenario")->capture_default_str();
   command->add_option("--url", options->url, "LCM URL of the swarm's multicast group")
@@ -190,8 +199,10 @@ void AddReplayCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   command->add_option("--speed", options->speed, "Scenario seconds per wall-clock second")
       ->capture_default_str();
-  command->add_option("--agent-timeout", options->agent_timeout_s,
-                      "Give up after this long without a heartbeat from the agent")
+  command
+      ->add_option("--agent-timeout",
+                   options->agent_timeout_s,
+                   "Give up after this long without a heartbeat from the agent")
       ->capture_default_str();
   AddOdometryOption(command, &options->scenario);
   AddCommonOptions(command, &options->common);

@@ -39,8 +39,6 @@ Status Reassembler::Check(const Chunk& chunk, const Pending* pending) const {
   if (pending &&
       (pending->chunks.size() != chunk.count || pending->message_size != chunk.message_size))
     return Status::InvalidArgument("a chunk whose count or size differs from its message's");
-  if (pending && pending->bytes + chunk.data.size() > chunk.message_size)
-    return Status::InvalidArgument("chunks that add up to more than their message");
   return Status::Ok();
 }
 
@@ -77,6 +75,10 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
   if (p.received[chunk.index]) {
     ++statistics_.duplicates;
     return std::optional<std::vector<std::uint8_t>>();
+  }
+  if (p.bytes + chunk.data.size() > p.message_size) {
+    ++statistics_.rejected;
+    return Status::InvalidArgument("chunks that add up to more than their message");
   }
   p.received[chunk.index] = true;
   p.chunks[chunk.index].assign(chunk.data.begin(), chunk.data.end());

@@ -249,12 +249,10 @@ void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
                               options.swarm_size));
   }
   const auto sender = static_cast<RobotId>(p.sender);
-  if (sender == options.robot && p.role == options.role) {
-    return Count([](LinkStatistics& s) { ++s.ignored_own; });
-  }
   if (p.target != -1 && static_cast<RobotId>(p.target) != options.robot) {
     return Count([](LinkStatistics& s) { ++s.ignored_other_target; });
   }
+  // Authenticated before the own-packet check, so a forgery in our name is counted too.
   if (options.key &&
       (trailer != kMacBytes || !options.key->Verify(std::span(bytes, signed_bytes),
                                                     std::span(bytes + signed_bytes, kMacBytes)))) {
@@ -263,6 +261,16 @@ void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::strin
                               sender,
                               channel,
                               trailer == kMacBytes ? "a wrong MAC" : "no MAC"));
+  }
+  if (sender == options.robot && p.role == options.role) {
+    if (static_cast<std::uint64_t>(p.incarnation) == incarnation)
+      return Count([](LinkStatistics& s) { ++s.ignored_own; });
+    return Reject(&LinkStatistics::rejected_malformed,
+                  fmt::format("another process sends as robot {} on {} (incarnation {}, ours {})",
+                              sender,
+                              channel,
+                              p.incarnation,
+                              incarnation));
   }
   const Freshness freshness = window.Accept(sender,
                                             static_cast<std::uint8_t>(p.role),

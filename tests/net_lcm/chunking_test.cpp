@@ -60,6 +60,23 @@ TEST(ChunkingTest, ChunksInAnyOrderWithRepeatsGiveTheMessageOnce) {
   EXPECT_EQ(reassembler.pending_messages(), 0u);
 }
 
+TEST(ChunkingTest, ARepeatOfAChunkHeldIsADuplicateEvenWhenOneIsMissing) {
+  // NACK answers are multicast: a robot gets again chunks it holds, close to the end too.
+  const auto message = Message(3900);
+  const auto chunks = SplitIntoChunks(message, 1300);
+  Reassembler reassembler{ReassemblyOptions{}};
+  const MessageKey key{1, 0, 5, 9};
+  ASSERT_TRUE(reassembler.Add(key, ChunkOf(chunks, 0, message.size()), 0.0).ok());
+  ASSERT_TRUE(reassembler.Add(key, ChunkOf(chunks, 1, message.size()), 0.0).ok());
+  auto repeat = reassembler.Add(key, ChunkOf(chunks, 1, message.size()), 0.1);
+  ASSERT_TRUE(repeat.ok()) << repeat.status().ToString();
+  auto last = reassembler.Add(key, ChunkOf(chunks, 2, message.size()), 0.2);
+  ASSERT_TRUE(last.ok());
+  ASSERT_TRUE(last->has_value());
+  EXPECT_EQ(**last, message);
+  EXPECT_EQ(reassembler.statistics().rejected, 0u);
+}
+
 TEST(ChunkingTest, MissingChunksAreAskedForAfterTheDelayThenGivenUp) {
   const auto message = Message(13000);
   const auto chunks = SplitIntoChunks(message, 1300);  // 10 chunks

@@ -80,7 +80,10 @@ TEST(LcmLinkTest, SmallAndChunkedMessagesArriveWholeAndOwnOnesAreIgnored) {
   EXPECT_EQ(got[1].sender, 0u);
   EXPECT_EQ(got[1].incarnation, a->incarnation());
   EXPECT_TRUE(Collect(*a, 1, 0.3).empty());
-  EXPECT_GE(a->statistics().ignored_own, 232u);
+  // The heartbeat is A's own; the chunks of the large message are for robot 1 only.
+  EXPECT_TRUE(Eventually([&] {
+    return a->statistics().ignored_own == 1 && a->statistics().ignored_other_target == 231;
+  }));
   EXPECT_EQ(b->statistics().rejected(), 0u);
 }
 
@@ -208,6 +211,17 @@ TEST(LcmLinkTest, GarbageAndForgedSizesAreCountedAndTheLinkGoesOn) {
   EXPECT_TRUE(Eventually([&] { return b->statistics().rejected_malformed == 2; }));
   a->Publish(WireKind::kHeartbeat, swarm::kBroadcast, Bytes(40, 2));
   EXPECT_EQ(Collect(*b, 1).size(), 1u);
+}
+
+TEST(LcmLinkTest, AnotherProcessSendingAsThisRobotIsRejected) {
+  const std::string url = NextUrl();
+  auto a = Open(Options(url, 1));
+  auto impostor = Open(Options(url, 1));  // a second process started with the same --id
+  impostor->Publish(WireKind::kHeartbeat, swarm::kBroadcast, Bytes(40, 1));
+  EXPECT_TRUE(Eventually([&] { return a->statistics().rejected_malformed == 1; }));
+  EXPECT_NE(a->statistics().last_rejected.find("another process sends as robot 1"),
+            std::string::npos);
+  EXPECT_TRUE(Collect(*a, 1, 0.3).empty());
 }
 
 TEST(LcmLinkTest, BadOptionsAreNamed) {
