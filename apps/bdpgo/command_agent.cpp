@@ -197,9 +197,10 @@ int RunAgentCommand(AgentCommandOptions options) {
   a.membership.peer_timeout_s = options.peer_timeout_s;
   a.membership.stable_s = options.peer_timeout_s;
   a.repartition.seed = options.seed;
-  if (Status s = a.Validate(); !s.ok()) return ReportError(s);
+  // The link's checks first: they name the command's options (--id, --robots, …).
   Result<net_lcm::LinkOptions> link = LinkOptionsOf(options);
   if (!link.ok()) return ReportError(link.status());
+  if (Status s = a.Validate(); !s.ok()) return ReportError(s);
   return options.dimension == 2 ? RunAgent<2>(options, *link) : RunAgent<3>(options, *link);
 }
 

@@ -439,5 +439,26 @@ TEST_F(CliTest, SimulateReportsTheSubSwarms) {
   EXPECT_EQ(Run("simulate " + graph + " --cut 1@oops").exit_code, 2);
 }
 
+TEST_F(CliTest, AgentAndReplayNameBadOptionsBeforeJoiningTheSwarm) {
+  const CliRun id = Run("agent --id 7 --robots 5");
+  EXPECT_EQ(id.exit_code, 2);
+  EXPECT_NE(id.err.find("--id 7: not one of the swarm's robots 0…4"), std::string::npos) << id.err;
+  const CliRun missing = Run("agent --id 0 --swarm-key /nonexistent/swarm.key");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("/nonexistent/swarm.key"), std::string::npos) << missing.err;
+  const std::filesystem::path short_key = dir_ / "short.key";
+  std::ofstream(short_key) << "tiny";
+  const CliRun weak = Run("agent --id 0 --swarm-key " + short_key.string());
+  EXPECT_EQ(weak.exit_code, 2);
+  EXPECT_NE(weak.err.find("at least 16 bytes"), std::string::npos) << weak.err;
+  const CliRun prefix = Run("agent --id 0 --channel-prefix 'A.*'");
+  EXPECT_EQ(prefix.exit_code, 2);
+  EXPECT_NE(prefix.err.find("--channel-prefix"), std::string::npos) << prefix.err;
+  const CliRun speed =
+      Run("replay " + TestDataPath("small_2d.g2o").string() + " --robot 0 --robots 2 --speed 0");
+  EXPECT_EQ(speed.exit_code, 2);
+  EXPECT_NE(speed.err.find("--speed"), std::string::npos) << speed.err;
+}
+
 }  // namespace
 }  // namespace bdpgo

@@ -48,8 +48,11 @@ double AdoptedAt(const json& report, std::uint64_t epoch) {
 
 // After a topology change at `when`: the first partition the main made over all `members`,
 // and how long until every survivor had it.
-void CheckAgreement(Checks& checks, const std::vector<json>& reports,
-                    const std::vector<RobotId>& members, double when, const char* event) {
+void CheckAgreement(Checks& checks,
+                    const std::vector<json>& reports,
+                    const std::vector<RobotId>& members,
+                    double when,
+                    const char* event) {
   const json& main = reports.front();
   std::uint64_t epoch = 0;
   for (const json& change : main["partitions"]) {
@@ -65,12 +68,16 @@ void CheckAgreement(Checks& checks, const std::vector<json>& reports,
   checks.Expect(epoch > 0 && std::isfinite(delay) && delay <= 2.6,
                 fmt::format("after the {}: every member took epoch {} {:.2f} s later (target: 2 s "
                             "after membership settles, which takes 0.5 s)",
-                            event, epoch, delay));
+                            event,
+                            epoch,
+                            delay));
 }
 
 template <int D>
-double SimulatedCost(const sim::Scenario<D>& full, const std::vector<std::uint64_t>& known,
-                     double solve_period_s, double* optimum) {
+double SimulatedCost(const sim::Scenario<D>& full,
+                     const std::vector<std::uint64_t>& known,
+                     double solve_period_s,
+                     double* optimum) {
   sim::Scenario<D> same = full;
   std::erase_if(same.stream, [&](const sim::KeyframeEvent& e) {
     const KeyframeId id = full.graph.vertex(e.vertex).id;
@@ -99,8 +106,8 @@ int Run(int argc, char** argv) {
   const auto robots = events["robots"].get<RobotId>();
   const auto killed = events["killed"].get<RobotId>();
   const json& intruder = events["intruder"];
-  const std::vector<std::size_t> paths = std::visit(
-      [](const auto& sc) { return sc.path_lengths; }, *scenario);
+  const std::vector<std::size_t> paths =
+      std::visit([](const auto& sc) { return sc.path_lengths; }, *scenario);
 
   Checks checks;
   std::vector<json> reports;
@@ -112,13 +119,17 @@ int Run(int argc, char** argv) {
   }
   std::cout << "survivors:\n";
   for (const json& r : reports) {
-    std::cout << fmt::format("  robot {}: {} keyframes ({}), epoch {}, {} sessions, cost {:.4f}, "
-                             "rejected {}, exit {}\n",
-                             r["robot"].get<int>(), r["keyframes"].get<std::size_t>(),
-                             r["keyframes_digest"].get<std::string>(),
-                             r["partition_epoch"].get<std::uint64_t>(),
-                             r["dpgo_sessions"].get<std::size_t>(), r["final_cost"].get<double>(),
-                             r["rejected"].dump(), r["exit_reason"].get<std::string>());
+    std::cout << fmt::format(
+        "  robot {}: {} keyframes ({}), epoch {}, {} sessions, cost {:.4f}, "
+        "rejected {}, exit {}\n",
+        r["robot"].get<int>(),
+        r["keyframes"].get<std::size_t>(),
+        r["keyframes_digest"].get<std::string>(),
+        r["partition_epoch"].get<std::uint64_t>(),
+        r["dpgo_sessions"].get<std::size_t>(),
+        r["final_cost"].get<double>(),
+        r["rejected"].dump(),
+        r["exit_reason"].get<std::string>());
   }
   const json& first = reports.front();
   const auto known = first["known"].get<std::vector<std::uint64_t>>();
@@ -128,8 +139,9 @@ int Run(int argc, char** argv) {
 
   std::cout << "checks:\n";
   for (const json& r : reports) {
-    checks.Expect(r["exit_reason"] == "idle",
-                  fmt::format("robot {} exited by itself once the swarm was idle", r["robot"].get<int>()));
+    checks.Expect(
+        r["exit_reason"] == "idle",
+        fmt::format("robot {} exited by itself once the swarm was idle", r["robot"].get<int>()));
   }
   bool all_own = true;
   for (RobotId r : survivors) all_own &= known[r] == paths[r];
@@ -137,7 +149,10 @@ int Run(int argc, char** argv) {
   checks.Expect(known[killed] >= killed_known,
                 fmt::format("robot {}'s keyframes: {} held, {} announced 1.5 s before its kill, "
                             "{} in its path",
-                            killed, known[killed], killed_known, paths[killed]));
+                            killed,
+                            known[killed],
+                            killed_known,
+                            paths[killed]));
   bool same_set = true;
   bool same_epoch = true;
   bool exact = true;
@@ -151,11 +166,12 @@ int Run(int argc, char** argv) {
   }
   checks.Expect(same_set, "the survivors hold the same keyframes (digests and version vectors)");
   checks.Expect(exact, "no survivor holds a keyframe beyond its version vector (none forged)");
-  checks.Expect(same_epoch, fmt::format("the survivors agree on the last partition: epoch {}",
-                                        first["partition_epoch"].get<std::uint64_t>()));
-  checks.Expect(first["partition_epoch"].get<std::uint64_t>() <
-                    intruder["forged_epoch"].get<std::uint64_t>(),
-                "the intruder's partition was not taken");
+  checks.Expect(same_epoch,
+                fmt::format("the survivors agree on the last partition: epoch {}",
+                            first["partition_epoch"].get<std::uint64_t>()));
+  checks.Expect(
+      first["partition_epoch"].get<std::uint64_t>() < intruder["forged_epoch"].get<std::uint64_t>(),
+      "the intruder's partition was not taken");
 
   const double merge = events["merge_unix"].get<double>();
   bool after_merge = true;
@@ -169,8 +185,8 @@ int Run(int argc, char** argv) {
   checks.Expect(covered, "the last session covered every keyframe held");
   std::vector<RobotId> everyone;
   for (RobotId r = 0; r < robots; ++r) everyone.push_back(r);
-  CheckAgreement(checks, reports, everyone, events["restore_unix"].get<double>(),
-                 "restore of the cut robot");
+  CheckAgreement(
+      checks, reports, everyone, events["restore_unix"].get<double>(), "restore of the cut robot");
   CheckAgreement(checks, reports, everyone, merge, "merge");
 
   double optimum = 0.0;
@@ -181,24 +197,31 @@ int Run(int argc, char** argv) {
       *scenario);
   const double cost = first["final_cost"].get<double>();
   const double gap = std::abs(cost - simulated) / simulated;
-  checks.Expect(gap <= 0.01, fmt::format("final cost {:.4f} vs the in-process simulator's {:.4f} "
-                                         "on the same keyframes: {:.3f} % apart (F* {:.4f})",
-                                         cost, simulated, 100.0 * gap, optimum));
+  checks.Expect(gap <= 0.01,
+                fmt::format("final cost {:.4f} vs the in-process simulator's {:.4f} "
+                            "on the same keyframes: {:.3f} % apart (F* {:.4f})",
+                            cost,
+                            simulated,
+                            100.0 * gap,
+                            optimum));
 
-  const std::size_t forged =
-      intruder["forged_unsigned"].get<std::size_t>() + intruder["forged_wrong_key"].get<std::size_t>();
+  const std::size_t forged = intruder["forged_unsigned"].get<std::size_t>() +
+                             intruder["forged_wrong_key"].get<std::size_t>();
   const std::size_t replayed = intruder["replayed"].get<std::size_t>();
   for (const json& r : reports) {
     const json& rejected = r["rejected"];
     const auto unauthenticated = rejected["unauthenticated"].get<std::size_t>();
     const auto replays = rejected["replayed"].get<std::size_t>();
     checks.Expect(unauthenticated * 5 >= forged * 4 && unauthenticated <= forged && replays > 0 &&
-                      replays <= replayed && rejected["invalid"] == 0 &&
-                      rejected["malformed"] == 0,
+                      replays <= replayed && rejected["invalid"] == 0 && rejected["malformed"] == 0,
                   fmt::format("robot {} rejected {} of the {} forged packets and {} of the {} "
                               "replayed ones (the rest were lost, the robot's own or for others); "
                               "nothing else",
-                              r["robot"].get<int>(), unauthenticated, forged, replays, replayed));
+                              r["robot"].get<int>(),
+                              unauthenticated,
+                              forged,
+                              replays,
+                              replayed));
   }
   std::cout << (checks.failed() ? "swarm end-to-end: FAILED\n" : "swarm end-to-end: passed\n");
   return checks.failed() ? 1 : 0;

@@ -8,10 +8,10 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <lcm/lcm-cpp.hpp>
 #include <mutex>
 #include <thread>
 
-#include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 
 #include <bdpgo/net_lcm/lcm_link.hpp>
@@ -33,7 +33,8 @@ std::vector<Recorded> Record(const std::string& url, double seconds) {
   std::vector<Recorded> packets;
   lcm.subscribeFunction(
       "BDPGO_.*",
-      +[](const lcm::ReceiveBuffer* buffer, const std::string& channel,
+      +[](const lcm::ReceiveBuffer* buffer,
+          const std::string& channel,
           std::vector<Recorded>* out) {
         const auto* bytes = static_cast<const std::uint8_t*>(buffer->data);
         if (out->size() < 5000)
@@ -58,12 +59,14 @@ std::size_t Forge(net_lcm::LcmLink& link, RobotId as, RobotId victim) {
     record.id = KeyframeId(victim, kForgedSequence + static_cast<SequenceId>(i));
     record.part = as;
     batch.keyframes.push_back(record);
-    link.Publish(net_lcm::WireKind::kKeyframes, swarm::kBroadcast,
+    link.Publish(net_lcm::WireKind::kKeyframes,
+                 swarm::kBroadcast,
                  net_lcm::EncodePayload<2>(swarm::Payload<2>(batch)));
     swarm::PartitionUpdate update;
     update.stamp = {kForgedEpoch, as};
     update.members = {as};
-    link.Publish(net_lcm::WireKind::kPartition, swarm::kBroadcast,
+    link.Publish(net_lcm::WireKind::kPartition,
+                 swarm::kBroadcast,
                  net_lcm::EncodePayload<2>(swarm::Payload<2>(update)));
     sent += 2;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

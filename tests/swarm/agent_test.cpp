@@ -124,3 +124,48 @@ TEST(AgentTest, BaselineKeepsEveryKeyframeInItsRobotsPart) {
 
 }  // namespace
 }  // namespace bdpgo::swarm
+
+namespace bdpgo::swarm {
+namespace {
+
+TEST(AgentIdleTest, TheSwarmIsIdleOnlyOnceEveryFrontEndIsDoneAndASessionCoveredAll) {
+  constexpr std::size_t kRobots = 3;
+  AgentSwarm<2> swarm(kRobots, Quick());
+  Grow(&swarm, kRobots, 0, 10, std::vector<bool>(kRobots, true));
+  for (RobotId r = 0; r < kRobots; ++r) EXPECT_FALSE(swarm.agent(r).SwarmIdle());
+  swarm.agent(0).FinishFrontEnd();
+  swarm.agent(1).FinishFrontEnd();
+  swarm.Run(5.0);
+  for (RobotId r = 0; r < kRobots; ++r) EXPECT_FALSE(swarm.agent(r).SwarmIdle()) << r;
+  swarm.agent(2).FinishFrontEnd();
+  swarm.Run(0.5);  // heartbeats carry it
+  for (RobotId r = 0; r < kRobots; ++r) {
+    EXPECT_TRUE(swarm.agent(r).SwarmIdle()) << r;
+    EXPECT_EQ(swarm.agent(r).last_completed_session_keyframes(), 30u);
+  }
+  // A new keyframe (a late one of a front end) makes work again until a session covers it.
+  const KeyframeRecord<2> late = testing::LadderKeyframe(0, 10);
+  ASSERT_TRUE(swarm.agent(0).AddLocalKeyframe(late.id, late.pose, late.edges).ok());
+  EXPECT_FALSE(swarm.agent(0).SwarmIdle());
+  swarm.Run(5.0);
+  for (RobotId r = 0; r < kRobots; ++r) {
+    EXPECT_TRUE(swarm.agent(r).SwarmIdle()) << r;
+    EXPECT_EQ(swarm.agent(r).last_completed_session_keyframes(), 31u);
+  }
+}
+
+TEST(AgentIdleTest, NoSessionRepeatsAnUnchangedGraph) {
+  constexpr std::size_t kRobots = 3;
+  AgentSwarm<2> swarm(kRobots, Quick());
+  Grow(&swarm, kRobots, 0, 10, std::vector<bool>(kRobots, true));
+  const std::size_t started = swarm.agent(0).statistics().sessions_started;
+  swarm.Run(10.0);  // five solve periods with nothing new
+  EXPECT_EQ(swarm.agent(0).statistics().sessions_started, started);
+  const KeyframeRecord<2> late = testing::LadderKeyframe(0, 10);
+  ASSERT_TRUE(swarm.agent(0).AddLocalKeyframe(late.id, late.pose, late.edges).ok());
+  swarm.Run(3.0);
+  EXPECT_EQ(swarm.agent(0).statistics().sessions_started, started + 1);
+}
+
+}  // namespace
+}  // namespace bdpgo::swarm
