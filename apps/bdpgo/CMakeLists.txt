@@ -1,5 +1,5 @@
 add_executable(bdpgo
-  main.cpp agent_options.cpp agent_state.cpp command_agent.cpp command_replay.cpp benchmark_datasets.cpp cli_common.cpp command_bench.cpp command_bench_partition.cpp command_bench_split.cpp
+  main.cpp agent_options.cpp agent_state.cpp command_agent.cpp command_replay.cpp benchmark_datasets.cpp cli_common.cpp command_bench.cpp command_bench_lcm.cpp command_bench_partition.cpp command_bench_split.cpp
   command_bench_solvers.cpp command_demo.cpp command_generate.cpp command_info.cpp
   command_partition.cpp command_scenario.cpp command_simulate.cpp command_solve.cpp distributed_solve.cpp
   graph_statistics.cpp paper_tables.cpp partition_run.cpp partitioner_options.cpp progress.cpp

@@ -66,6 +66,7 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
     fresh.chunks.resize(chunk.count);
     fresh.received.assign(chunk.count, false);
     fresh.missing = chunk.count;
+    fresh.last_asked = chunk.count - 1;
     fresh.started = now;
     pending_bytes_ += chunk.message_size;
     it = pending_.emplace(key, std::move(fresh)).first;
@@ -83,7 +84,12 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
   p.received[chunk.index] = true;
   p.chunks[chunk.index].assign(chunk.data.begin(), chunk.data.end());
   p.bytes += chunk.data.size();
-  if (--p.missing > 0) return std::optional<std::vector<std::uint8_t>>();
+  if (--p.missing > 0) {
+    // Chunks go out in order, and so do the answers to a NACK: with the last one asked for
+    // here, the gaps left are losses. Ask at once rather than after a silence.
+    if (chunk.index == p.last_asked) p.last_activity = now - options_.nack_delay_s;
+    return std::optional<std::vector<std::uint8_t>>();
+  }
   if (p.bytes != p.message_size) {
     ++statistics_.rejected;
     Forget(it);
@@ -118,7 +124,8 @@ std::vector<Nack> Reassembler::DueNacks(double now) {
     for (std::uint32_t i = 0; i < p.received.size(); ++i) {
       if (!p.received[i]) nack.missing.push_back(i);
     }
-    p.last_activity = now;  // the next round waits another delay for the answer
+    p.last_activity = now;  // the next round waits for the answer, or another delay
+    p.last_asked = nack.missing.back();
     ++p.nack_rounds;
     ++statistics_.nacks;
     nacks.push_back(std::move(nack));

@@ -8,6 +8,7 @@
 #   swarm_netns_test.sh BDPGO INTRUDER CHECKER [WORK_DIR]
 # Needs root; fails loudly (never passes) when namespaces cannot be made. Always cleans up.
 set -euo pipefail
+source "$(dirname "$(realpath "$0")")/../../scripts/netns.sh"
 
 BDPGO=$(realpath "$1") INTRUDER=$(realpath "$2") CHECKER=$(realpath "$3")
 WORK=${4:-$(mktemp -d /tmp/bdpgo_swarm_e2e.XXXXXX)}
@@ -23,8 +24,7 @@ fail() { echo "swarm_netns_test: FAIL: $*" >&2; exit 1; }
 
 cleanup() {
   for pid in "${pids[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
-  for h in 1 2 3 4 5 6; do ip netns del "$NS-h$h" 2>/dev/null || true; done
-  ip netns del "$NS-br" 2>/dev/null || true
+  netns_remove "$NS" 6
 }
 trap cleanup EXIT
 
@@ -34,23 +34,8 @@ command -v nft >/dev/null || fail "no nft (nftables)"
 mkdir -p "$WORK" && cd "$WORK"
 echo "swarm_netns_test: work in $WORK, LCM on $URL"
 
-# --- The network: bridge br0 (and br1 for the split) in $NS-br, a veth to each host. ---
-ip netns add "$NS-br" || fail "ip netns add failed: network namespaces are not available here"
-ip -n "$NS-br" link set lo up
-for b in br0 br1; do
-  ip -n "$NS-br" link add $b type bridge mcast_snooping 0 stp_state 0
-  ip -n "$NS-br" link set $b up
-done
-for h in 1 2 3 4 5 6; do
-  ip netns add "$NS-h$h"
-  ip -n "$NS-h$h" link set lo up
-  ip -n "$NS-h$h" link add eth0 type veth peer name vh$h
-  ip -n "$NS-h$h" link set vh$h netns "$NS-br"
-  ip -n "$NS-br" link set vh$h master br0 up
-  ip -n "$NS-h$h" addr add 10.77.0.$h/24 dev eth0
-  ip -n "$NS-h$h" link set eth0 up
-  ip -n "$NS-h$h" route add 224.0.0.0/4 dev eth0
-done
+# --- The network: six hosts (five robots and the intruder) on a bridge. ---
+netns_make "$NS" 6 || fail "ip netns add failed: network namespaces are not available here"
 host_of() { echo "$NS-h$(($1 + 1))"; }        # robot r lives in host r+1
 port_of() { echo "vh$(($1 + 1))"; }
 
@@ -80,9 +65,7 @@ for r in 2 3 4; do ip -n "$NS-br" link set "$(port_of $r)" master br1; done; say
 sleep 6
 for r in 2 3 4; do ip -n "$NS-br" link set "$(port_of $r)" master br0; done; merge=$(now); say "merged"
 sleep 4
-ip netns exec "$NS-br" nft add table bridge loss
-ip netns exec "$NS-br" nft add chain bridge loss c '{ type filter hook forward priority 0; }'
-ip netns exec "$NS-br" nft add rule bridge loss c numgen random mod 100 '<' 5 drop
+netns_loss "$NS" 5
 say "5 % random loss on every port"
 sleep 3
 cp out/r$KILLED/report.json killed_before.json   # what robot 4 held, ≤ 1 s old

@@ -104,6 +104,25 @@ TEST(ChunkingTest, MissingChunksAreAskedForAfterTheDelayThenGivenUp) {
   EXPECT_EQ(reassembler.pending_messages(), 0u);
 }
 
+TEST(ChunkingTest, WithTheLastChunkInTheGapsAreAskedForAtOnce) {
+  const auto message = Message(6500);
+  const auto chunks = SplitIntoChunks(message, 1300);  // 5 chunks
+  Reassembler reassembler{ReassemblyOptions{}};
+  const MessageKey key{1, 0, 5, 9};
+  for (std::uint32_t i : {0u, 2u, 4u}) {
+    ASSERT_TRUE(reassembler.Add(key, ChunkOf(chunks, i, message.size()), 0.0).ok());
+  }
+  const std::vector<Nack> nacks = reassembler.DueNacks(0.001);
+  ASSERT_EQ(nacks.size(), 1u);
+  EXPECT_EQ(nacks[0].missing, (std::vector<std::uint32_t>{1, 3}));
+  EXPECT_TRUE(reassembler.DueNacks(0.05).empty());  // then the answer gets its delay
+  ASSERT_TRUE(reassembler.Add(key, ChunkOf(chunks, 3, message.size()), 0.06).ok());
+  // Chunk 3 was the last asked for, and 1 is still missing: lost again.
+  const std::vector<Nack> again = reassembler.DueNacks(0.061);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].missing, (std::vector<std::uint32_t>{1}));
+}
+
 TEST(ChunkingTest, InconsistentChunksAndOversizedMessagesAreRejected) {
   const auto message = Message(5000);
   const auto chunks = SplitIntoChunks(message, 1300);

@@ -66,8 +66,9 @@ class Reassembler {
   Result<std::optional<std::vector<std::uint8_t>>> Add(const MessageKey& key,
                                                        const Chunk& chunk,
                                                        double now);
-  // The NACKs due at `now`, one per unfinished message silent for nack_delay_s; drops the
-  // messages past give_up_s or max_nack_rounds.
+  // The NACKs due at `now`, one per unfinished message silent for nack_delay_s (or whose last
+  // chunk, or the last one a NACK asked for, came); drops the messages past give_up_s or
+  // max_nack_rounds.
   std::vector<Nack> DueNacks(double now);
 
   [[nodiscard]] const ReassemblyStatistics& statistics() const { return statistics_; }
@@ -83,6 +84,7 @@ class Reassembler {
     double started = 0.0;
     double last_activity = 0.0;
     int nack_rounds = 0;
+    std::uint32_t last_asked = 0;  // the last chunk of the message, then of the last NACK
   };
   Status Check(const Chunk& chunk, const Pending* pending) const;
   void Forget(std::map<MessageKey, Pending>::iterator it);
