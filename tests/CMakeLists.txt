@@ -42,7 +42,8 @@ bdpgo_configure_target(swarm_e2e_check)
 add_test(NAME SwarmAcrossNetworkNamespaces
          COMMAND ${PROJECT_SOURCE_DIR}/tests/endtoend/swarm_netns_test.sh $<TARGET_FILE:bdpgo>
                  $<TARGET_FILE:swarm_intruder> $<TARGET_FILE:swarm_e2e_check>)
-set_tests_properties(SwarmAcrossNetworkNamespaces PROPERTIES TIMEOUT 400)
+# Alone: its agents keep 0.5 s peer timeouts, which a loaded machine could stretch.
+set_tests_properties(SwarmAcrossNetworkNamespaces PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
 bdpgo_add_test(sim_test
   SOURCES sim/scenario_io_test.cpp sim/scenario_test.cpp sim/sim_network_test.cpp
           sim/swarm_simulation_test.cpp
