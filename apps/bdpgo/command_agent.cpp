@@ -18,6 +18,7 @@
 #include "agent_state.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "link_options.hpp"
 
 namespace bdpgo::cli {
 namespace {
@@ -30,10 +31,8 @@ struct AgentCommandOptions {
   RobotId id = 0;
   std::size_t robots = 10;
   int dimension = 3;
-  std::string url = "udpm://239.255.76.67:7667?ttl=1";
-  std::string channel_prefix = "BDPGO_";
+  LinkCliOptions link;
   std::size_t chunk_bytes = 1300;
-  std::string swarm_key;
   std::string out;
   double peer_timeout_s = swarm::MembershipOptions{}.peer_timeout_s;
   double heartbeat_period_s = swarm::AgentOptions{}.heartbeat_period_s;
@@ -82,18 +81,10 @@ class FrontEndFeed {
 };
 
 Result<net_lcm::LinkOptions> LinkOptionsOf(const AgentCommandOptions& o) {
-  net_lcm::LinkOptions link;
-  link.url = o.url;
-  link.robot = o.id;
-  link.swarm_size = o.robots;
-  link.channel_prefix = o.channel_prefix;
-  link.chunk_bytes = o.chunk_bytes;
-  if (!o.swarm_key.empty()) {
-    Result<net_lcm::SwarmKey> key = net_lcm::SwarmKey::Load(o.swarm_key);
-    if (!key.ok()) return key.status();
-    link.key = *key;
-  }
-  BDPGO_RETURN_IF_ERROR(link.Validate());
+  Result<net_lcm::LinkOptions> link = MakeLinkOptions(o.link, o.id, o.robots, net_lcm::kAgentRole);
+  if (!link.ok()) return link.status();
+  link->chunk_bytes = o.chunk_bytes;
+  BDPGO_RETURN_IF_ERROR(link->Validate());
   return link;
 }
 
@@ -128,13 +119,13 @@ int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
         "robot {}: NO --swarm-key: the swarm is open, anyone on {} can send keyframes "
         "and partitions",
         options.id,
-        options.url);
+        options.link.url);
   }
   spdlog::info("robot {} of {} ({}D) on {} (incarnation {})",
                options.id,
                options.robots,
                D,
-               options.url,
+               options.link.url,
                incarnation);
   std::signal(SIGTERM, RequestStop);
   std::signal(SIGINT, RequestStop);
@@ -218,15 +209,9 @@ void AddAgentCommand(CLI::App* app, int* exit_code) {
   command->add_option("--dimension", options->dimension, "2 or 3: the poses of the swarm")
       ->check(CLI::IsMember({2, 3}))
       ->capture_default_str();
-  command->add_option("--url", options->url, "LCM URL of the swarm's multicast group")
-      ->capture_default_str();
-  command->add_option("--swarm-key",
-                      options->swarm_key,
-                      "File with the swarm's shared secret: every packet is signed and checked");
+  AddLinkOptions(command, &options->link);
   command->add_option(
       "--out", options->out, "Folder for report.json, and graph.g2o and partition.csv at exit");
-  command->add_option("--channel-prefix", options->channel_prefix, "Prefix of the LCM channels")
-      ->capture_default_str();
   command->add_option("--chunk-bytes", options->chunk_bytes, "Payload bytes per datagram")
       ->capture_default_str();
   command

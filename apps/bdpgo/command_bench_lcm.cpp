@@ -73,7 +73,8 @@ int RunSender(const BenchLcmOptions& options) {
   }
   const net_lcm::LinkStatistics s = (*link)->statistics();
   if (options.common.json) {
-    PrintJson({{"role", "send"}, {"packets_sent", s.packets_sent}, {"chunks_resent", s.chunks_resent}});
+    PrintJson(
+        {{"role", "send"}, {"packets_sent", s.packets_sent}, {"chunks_resent", s.chunks_resent}});
   } else {
     fmt::print("sent {} packets, {} chunks again after NACKs\n", s.packets_sent, s.chunks_resent);
   }
@@ -121,21 +122,32 @@ int RunReceiver(const BenchLcmOptions& options) {
   if (!options.csv.empty()) {
     std::ofstream csv(options.csv, std::ios::app);
     for (const nlohmann::json& r : rows) {
-      csv << fmt::format("{},{},{},{},{:.3f},{:.3f},{:.3f},{}\n", options.label,
-                         r["bytes"].get<std::size_t>(), r["sent"].get<int>(),
-                         r["received"].get<std::size_t>(), r["p50_ms"].get<double>(),
-                         r["p90_ms"].get<double>(), r["max_ms"].get<double>(), s.nacks_sent);
+      csv << fmt::format("{},{},{},{},{:.3f},{:.3f},{:.3f},{}\n",
+                         options.label,
+                         r["bytes"].get<std::size_t>(),
+                         r["sent"].get<int>(),
+                         r["received"].get<std::size_t>(),
+                         r["p50_ms"].get<double>(),
+                         r["p90_ms"].get<double>(),
+                         r["max_ms"].get<double>(),
+                         s.nacks_sent);
     }
     if (!csv) return ReportError(Status::IoError(fmt::format("{}: cannot write", options.csv)));
   }
   if (options.common.json) {
-    PrintJson({{"role", "receive"}, {"sizes", rows}, {"nacks_sent", s.nacks_sent},
-               {"messages_abandoned", s.messages_abandoned}, {"ended", ended}});
+    PrintJson({{"role", "receive"},
+               {"sizes", rows},
+               {"nacks_sent", s.nacks_sent},
+               {"messages_abandoned", s.messages_abandoned},
+               {"ended", ended}});
   } else {
     for (const nlohmann::json& r : rows) {
       fmt::print("{:>8} B: {}/{} arrived, p50 {:.2f} ms, p90 {:.2f} ms, max {:.2f} ms\n",
-                 r["bytes"].get<std::size_t>(), r["received"].get<std::size_t>(),
-                 r["sent"].get<int>(), r["p50_ms"].get<double>(), r["p90_ms"].get<double>(),
+                 r["bytes"].get<std::size_t>(),
+                 r["received"].get<std::size_t>(),
+                 r["sent"].get<int>(),
+                 r["p50_ms"].get<double>(),
+                 r["p90_ms"].get<double>(),
                  r["max_ms"].get<double>());
     }
     fmt::print("{} NACKs sent, {} messages abandoned\n", s.nacks_sent, s.messages_abandoned);

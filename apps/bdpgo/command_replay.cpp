@@ -15,6 +15,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "link_options.hpp"
 #include "partitioner_options.hpp"
 
 namespace bdpgo::cli {
@@ -25,9 +26,7 @@ struct ReplayCommandOptions {
   RobotId robot = 0;
   int robots = 10;
   std::uint64_t seed = 1;
-  std::string url = "udpm://239.255.76.67:7667?ttl=1";
-  std::string channel_prefix = "BDPGO_";
-  std::string swarm_key;
+  LinkCliOptions link;
   double speed = 1.0;
   double resend_s = 1.0;          // silence on acknowledgements before resending
   double agent_timeout_s = 30.0;  // no heartbeat from the agent this long: give up
@@ -91,7 +90,7 @@ class Replay {
         return Status::FailedPrecondition(fmt::format(
             "no heartbeat from robot {}'s agent on {} for {:.0f} s ({} of {} keyframes taken)",
             options_.robot,
-            options_.url,
+            options_.link.url,
             options_.agent_timeout_s,
             acked_.keyframes,
             events_.size()));
@@ -151,19 +150,14 @@ int RunReplay(ReplayCommandOptions options) {
   loading.incremental.num_parts = static_cast<std::size_t>(options.robots);
   Result<sim::AnyScenario> scenario = LoadScenario(options.path, options.read, &loading);
   if (!scenario.ok()) return ReportError(scenario.status());
-  net_lcm::LinkOptions link_options;
-  link_options.url = options.url;
-  link_options.robot = options.robot;
-  link_options.role = net_lcm::kFrontEndRole;
-  link_options.swarm_size = static_cast<std::size_t>(options.robots);
-  link_options.channel_prefix = options.channel_prefix;
-  link_options.kinds = {net_lcm::WireKind::kHeartbeat};
-  if (!options.swarm_key.empty()) {
-    Result<net_lcm::SwarmKey> key = net_lcm::SwarmKey::Load(options.swarm_key);
-    if (!key.ok()) return ReportError(key.status());
-    link_options.key = *key;
-  }
-  Result<std::unique_ptr<net_lcm::LcmLink>> link = net_lcm::LcmLink::Create(link_options);
+  Result<net_lcm::LinkOptions> link_options =
+      MakeLinkOptions(options.link,
+                      options.robot,
+                      static_cast<std::size_t>(options.robots),
+                      net_lcm::kFrontEndRole);
+  if (!link_options.ok()) return ReportError(link_options.status());
+  link_options->kinds = {net_lcm::WireKind::kHeartbeat};
+  Result<std::unique_ptr<net_lcm::LcmLink>> link = net_lcm::LcmLink::Create(*link_options);
   if (!link.ok()) return ReportError(link.status());
   const auto run = [&](const auto& sc) {
     Replay replay(sc, options, **link);
@@ -192,11 +186,7 @@ void AddReplayCommand(CLI::App* app, int* exit_code) {
   command->add_option("--robot", options->robot, "The robot whose keyframes to replay")->required();
   command->add_option("--robots", options->robots, "Robots of the swarm")->capture_default_str();
   command->add_option("--seed", options->seed, "Seed of the scenario")->capture_default_str();
-  command->add_option("--url", options->url, "LCM URL of the swarm's multicast group")
-      ->capture_default_str();
-  command->add_option("--swarm-key", options->swarm_key, "File with the swarm's shared secret");
-  command->add_option("--channel-prefix", options->channel_prefix, "Prefix of the LCM channels")
-      ->capture_default_str();
+  AddLinkOptions(command, &options->link);
   command->add_option("--speed", options->speed, "Scenario seconds per wall-clock second")
       ->capture_default_str();
   command
