@@ -65,6 +65,10 @@ add_test(NAME NetLcmLinkInPrivateNetns
          COMMAND ${PROJECT_SOURCE_DIR}/tests/net_lcm/in_private_netns.sh
                  $<TARGET_FILE:net_lcm_link_test>)
 set_tests_properties(NetLcmLinkInPrivateNetns PROPERTIES TIMEOUT 120)
+add_test(NAME AgentWritesItsStateOnSigterm
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/net_lcm/in_private_netns.sh
+                 ${PROJECT_SOURCE_DIR}/tests/endtoend/agent_signal_test.sh $<TARGET_FILE:bdpgo>)
+set_tests_properties(AgentWritesItsStateOnSigterm PROPERTIES TIMEOUT 120)
 
 # The Agent must know nothing of the middleware (only net_lcm links LCM).
 function(bdpgo_collect_link_libraries target out)

@@ -1,5 +1,5 @@
 // The LCM options of the processes that join a swarm's group (`bdpgo agent`, `bdpgo replay`):
-// --url, --swarm-key and --channel-prefix, and the link options they make.
+// --url, --port, --ttl, --swarm-key and --channel-prefix, and the link options they make.
 #pragma once
 
 #include <string>
@@ -14,6 +14,8 @@ struct LinkCliOptions {
   std::string url = "udpm://239.255.76.67:7667?ttl=1";
   std::string swarm_key;  // a file; empty: an open swarm
   std::string channel_prefix = "BDPGO_";
+  int port = 0;  // replaces the URL's port
+  int ttl = -1;  // replaces the URL's ttl
 };
 
 void AddLinkOptions(CLI::App* command, LinkCliOptions* options);

@@ -50,6 +50,34 @@ std::string WithReceiveBuffer(const std::string& url) {
   return url + (url.find('?') == std::string::npos ? "?" : "&") + "recv_buf_size=4194304";
 }
 
+Result<std::string> WithPortAndTtl(const std::string& url, int port, int ttl) {
+  const std::regex udpm(R"(udpm://([^:?]+)(:([0-9]+))?(\?(.*))?)");
+  std::smatch parts;
+  if (!std::regex_match(url, parts, udpm))
+    return Status::InvalidArgument(fmt::format("--url {}: not udpm://GROUP[:PORT][?OPTIONS]", url));
+  if (port < 0 || port > 65535)
+    return Status::InvalidArgument(fmt::format("--port {}: not a port", port));
+  if (ttl < -1 || ttl > 255)
+    return Status::InvalidArgument(fmt::format("--ttl {}: must be in 0…255", ttl));
+  std::string result = "udpm://" + parts[1].str();
+  if (port > 0) {
+    result += ":" + std::to_string(port);
+  } else if (parts[3].matched) {
+    result += ":" + parts[3].str();
+  }
+  std::vector<std::string> options;
+  const std::string query = parts[5].str();
+  for (std::size_t start = 0; start < query.size();) {
+    const std::size_t end = std::min(query.find('&', start), query.size());
+    const std::string option = query.substr(start, end - start);
+    if (!option.empty() && !(ttl >= 0 && option.rfind("ttl=", 0) == 0)) options.push_back(option);
+    start = end + 1;
+  }
+  if (ttl >= 0) options.insert(options.begin(), "ttl=" + std::to_string(ttl));
+  for (std::size_t i = 0; i < options.size(); ++i) result += (i == 0 ? "?" : "&") + options[i];
+  return result;
+}
+
 Status LinkOptions::Validate() const {
   if (url.empty()) return Status::InvalidArgument("--url: empty");
   if (swarm_size < 1 || swarm_size > KeyframeId::kMaxRobot + 1)

@@ -236,6 +236,13 @@ TEST(LcmLinkTest, BadOptionsAreNamed) {
             "udpm://239.255.76.67:7667?ttl=1&recv_buf_size=4194304");
   EXPECT_EQ(WithReceiveBuffer("udpm://239.255.76.67:7667"),
             "udpm://239.255.76.67:7667?recv_buf_size=4194304");
+  EXPECT_EQ(*WithPortAndTtl("udpm://239.255.76.67:7667?ttl=0&recv_buf_size=9", 7700, 1),
+            "udpm://239.255.76.67:7700?ttl=1&recv_buf_size=9");
+  EXPECT_EQ(*WithPortAndTtl("udpm://239.255.76.67", 0, 2), "udpm://239.255.76.67?ttl=2");
+  EXPECT_EQ(*WithPortAndTtl("udpm://239.255.76.67:7667?ttl=1", 0, -1),
+            "udpm://239.255.76.67:7667?ttl=1");
+  EXPECT_FALSE(WithPortAndTtl("memq://", 7700, 1).ok());
+  EXPECT_FALSE(WithPortAndTtl("udpm://239.255.76.67", 70000, 1).ok());
 }
 
 TEST(LcmTransportTest, AgentsGetMessagesAndOnlyTheirOwnFrontEndsKeyframes) {

@@ -107,4 +107,8 @@ class LcmLink {
 // Adds recv_buf_size=4194304 to an LCM UDP multicast URL without one.
 std::string WithReceiveBuffer(const std::string& url);
 
+// The udpm URL with its port and ttl replaced (port 0, ttl −1: left as they are); an error for
+// a URL that is not udpm://GROUP[:PORT][?…] or values out of range.
+Result<std::string> WithPortAndTtl(const std::string& url, int port, int ttl);
+
 }  // namespace bdpgo::net_lcm
