@@ -34,8 +34,15 @@ Status Reassembler::Check(const Chunk& chunk, const Pending* pending) const {
                                                chunk.message_size,
                                                options_.max_message_bytes));
   }
-  if (chunk.data.size() > chunk.message_size || chunk.count > chunk.message_size + 1)
+  if (chunk.data.size() > chunk.message_size)
     return Status::InvalidArgument("a chunk larger than its message");
+  if (chunk.count > chunk.message_size / kMinChunkBytes + 1) {
+    return Status::InvalidArgument(
+        fmt::format("{} chunks for {} bytes: chunks hold {} bytes at least",
+                    chunk.count,
+                    chunk.message_size,
+                    kMinChunkBytes));
+  }
   if (pending &&
       (pending->chunks.size() != chunk.count || pending->message_size != chunk.message_size))
     return Status::InvalidArgument("a chunk whose count or size differs from its message's");

@@ -90,9 +90,10 @@ Status LinkOptions::Validate() const {
   if (!std::regex_match(channel_prefix, std::regex("[A-Za-z0-9_]+")))
     return Status::InvalidArgument(
         fmt::format("--channel-prefix {}: letters, digits and underscores only", channel_prefix));
-  if (chunk_bytes < 64 || chunk_bytes > 60000)
+  if (chunk_bytes < kMinChunkBytes || chunk_bytes > 60000) {
     return Status::InvalidArgument(
-        fmt::format("--chunk-bytes {}: must be in 64…60000", chunk_bytes));
+        fmt::format("--chunk-bytes {}: must be in {}…60000", chunk_bytes, kMinChunkBytes));
+  }
   if (queue_capacity < 1) return Status::InvalidArgument("LCM queue capacity: must be ≥ 1");
   if (!(send_loss >= 0.0 && send_loss < 1.0))
     return Status::InvalidArgument(fmt::format("send loss {}: must be in [0, 1)", send_loss));

@@ -141,7 +141,10 @@ TEST(ChunkingTest, InconsistentChunksAndOversizedMessagesAreRejected) {
   // Pending memory is bounded: a third unfinished 3000-byte message does not fit in 8000.
   ASSERT_TRUE(reassembler.Add({1, 0, 1, 4}, ChunkOf(parts, 0, small.size()), 0.0).ok());
   EXPECT_FALSE(reassembler.Add({1, 0, 1, 5}, ChunkOf(parts, 0, small.size()), 0.0).ok());
-  EXPECT_EQ(reassembler.statistics().rejected, 4u);
+  // A claim of a million chunks for a megabyte would allocate a million buffers: refused.
+  Chunk many{0, 1000000, 1000000, parts[0]};
+  EXPECT_FALSE(reassembler.Add({1, 0, 1, 6}, many, 0.0).ok());
+  EXPECT_EQ(reassembler.statistics().rejected, 5u);
 }
 
 TEST(ChunkingTest, OutboxKeepsRecentMessagesWithinItsBytes) {

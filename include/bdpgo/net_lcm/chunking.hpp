@@ -20,6 +20,10 @@
 
 namespace bdpgo::net_lcm {
 
+// Senders chunk at no less than this (LinkOptions checks it), so a message of n bytes has at
+// most n / kMinChunkBytes + 1 chunks: a receiver refuses claims of more before allocating.
+inline constexpr std::size_t kMinChunkBytes = 64;
+
 // The chunks of `message`, each at most `chunk_bytes` long (one empty chunk for an empty message).
 std::vector<std::span<const std::uint8_t>> SplitIntoChunks(std::span<const std::uint8_t> message,
                                                            std::size_t chunk_bytes);
