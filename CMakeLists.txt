@@ -31,6 +31,25 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)
+add_subdirectory(examples)
+
+# The package: `cmake --install` puts the headers, the static libraries, the bdpgo program and
+# bdpgoConfig.cmake (find_package(bdpgo) → bdpgo::core … bdpgo::net_lcm) under the prefix.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+get_property(bdpgo_modules GLOBAL PROPERTY BDPGO_MODULES)
+set(bdpgo_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/bdpgo)
+install(TARGETS ${bdpgo_modules} EXPORT bdpgoTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bdpgo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/bdpgo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT bdpgoTargets NAMESPACE bdpgo:: DESTINATION ${bdpgo_cmake_dir})
+configure_package_config_file(cmake/bdpgoConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/bdpgoConfig.cmake INSTALL_DESTINATION ${bdpgo_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/bdpgoConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/bdpgoConfig.cmake ${PROJECT_BINARY_DIR}/bdpgoConfigVersion.cmake
+              cmake/FindMETIS.cmake cmake/FindSCOTCH.cmake
+        DESTINATION ${bdpgo_cmake_dir})
 
 if(BDPGO_BUILD_TESTS)
   enable_testing()

@@ -18,6 +18,9 @@ function(bdpgo_add_module name)
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(bdpgo_${name} PUBLIC ${ARG_DEPS})
   target_compile_features(bdpgo_${name} PUBLIC cxx_std_20)
+  # Installed as bdpgo::<name> too (the top-level CMakeLists.txt exports the set).
+  set_target_properties(bdpgo_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY BDPGO_MODULES bdpgo_${name})
   bdpgo_configure_target(bdpgo_${name})
 endfunction()
 

@@ -102,3 +102,14 @@ add_test(NAME SwarmLinksNoMiddleware
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:bdpgo_swarm>
                  "-DDEPENDENCIES=${swarm_dependencies}"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_no_middleware.cmake)
+
+# The installed package: find_package(bdpgo) from a fresh prefix builds and runs two examples.
+set(example_flags "")
+if(BDPGO_ENABLE_ASAN)
+  set(example_flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined"
+                    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
+add_test(NAME InstalledPackageBuildsTheExamples
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/package/installed_package_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${example_flags})
+set_tests_properties(InstalledPackageBuildsTheExamples PROPERTIES TIMEOUT 600)
