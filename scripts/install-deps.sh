@@ -9,7 +9,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmetis-dev libscotch-dev liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
-  iproute2 nftables
+  iproute2 nftables librsvg2-bin
   clang-format
 )
 

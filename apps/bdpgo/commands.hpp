@@ -15,6 +15,7 @@ void AddPartitionCommand(CLI::App* app, int* exit_code);
 void AddScenarioCommand(CLI::App* app, int* exit_code);
 void AddSimulateCommand(CLI::App* app, int* exit_code);
 void AddAgentCommand(CLI::App* app, int* exit_code);
+void AddPlotCommand(CLI::App* app, int* exit_code);
 void AddReplayCommand(CLI::App* app, int* exit_code);
 // Registers `partition` under the `bench` command.
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   bdpgo::cli::AddScenarioCommand(&app, &exit_code);
   bdpgo::cli::AddSimulateCommand(&app, &exit_code);
   bdpgo::cli::AddAgentCommand(&app, &exit_code);
+  bdpgo::cli::AddPlotCommand(&app, &exit_code);
   bdpgo::cli::AddReplayCommand(&app, &exit_code);
   bdpgo::cli::AddPartitionCommand(&app, &exit_code);
   bdpgo::cli::AddDemoCommand(&app, &exit_code);

@@ -61,13 +61,14 @@ Pose<2> Truth(RobotId r, int k) {
                  bdpgo::Vector<2>(x[leg], y[leg] + 2.0 * r));
 }
 
-double RmsError(const std::vector<std::unique_ptr<bdpgo::swarm::Agent<2>>>& agents, bool after,
+double RmsError(const std::vector<std::unique_ptr<bdpgo::swarm::Agent<2>>>& agents,
+                bool after,
                 const std::vector<std::vector<Pose<2>>>& front_end) {
   double sum = 0.0;
   for (RobotId r = 0; r < kRobots; ++r) {
     for (int k = 0; k < kKeyframes; ++k) {
-      const Pose<2> estimate = after ? *agents[0]->store().Estimate(KeyframeId(r, k))
-                                     : front_end[r][k];
+      const Pose<2> estimate =
+          after ? *agents[0]->store().Estimate(KeyframeId(r, k)) : front_end[r][k];
       sum += (estimate.translation() - Truth(r, k).translation()).squaredNorm();
     }
   }

@@ -28,8 +28,8 @@ int Partition(const bdpgo::PoseGraph<D>& graph, std::size_t parts) {
     const auto robot = static_cast<bdpgo::RobotId>((v / 20) % parts);
     partitioner.AddKeyframe(robot, earlier[v]);
   }
-  const bdpgo::partition::PartitionMetrics metrics = bdpgo::partition::ComputeMetrics(
-      partitioner.CurrentAdjacency(), partitioner.partition());
+  const bdpgo::partition::PartitionMetrics metrics =
+      bdpgo::partition::ComputeMetrics(partitioner.CurrentAdjacency(), partitioner.partition());
   std::cout << graph.num_vertices() << " vertices in " << metrics.parts_in_use << " parts: "
             << "largest " << metrics.largest_part << ", smallest " << metrics.smallest_part
             << ", imbalance " << metrics.imbalance << ", cut " << metrics.cut << ", volume "

@@ -26,8 +26,8 @@ int Solve(const bdpgo::PoseGraph<D>& graph, std::size_t robots) {
   const bdpgo::solver::Summary& s = result->summary;
   // DGS minimizes the chordal cost (docs/costs.md); bdpgo solve --solver central refines χ².
   std::cout << robots << " robots, " << s.iterations << " DGS sweeps: chordal cost "
-            << s.input.chordal << " -> " << s.final.chordal << ", critical path "
-            << 1e3 * s.time_s << " ms\n";
+            << s.input.chordal << " -> " << s.final.chordal << ", critical path " << 1e3 * s.time_s
+            << " ms\n";
   return 0;
 }
 

@@ -460,5 +460,29 @@ TEST_F(CliTest, AgentAndReplayNameBadOptionsBeforeJoiningTheSwarm) {
   EXPECT_NE(speed.err.find("--speed"), std::string::npos) << speed.err;
 }
 
+TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 200 -o " + graph).exit_code, 0);
+  const std::string svg = (dir_ / "city.svg").string();
+  const CliRun run = Run("plot " + graph + " --robots 4 -o " + svg);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string text = ReadAll(svg);
+  EXPECT_EQ(text.rfind("<svg", 0), 0u);
+  EXPECT_NE(text.find(">baseline<"), std::string::npos);
+  EXPECT_NE(text.find(">proposed<"), std::string::npos);
+  EXPECT_NE(text.find(">robot 3<"), std::string::npos);
+  std::size_t circles = 0;
+  for (std::size_t at = text.find("<circle"); at != std::string::npos;
+       at = text.find("<circle", at + 1))
+    ++circles;
+  EXPECT_EQ(circles, 2u * 200u);  // every keyframe, in each panel
+  const std::string png = (dir_ / "city.png").string();
+  ASSERT_EQ(Run("plot " + graph + " --robots 4 --method proposed -o " + png).exit_code, 0);
+  EXPECT_EQ(ReadAll(png).substr(1, 3), "PNG");
+  const CliRun bad = Run("plot " + graph + " --robots 4 -o " + (dir_ / "city.pdf").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find(".svg or .png"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace bdpgo

@@ -1,0 +1,183 @@
+// `bdpgo plot`: the final partition of a swarm scenario, drawn as the pose graph coloured by part
+// in the style of the paper's Fig. 3, with Baseline and Proposed side by side by default. 2D
+// graphs are drawn top-down; 3D ones in an axonometric projection. Positions are the chordal
+// initialization of the graph (close to its optimum), so the shape is readable even when the
+// dataset's initial values drift.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <bdpgo/partition/metrics.hpp>
+#include <bdpgo/solver/chordal_initialization.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "partitioner_options.hpp"
+#include "scenario_replay.hpp"
+#include "svg.hpp"
+
+namespace bdpgo::cli {
+namespace {
+
+struct PlotOptions {
+  std::string path;
+  std::string method = "both";
+  std::string output;
+  PartitionerOptions partitioner;
+  io::ReadOptions read;
+};
+
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// Top-down for 2D; for 3D, turned 30° about z and tilted 30° towards the viewer.
+template <int D>
+Point Project(const Pose<D>& pose) {
+  const auto& t = pose.translation();
+  if constexpr (D == 2) {
+    return {t.x(), t.y()};
+  } else {
+    const double a = M_PI / 6.0;
+    const double e = M_PI / 6.0;
+    const double u = t.x() * std::cos(a) - t.y() * std::sin(a);
+    const double depth = t.x() * std::sin(a) + t.y() * std::cos(a);
+    return {u, depth * std::sin(e) + t.z() * std::cos(e)};
+  }
+}
+
+struct PanelData {
+  std::string title;
+  std::vector<partition::PartId> labels;  // by scenario vertex
+  partition::PartitionMetrics metrics;
+};
+
+template <int D>
+PanelData PartitionWith(const sim::Scenario<D>& scenario, partition::IncrementalOptions options,
+                        partition::PartitionMethod method) {
+  options.method = method;
+  ScenarioReplay<D> replay(scenario, options);
+  while (!replay.Done()) replay.Step();
+  PanelData panel;
+  panel.title = partition::ToString(method);
+  panel.labels = replay.LabelsByScenarioVertex();
+  panel.metrics = partition::ComputeMetrics(replay.partitioner().CurrentAdjacency(),
+                                            replay.partitioner().partition());
+  return panel;
+}
+
+template <int D>
+void DrawPanel(Svg* svg, const Panel& panel, const sim::Scenario<D>& scenario,
+               const std::vector<Point>& points, const PanelData& data) {
+  for (const Edge<D>& e : scenario.graph.edges()) {
+    const bool cut = data.labels[e.from] != data.labels[e.to];
+    svg->Line(panel.X(points[e.from].x), panel.Y(points[e.from].y), panel.X(points[e.to].x),
+              panel.Y(points[e.to].y), cut ? "#000000" : "#999999", cut ? 0.6 : 0.4,
+              cut ? 0.5 : 0.35);
+  }
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    svg->Circle(panel.X(points[v].x), panel.Y(points[v].y), 1.8, PartColour(data.labels[v]));
+  }
+}
+
+template <int D>
+Status Plot(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+  Result<std::vector<Pose<D>>> chordal = solver::ChordalInitialization(scenario.graph);
+  const std::vector<Pose<D>> poses = chordal.ok() ? *chordal : scenario.graph.Poses();
+  std::vector<Point> points;
+  Point lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  Point hi{-lo.x, -lo.y};
+  for (const Pose<D>& pose : poses) {
+    const Point p = Project(pose);
+    points.push_back(p);
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  std::vector<partition::PartitionMethod> methods;
+  if (options.method == "both") {
+    methods = {partition::PartitionMethod::kBaseline, partition::PartitionMethod::kProposed};
+  } else {
+    partition::PartitionMethod method{};
+    const bool known = partition::FromString(options.method, &method);
+    BDPGO_ASSERT(known, "the parser checks the choices");
+    methods = {method};
+  }
+  constexpr double kPanel = 420.0;
+  constexpr double kMargin = 60.0;
+  const std::size_t robots = options.partitioner.incremental.num_parts;
+  const double legend_rows = std::ceil(static_cast<double>(robots) / 10.0);
+  const double width = kMargin + static_cast<double>(methods.size()) * (kPanel + kMargin);
+  Svg svg(width, 110.0 + kPanel + 40.0 + 18.0 * legend_rows);
+  svg.Text(width / 2, 24,
+           fmt::format("{}: {} keyframes, {} robots — final partition", 
+                       std::filesystem::path(options.path).filename().string(),
+                       scenario.graph.num_vertices(), robots),
+           15, "middle", true);
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const PanelData data = PartitionWith(scenario, options.partitioner.incremental, methods[m]);
+    const double left = kMargin + static_cast<double>(m) * (kPanel + kMargin);
+    const Panel panel(left, 80, kPanel, kPanel, lo.x, hi.x, lo.y, hi.y);
+    svg.Text(left + kPanel / 2, 50, data.title, 13, "middle", true);
+    svg.Text(left + kPanel / 2, 68,
+             fmt::format("imbalance {:.2f}, cut {:.3f}, volume {:.3f}", data.metrics.imbalance,
+                         data.metrics.cut, data.metrics.volume),
+             11, "middle");
+    DrawPanel(&svg, panel, scenario, points, data);
+    panel.Axes(&svg, D == 2 ? "x (m)" : "projected x (m)", D == 2 ? "y (m)" : "projected z (m)");
+  }
+  const double legend_top = 80 + kPanel + 52;
+  for (std::size_t r = 0; r < robots; ++r) {
+    const double x = kMargin + static_cast<double>(r % 10) * 70.0;
+    const double y = legend_top + 18.0 * static_cast<double>(r / 10);
+    svg.Rect(x, y - 9, 10, 10, PartColour(r));
+    svg.Text(x + 14, y, fmt::format("robot {}", r), 11);
+  }
+  svg.Text(kMargin + 10 * 70.0, legend_top, "black: cut edges", 11);
+  return svg.Write(options.output);
+}
+
+int RunPlot(PlotOptions options) {
+  if (options.method != "both") {
+    partition::PartitionMethod method{};
+    if (!partition::FromString(options.method, &method)) {
+      return ReportError(Status::InvalidArgument(fmt::format("--method {}", options.method)));
+    }
+    options.partitioner.incremental.method = method;
+  }
+  if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
+    return ReportError(s);
+  Result<sim::AnyScenario> scenario = LoadScenario(options.path, options.read, &options.partitioner);
+  if (!scenario.ok()) return ReportError(scenario.status());
+  const Status s = std::visit([&](const auto& sc) { return Plot(sc, options); }, *scenario);
+  if (!s.ok()) return ReportError(s);
+  fmt::print("wrote {}\n", options.output);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddPlotCommand(CLI::App* app, int* exit_code) {
+  auto options = std::make_shared<PlotOptions>();
+  CLI::App* command = app->add_subcommand(
+      "plot",
+      "Draw the final partition of a swarm scenario, coloured by robot (the paper's Fig. 3)\n"
+      "  e.g. bdpgo plot ../shared/datasets/torus3D.g2o --robots 10 -o torus.svg\n"
+      "       bdpgo plot intel.g2o --method proposed -o intel.png");
+  command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
+      ->required();
+  std::vector<std::string> methods = partition::PartitionMethodNames();
+  methods.push_back("both");
+  command->add_option("--method", options->method, "A partition method, or both (Baseline, Proposed)")
+      ->check(CLI::IsMember(methods))
+      ->capture_default_str();
+  command->add_option("-o,--output", options->output, "OUT.svg, or OUT.png (rsvg-convert)")
+      ->required();
+  AddPartitionerOptions(command, &options->partitioner);
+  command->callback([options, exit_code] { *exit_code = RunPlot(*options); });
+}
+
+}  // namespace bdpgo::cli
