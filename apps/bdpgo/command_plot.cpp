@@ -15,6 +15,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "partition_run.hpp"
 #include "partitioner_options.hpp"
 #include "scenario_replay.hpp"
 #include "svg.hpp"
@@ -24,6 +25,7 @@ namespace {
 
 struct PlotOptions {
   std::string path;
+  std::string kind = "partition";
   std::string method = "both";
   std::string output;
   PartitionerOptions partitioner;
@@ -57,7 +59,8 @@ struct PanelData {
 };
 
 template <int D>
-PanelData PartitionWith(const sim::Scenario<D>& scenario, partition::IncrementalOptions options,
+PanelData PartitionWith(const sim::Scenario<D>& scenario,
+                        partition::IncrementalOptions options,
                         partition::PartitionMethod method) {
   options.method = method;
   ScenarioReplay<D> replay(scenario, options);
@@ -71,12 +74,19 @@ PanelData PartitionWith(const sim::Scenario<D>& scenario, partition::Incremental
 }
 
 template <int D>
-void DrawPanel(Svg* svg, const Panel& panel, const sim::Scenario<D>& scenario,
-               const std::vector<Point>& points, const PanelData& data) {
+void DrawPanel(Svg* svg,
+               const Panel& panel,
+               const sim::Scenario<D>& scenario,
+               const std::vector<Point>& points,
+               const PanelData& data) {
   for (const Edge<D>& e : scenario.graph.edges()) {
     const bool cut = data.labels[e.from] != data.labels[e.to];
-    svg->Line(panel.X(points[e.from].x), panel.Y(points[e.from].y), panel.X(points[e.to].x),
-              panel.Y(points[e.to].y), cut ? "#000000" : "#999999", cut ? 0.6 : 0.4,
+    svg->Line(panel.X(points[e.from].x),
+              panel.Y(points[e.from].y),
+              panel.X(points[e.to].x),
+              panel.Y(points[e.to].y),
+              cut ? "#000000" : "#999999",
+              cut ? 0.6 : 0.4,
               cut ? 0.5 : 0.35);
   }
   for (std::size_t v = 0; v < points.size(); ++v) {
@@ -112,20 +122,28 @@ Status Plot(const sim::Scenario<D>& scenario, const PlotOptions& options) {
   const double legend_rows = std::ceil(static_cast<double>(robots) / 10.0);
   const double width = kMargin + static_cast<double>(methods.size()) * (kPanel + kMargin);
   Svg svg(width, 110.0 + kPanel + 40.0 + 18.0 * legend_rows);
-  svg.Text(width / 2, 24,
-           fmt::format("{}: {} keyframes, {} robots — final partition", 
+  svg.Text(width / 2,
+           24,
+           fmt::format("{}: {} keyframes, {} robots — final partition",
                        std::filesystem::path(options.path).filename().string(),
-                       scenario.graph.num_vertices(), robots),
-           15, "middle", true);
+                       scenario.graph.num_vertices(),
+                       robots),
+           15,
+           "middle",
+           true);
   for (std::size_t m = 0; m < methods.size(); ++m) {
     const PanelData data = PartitionWith(scenario, options.partitioner.incremental, methods[m]);
     const double left = kMargin + static_cast<double>(m) * (kPanel + kMargin);
     const Panel panel(left, 80, kPanel, kPanel, lo.x, hi.x, lo.y, hi.y);
     svg.Text(left + kPanel / 2, 50, data.title, 13, "middle", true);
-    svg.Text(left + kPanel / 2, 68,
-             fmt::format("imbalance {:.2f}, cut {:.3f}, volume {:.3f}", data.metrics.imbalance,
-                         data.metrics.cut, data.metrics.volume),
-             11, "middle");
+    svg.Text(left + kPanel / 2,
+             68,
+             fmt::format("imbalance {:.2f}, cut {:.3f}, volume {:.3f}",
+                         data.metrics.imbalance,
+                         data.metrics.cut,
+                         data.metrics.volume),
+             11,
+             "middle");
     DrawPanel(&svg, panel, scenario, points, data);
     panel.Axes(&svg, D == 2 ? "x (m)" : "projected x (m)", D == 2 ? "y (m)" : "projected z (m)");
   }
@@ -140,6 +158,67 @@ Status Plot(const sim::Scenario<D>& scenario, const PlotOptions& options) {
   return svg.Write(options.output);
 }
 
+// One chart of a partition metric over the run, a line per method.
+struct MetricChart {
+  const char* title;
+  double (*value)(const partition::PartitionMetrics&);
+};
+
+template <int D>
+Status PlotMetrics(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+  const std::vector<partition::PartitionMethod> methods = {partition::PartitionMethod::kBaseline,
+                                                           partition::PartitionMethod::kNoFennel,
+                                                           partition::PartitionMethod::kProposed};
+  std::vector<RunSummary> runs;
+  for (partition::PartitionMethod method : methods) {
+    partition::IncrementalOptions incremental = options.partitioner.incremental;
+    incremental.method = method;
+    runs.push_back(RunPartitionScenario(scenario, incremental));
+  }
+  const MetricChart charts[] = {
+      {"log10 imbalance",
+       [](const partition::PartitionMetrics& m) { return std::log10(std::max(m.imbalance, 1.0)); }},
+      {"cut", [](const partition::PartitionMetrics& m) { return m.cut; }},
+      {"volume", [](const partition::PartitionMetrics& m) { return m.volume; }}};
+  constexpr double kChart = 300.0;
+  constexpr double kMargin = 70.0;
+  const double width = kMargin + 3 * (kChart + kMargin);
+  Svg svg(width, 70 + kChart + 75);
+  svg.Text(width / 2,
+           24,
+           fmt::format("{}: partition metrics over the run, {} robots",
+                       std::filesystem::path(options.path).filename().string(),
+                       options.partitioner.incremental.num_parts),
+           15,
+           "middle",
+           true);
+  const double keyframes = static_cast<double>(scenario.graph.num_vertices());
+  for (std::size_t c = 0; c < 3; ++c) {
+    double top = 0.0;
+    for (const RunSummary& run : runs)
+      for (const TraceStep& step : run.trace) top = std::max(top, charts[c].value(step.metrics));
+    const double left = kMargin + static_cast<double>(c) * (kChart + kMargin);
+    const Panel panel(
+        left, 70, kChart, kChart, 0.0, keyframes, 0.0, top * 1.05 + 1e-9, Panel::Aspect::kFill);
+    svg.Text(left + kChart / 2, 60, charts[c].title, 13, "middle", true);
+    for (std::size_t m = 0; m < runs.size(); ++m) {
+      std::vector<std::pair<double, double>> line;
+      for (const TraceStep& step : runs[m].trace) {
+        line.emplace_back(panel.X(static_cast<double>(step.keyframes)),
+                          panel.Y(charts[c].value(step.metrics)));
+      }
+      svg.Polyline(line, PartColour(m), 1.5);
+    }
+    panel.Axes(&svg, "keyframes", charts[c].title);
+  }
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const double x = kMargin + static_cast<double>(m) * 120.0;
+    svg.Rect(x, 70 + kChart + 50, 14, 4, PartColour(m));
+    svg.Text(x + 18, 70 + kChart + 56, partition::ToString(methods[m]), 11);
+  }
+  return svg.Write(options.output);
+}
+
 int RunPlot(PlotOptions options) {
   if (options.method != "both") {
     partition::PartitionMethod method{};
@@ -150,9 +229,14 @@ int RunPlot(PlotOptions options) {
   }
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
-  Result<sim::AnyScenario> scenario = LoadScenario(options.path, options.read, &options.partitioner);
+  Result<sim::AnyScenario> scenario =
+      LoadScenario(options.path, options.read, &options.partitioner);
   if (!scenario.ok()) return ReportError(scenario.status());
-  const Status s = std::visit([&](const auto& sc) { return Plot(sc, options); }, *scenario);
+  const Status s = std::visit(
+      [&](const auto& sc) {
+        return options.kind == "metrics" ? PlotMetrics(sc, options) : Plot(sc, options);
+      },
+      *scenario);
   if (!s.ok()) return ReportError(s);
   fmt::print("wrote {}\n", options.output);
   return kExitOk;
@@ -166,12 +250,21 @@ void AddPlotCommand(CLI::App* app, int* exit_code) {
       "plot",
       "Draw the final partition of a swarm scenario, coloured by robot (the paper's Fig. 3)\n"
       "  e.g. bdpgo plot ../shared/datasets/torus3D.g2o --robots 10 -o torus.svg\n"
-      "       bdpgo plot intel.g2o --method proposed -o intel.png");
+      "       bdpgo plot intel.g2o --method proposed -o intel.png\n"
+      "       bdpgo plot intel.g2o --kind metrics -o intel_metrics.svg");
   command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
       ->required();
+  command
+      ->add_option("--kind",
+                   options->kind,
+                   "partition: the final parts on the graph; metrics: imbalance, cut and volume "
+                   "after every keyframe, Baseline, NoFennel and Proposed")
+      ->check(CLI::IsMember({"partition", "metrics"}))
+      ->capture_default_str();
   std::vector<std::string> methods = partition::PartitionMethodNames();
   methods.push_back("both");
-  command->add_option("--method", options->method, "A partition method, or both (Baseline, Proposed)")
+  command
+      ->add_option("--method", options->method, "A partition method, or both (Baseline, Proposed)")
       ->check(CLI::IsMember(methods))
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "OUT.svg, or OUT.png (rsvg-convert)")

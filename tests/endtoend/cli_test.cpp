@@ -479,6 +479,15 @@ TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
   const std::string png = (dir_ / "city.png").string();
   ASSERT_EQ(Run("plot " + graph + " --robots 4 --method proposed -o " + png).exit_code, 0);
   EXPECT_EQ(ReadAll(png).substr(1, 3), "PNG");
+  const std::string metrics = (dir_ / "metrics.svg").string();
+  ASSERT_EQ(Run("plot " + graph + " --robots 4 --kind metrics -o " + metrics).exit_code, 0);
+  const std::string chart = ReadAll(metrics);
+  std::size_t lines = 0;
+  for (std::size_t at = chart.find("<polyline"); at != std::string::npos;
+       at = chart.find("<polyline", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 9u);  // imbalance, cut and volume for three methods
+  EXPECT_NE(chart.find(">nofennel<"), std::string::npos);
   const CliRun bad = Run("plot " + graph + " --robots 4 -o " + (dir_ / "city.pdf").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find(".svg or .png"), std::string::npos) << bad.err;
