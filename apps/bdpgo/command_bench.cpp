@@ -119,7 +119,10 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       app->add_subcommand("bench", "Reproduce the paper's measurements on the standard datasets");
   bench->require_subcommand(1);
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* central = bench->add_subcommand("central", "Time the centralized reference solver");
+  CLI::App* central = bench->add_subcommand(
+      "central",
+      "Time the centralized reference solver\n"
+      "  e.g. bdpgo bench central --data-dir ../shared/datasets --csv central.csv");
   central->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
       ->capture_default_str();
   central->add_option("--repeat", options->repeat, "Runs per measurement; the median is reported")

@@ -208,7 +208,9 @@ int RunBenchPartition(BenchPartitionOptions options) {
 void AddBenchPartitionCommand(CLI::App* bench, int* exit_code) {
   auto options = std::make_shared<BenchPartitionOptions>();
   CLI::App* command =
-      bench->add_subcommand("partition", "The paper's Table I: partition quality and overhead");
+      bench->add_subcommand("partition",
+                            "The paper's Table I: partition quality and overhead\n"
+                            "  e.g. bdpgo bench partition --data-dir ../shared/datasets");
   command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
       ->capture_default_str();
   command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")

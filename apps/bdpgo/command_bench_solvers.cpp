@@ -349,7 +349,10 @@ void AddBenchSolver(CLI::App* bench,
     options->max_solves = 5;
     options->full_graph = false;
   }
-  CLI::App* command = bench->add_subcommand(solver, what);
+  CLI::App* command =
+      bench->add_subcommand(solver,
+                            what + "\n  e.g. bdpgo bench " + solver +
+                                " --data-dir ../shared/datasets --csv " + solver + ".csv");
   command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
       ->capture_default_str();
   command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")

@@ -145,7 +145,9 @@ int RunBenchSplit(const BenchSplitOptions& options) {
 void AddBenchSplitCommand(CLI::App* bench, int* exit_code) {
   auto options = std::make_shared<BenchSplitOptions>();
   CLI::App* command = bench->add_subcommand(
-      "split", "The paper's network-split experiment and a robot failure, Baseline vs Proposed");
+      "split",
+      "The paper's network-split experiment and a robot failure, Baseline vs Proposed\n"
+      "  e.g. bdpgo bench split --data-dir ../shared/datasets --seeds 3");
   command->add_option("--data-dir", options->data_dir, "Folder with input_INTEL_g2o.g2o")
       ->capture_default_str();
   command->add_option("--seeds", options->seeds, "Scenarios (seeds 1..N)")->capture_default_str();

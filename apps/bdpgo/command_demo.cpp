@@ -134,7 +134,9 @@ int RunDemo(const DemoOptions& options) {
 
 void AddDemoCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<DemoOptions>();
-  CLI::App* command = app->add_subcommand("demo", "Generate the default dataset and solve it");
+  CLI::App* command = app->add_subcommand("demo",
+                                          "Generate the default dataset and solve it\n"
+                                          "  e.g. bdpgo demo --side 20   (the paper's full Grid)");
   command->add_option("--seed", options->dataset.seed, "Seed of the generated dataset")
       ->capture_default_str();
   command->add_option("--side", options->dataset.side, "Lattice points per axis of the Grid")

@@ -82,8 +82,11 @@ CLI::App* AddGenerator(CLI::App* generate,
 }  // namespace
 
 void AddGenerateCommand(CLI::App* app, int* exit_code) {
-  CLI::App* generate =
-      app->add_subcommand("generate", "Make a synthetic dataset with ground truth");
+  CLI::App* generate = app->add_subcommand(
+      "generate",
+      "Make a synthetic dataset with ground truth\n"
+      "  e.g. bdpgo generate grid3d --side 20 -o grid.g2o   (the paper's Grid)\n"
+      "       bdpgo generate torus -o torus.g2o");
   generate->require_subcommand(1);
 
   auto grid = std::make_shared<io::Grid3dOptions>();

@@ -34,7 +34,10 @@ int RunInfo(const InfoOptions& options) {
 
 void AddInfoCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* command = app->add_subcommand("info", "Describe a g2o file or a multi-robot folder");
+  CLI::App* command =
+      app->add_subcommand("info",
+                          "Describe a g2o file or a multi-robot folder\n"
+                          "  e.g. bdpgo info ../shared/datasets/torus3D.g2o --json");
   command->add_option("path", options->path, "g2o file, or folder with 0.g2o, 1.g2o, ...")
       ->required();
   command->add_flag("--strict",

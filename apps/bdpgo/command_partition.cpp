@@ -111,7 +111,9 @@ int RunPartition(PartitionCommandOptions options) {
 void AddPartitionCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<PartitionCommandOptions>();
   CLI::App* command = app->add_subcommand(
-      "partition", "Run the incremental partitioner on a swarm scenario of a dataset");
+      "partition",
+      "Run the incremental partitioner on a swarm scenario of a dataset\n"
+      "  e.g. bdpgo partition torus3D.g2o --robots 10 --method proposed --trace trace.csv");
   command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
       ->required();
   command->add_option("--method", options->method, "baseline, nofennel, proposed or metis")

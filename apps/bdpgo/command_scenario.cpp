@@ -79,7 +79,9 @@ int RunScenarioCommand(const ScenarioCommandOptions& options) {
 void AddScenarioCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<ScenarioCommandOptions>();
   CLI::App* command =
-      app->add_subcommand("scenario", "Split a dataset into robot paths with a keyframe stream");
+      app->add_subcommand("scenario",
+                          "Split a dataset into robot paths with a keyframe stream\n"
+                          "  e.g. bdpgo scenario intel.g2o --robots 10 --seed 2 -o intel.scenario");
   command->add_option("path", options->path, "g2o file or multi-robot folder")->required();
   command->add_option("-o,--output", options->output, "The scenario file to write")->required();
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")

@@ -234,7 +234,11 @@ void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
 
 void AddSolveCommand(CLI::App* app, int* exit_code) {
   auto options = std::make_shared<SolveOptions>();
-  CLI::App* command = app->add_subcommand("solve", "Optimize a pose graph");
+  CLI::App* command = app->add_subcommand(
+      "solve",
+      "Optimize a pose graph\n"
+      "  e.g. bdpgo solve intel.g2o --solver central -o intel_opt.g2o\n"
+      "       bdpgo solve torus3D.g2o --solver dgs --partition proposed --robots 10 --json");
   command->add_option("path", options->path, "g2o file, or folder with 0.g2o, 1.g2o, ...")
       ->required();
   command->add_option("--solver", options->solver, "Solver")
