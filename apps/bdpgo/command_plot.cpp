@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <bdpgo/partition/metrics.hpp>
+#include <bdpgo/sim/swarm_simulation.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 
 #include "cli_common.hpp"
@@ -27,6 +28,7 @@ struct PlotOptions {
   std::string path;
   std::string kind = "partition";
   std::string method = "both";
+  double range_m = 10.0;  // subswarms: the ad hoc radio range
   std::string output;
   PartitionerOptions partitioner;
   io::ReadOptions read;
@@ -50,6 +52,39 @@ Point Project(const Pose<D>& pose) {
     const double depth = t.x() * std::sin(a) + t.y() * std::cos(a);
     return {u, depth * std::sin(e) + t.z() * std::cos(e)};
   }
+}
+
+// Positions of the scenario's vertices in the plot's plane, and their bounding box.
+struct Layout {
+  std::vector<Point> points;
+  Point lo, hi;
+};
+
+template <int D>
+Layout LayOut(const sim::Scenario<D>& scenario) {
+  Result<std::vector<Pose<D>>> chordal = solver::ChordalInitialization(scenario.graph);
+  const std::vector<Pose<D>> poses = chordal.ok() ? *chordal : scenario.graph.Poses();
+  Layout layout;
+  layout.lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  layout.hi = {-layout.lo.x, -layout.lo.y};
+  for (const Pose<D>& pose : poses) {
+    const Point p = Project(pose);
+    layout.points.push_back(p);
+    layout.lo = {std::min(layout.lo.x, p.x), std::min(layout.lo.y, p.y)};
+    layout.hi = {std::max(layout.hi.x, p.x), std::max(layout.hi.y, p.y)};
+  }
+  return layout;
+}
+
+// A colour swatch per robot, ten to a row, and a note after the first row.
+void DrawRobotLegend(Svg* svg, double left, double top, std::size_t robots, const char* note) {
+  for (std::size_t r = 0; r < robots; ++r) {
+    const double x = left + static_cast<double>(r % 10) * 70.0;
+    const double y = top + 18.0 * static_cast<double>(r / 10);
+    svg->Rect(x, y - 9, 10, 10, PartColour(r));
+    svg->Text(x + 14, y, fmt::format("robot {}", r), 11);
+  }
+  svg->Text(left + 10 * 70.0, top, note, 11);
 }
 
 struct PanelData {
@@ -96,17 +131,10 @@ void DrawPanel(Svg* svg,
 
 template <int D>
 Status Plot(const sim::Scenario<D>& scenario, const PlotOptions& options) {
-  Result<std::vector<Pose<D>>> chordal = solver::ChordalInitialization(scenario.graph);
-  const std::vector<Pose<D>> poses = chordal.ok() ? *chordal : scenario.graph.Poses();
-  std::vector<Point> points;
-  Point lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  Point hi{-lo.x, -lo.y};
-  for (const Pose<D>& pose : poses) {
-    const Point p = Project(pose);
-    points.push_back(p);
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
+  const Layout layout = LayOut(scenario);
+  const std::vector<Point>& points = layout.points;
+  const Point lo = layout.lo;
+  const Point hi = layout.hi;
   std::vector<partition::PartitionMethod> methods;
   if (options.method == "both") {
     methods = {partition::PartitionMethod::kBaseline, partition::PartitionMethod::kProposed};
@@ -147,14 +175,7 @@ Status Plot(const sim::Scenario<D>& scenario, const PlotOptions& options) {
     DrawPanel(&svg, panel, scenario, points, data);
     panel.Axes(&svg, D == 2 ? "x (m)" : "projected x (m)", D == 2 ? "y (m)" : "projected z (m)");
   }
-  const double legend_top = 80 + kPanel + 52;
-  for (std::size_t r = 0; r < robots; ++r) {
-    const double x = kMargin + static_cast<double>(r % 10) * 70.0;
-    const double y = legend_top + 18.0 * static_cast<double>(r / 10);
-    svg.Rect(x, y - 9, 10, 10, PartColour(r));
-    svg.Text(x + 14, y, fmt::format("robot {}", r), 11);
-  }
-  svg.Text(kMargin + 10 * 70.0, legend_top, "black: cut edges", 11);
+  DrawRobotLegend(&svg, kMargin, 80 + kPanel + 52, robots, "black: cut edges");
   return svg.Write(options.output);
 }
 
@@ -219,6 +240,90 @@ Status PlotMetrics(const sim::Scenario<D>& scenario, const PlotOptions& options)
   return svg.Write(options.output);
 }
 
+// The paper's Fig. 4: the swarm splits over an ad hoc network; each sub-swarm's graph at the end,
+// a row per method, keyframes coloured by the robot that made them, the rest of the graph faint.
+template <int D>
+Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+  const Layout layout = LayOut(scenario);
+  const std::vector<swarm::AgentMethod> methods = {swarm::AgentMethod::kBaseline,
+                                                   swarm::AgentMethod::kProposed};
+  std::vector<sim::SimulationReport> reports;
+  std::size_t columns = 1;
+  for (swarm::AgentMethod method : methods) {
+    sim::SimulationOptions simulation;
+    simulation.agent.method = method;
+    simulation.network.mode = sim::NetworkMode::kAdhoc;
+    simulation.network.range_m = options.range_m;
+    simulation.network.seed = options.partitioner.scenario.seed;
+    simulation.central_reference = false;
+    Result<sim::SimulationReport> report = sim::SimulateSwarm(scenario, simulation, {});
+    if (!report.ok()) return report.status();
+    columns = std::max(columns, report->subswarms.size());
+    reports.push_back(std::move(*report));
+  }
+  constexpr double kPanel = 300.0;
+  constexpr double kMargin = 60.0;
+  const double width = kMargin + static_cast<double>(columns) * (kPanel + kMargin);
+  const std::size_t robots = options.partitioner.incremental.num_parts;
+  Svg svg(std::max(width, kMargin + 900.0),
+          60 + 2 * (kPanel + 90) + 20 * std::ceil(static_cast<double>(robots) / 10.0));
+  svg.Text(width / 2,
+           24,
+           fmt::format("{}: sub-swarms at the end, ad hoc network, range {:g} m",
+                       std::filesystem::path(options.path).filename().string(),
+                       options.range_m),
+           15,
+           "middle",
+           true);
+  const std::size_t total = scenario.graph.num_vertices();
+  for (std::size_t m = 0; m < reports.size(); ++m) {
+    const double top = 70 + static_cast<double>(m) * (kPanel + 90);
+    for (std::size_t c = 0; c < reports[m].subswarms.size(); ++c) {
+      const sim::SubswarmReport& sub = reports[m].subswarms[c];
+      const double left = kMargin + static_cast<double>(c) * (kPanel + kMargin);
+      const Panel panel(
+          left, top, kPanel, kPanel, layout.lo.x, layout.hi.x, layout.lo.y, layout.hi.y);
+      std::string members;
+      for (RobotId r : sub.members) members += (members.empty() ? "" : ",") + std::to_string(r);
+      svg.Text(left + kPanel / 2,
+               top - 10,
+               fmt::format("{}: robots {{{}}}, {} of {} keyframes",
+                           swarm::ToString(methods[m]),
+                           members,
+                           sub.keyframes,
+                           total),
+               11,
+               "middle",
+               true);
+      std::vector<bool> held(total, false);
+      for (KeyframeId id : sub.keyframe_ids) {
+        if (const std::optional<VertexIndex> v = scenario.graph.FindVertex(id)) held[*v] = true;
+      }
+      for (const Edge<D>& e : scenario.graph.edges()) {
+        const bool in = held[e.from] && held[e.to];
+        svg.Line(panel.X(layout.points[e.from].x),
+                 panel.Y(layout.points[e.from].y),
+                 panel.X(layout.points[e.to].x),
+                 panel.Y(layout.points[e.to].y),
+                 in ? "#555555" : "#dddddd",
+                 in ? 0.5 : 0.4,
+                 in ? 0.6 : 0.5);
+      }
+      for (VertexIndex v = 0; v < total; ++v) {
+        if (held[v])
+          svg.Circle(panel.X(layout.points[v].x),
+                     panel.Y(layout.points[v].y),
+                     1.6,
+                     PartColour(scenario.graph.vertex(v).id.robot()));
+      }
+      panel.Axes(&svg, "x (m)", "y (m)");
+    }
+  }
+  DrawRobotLegend(
+      &svg, kMargin, 70 + 2 * (kPanel + 90) - 40, robots, "keyframes by the robot that made them");
+  return svg.Write(options.output);
+}
+
 int RunPlot(PlotOptions options) {
   if (options.method != "both") {
     partition::PartitionMethod method{};
@@ -234,7 +339,9 @@ int RunPlot(PlotOptions options) {
   if (!scenario.ok()) return ReportError(scenario.status());
   const Status s = std::visit(
       [&](const auto& sc) {
-        return options.kind == "metrics" ? PlotMetrics(sc, options) : Plot(sc, options);
+        if (options.kind == "metrics") return PlotMetrics(sc, options);
+        if (options.kind == "subswarms") return PlotSubswarms(sc, options);
+        return Plot(sc, options);
       },
       *scenario);
   if (!s.ok()) return ReportError(s);
@@ -251,21 +358,25 @@ void AddPlotCommand(CLI::App* app, int* exit_code) {
       "Draw the final partition of a swarm scenario, coloured by robot (the paper's Fig. 3)\n"
       "  e.g. bdpgo plot ../shared/datasets/torus3D.g2o --robots 10 -o torus.svg\n"
       "       bdpgo plot intel.g2o --method proposed -o intel.png\n"
-      "       bdpgo plot intel.g2o --kind metrics -o intel_metrics.svg");
+      "       bdpgo plot intel.g2o --kind metrics -o intel_metrics.svg\n"
+      "       bdpgo plot intel.g2o --kind subswarms --seed 2 -o intel_split.png");
   command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
       ->required();
   command
       ->add_option("--kind",
                    options->kind,
                    "partition: the final parts on the graph; metrics: imbalance, cut and volume "
-                   "after every keyframe, Baseline, NoFennel and Proposed")
-      ->check(CLI::IsMember({"partition", "metrics"}))
+                   "after every keyframe, Baseline, NoFennel and Proposed; subswarms: each "
+                   "sub-swarm's graph after a simulation over an ad hoc network (Fig. 4)")
+      ->check(CLI::IsMember({"partition", "metrics", "subswarms"}))
       ->capture_default_str();
   std::vector<std::string> methods = partition::PartitionMethodNames();
   methods.push_back("both");
   command
       ->add_option("--method", options->method, "A partition method, or both (Baseline, Proposed)")
       ->check(CLI::IsMember(methods))
+      ->capture_default_str();
+  command->add_option("--range", options->range_m, "subswarms: the ad hoc radio range, m")
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "OUT.svg, or OUT.png (rsvg-convert)")
       ->required();

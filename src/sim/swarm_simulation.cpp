@@ -75,6 +75,7 @@ SubswarmReport ReportSubswarm(const swarm::Agent<D>& main,
   report.members = members;
   PoseGraph<D> graph = main.Graph();
   report.keyframes = graph.num_vertices();
+  report.keyframe_ids = main.GraphKeyframes();
   report.edges = graph.num_edges();
   report.connected = ConnectedComponents(BuildAdjacency(graph)).count <= 1;
   report.members_agree = std::all_of(members.begin(), members.end(), [&](RobotId r) {

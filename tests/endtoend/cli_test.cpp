@@ -488,6 +488,13 @@ TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
     ++lines;
   EXPECT_EQ(lines, 9u);  // imbalance, cut and volume for three methods
   EXPECT_NE(chart.find(">nofennel<"), std::string::npos);
+  const std::string split = (dir_ / "split.svg").string();
+  ASSERT_EQ(Run("plot " + graph + " --robots 4 --kind subswarms --range 5 -o " + split).exit_code,
+            0);
+  const std::string subswarms = ReadAll(split);
+  EXPECT_NE(subswarms.find("baseline: robots {"), std::string::npos);
+  EXPECT_NE(subswarms.find("proposed: robots {"), std::string::npos);
+  EXPECT_NE(subswarms.find(" of 200 keyframes"), std::string::npos);
   const CliRun bad = Run("plot " + graph + " --robots 4 -o " + (dir_ / "city.pdf").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find(".svg or .png"), std::string::npos) << bad.err;

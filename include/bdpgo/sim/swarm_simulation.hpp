@@ -46,7 +46,8 @@ struct SimulationOptions {
 
 struct SubswarmReport {
   std::vector<RobotId> members;
-  std::size_t keyframes = 0;  // in its main robot's graph
+  std::size_t keyframes = 0;             // in its main robot's graph
+  std::vector<KeyframeId> keyframe_ids;  // those keyframes, ascending
   std::size_t edges = 0;
   bool connected = false;
   bool members_agree = false;  // same keyframes and the same parts on every member
