@@ -16,6 +16,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "distributed_solve.hpp"
 #include "partition_run.hpp"
 #include "partitioner_options.hpp"
 #include "scenario_replay.hpp"
@@ -324,6 +325,103 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
   return svg.Write(options.output);
 }
 
+// A point of a convergence curve: a run with a larger budget.
+struct Budgeted {
+  double time_s = 0.0;
+  double cost = 0.0;
+};
+
+// Cost against time for DGS and ASAPP on the scenario's final graph and Proposed partition: each
+// point is a run of its own with a larger budget (DGS sweeps per stage, ASAPP simulated
+// seconds), the time the swarm would take (DGS: the critical path; ASAPP: its DGS start plus the
+// simulated time), the cost the chordal one with SE-Sync weights, as a gap to the central F*.
+template <int D>
+Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+  partition::IncrementalOptions incremental = options.partitioner.incremental;
+  incremental.method = partition::PartitionMethod::kProposed;
+  ScenarioReplay<D> replay(scenario, incremental);
+  while (!replay.Done()) replay.Step();
+  const PoseGraph<D> graph = replay.DeliveredGraph();
+  const std::vector<RobotId> owners = replay.Owners();
+  Result<CentralReference> central = SolveCentralReference(graph);
+  if (!central.ok()) return central.status();
+  const auto run = [&](const DistributedOptions& o) -> Result<Budgeted> {
+    Result<DistributedRun<D>> r = SolveDistributed(graph, owners, incremental.num_parts, o);
+    if (!r.ok()) return r.status();
+    const solver::Summary& s = r->summary;
+    return Budgeted{s.time_s + (o.solver == "asapp" ? s.initialization_time_s : 0.0),
+                    s.final.chordal};
+  };
+  std::vector<std::vector<Budgeted>> curves(2);
+  for (int sweeps : {1, 2, 3, 5, 8, 13, 21, 34, 55, 100}) {
+    DistributedOptions o;
+    o.dgs.weighting = ChordalWeighting::kSeSync;
+    o.dgs.max_iterations = sweeps;
+    o.dgs.rotation_threshold = o.dgs.pose_threshold = 1e-12;  // spend the whole budget
+    Result<Budgeted> point = run(o);
+    if (!point.ok()) return point.status();
+    curves[0].push_back(*point);
+  }
+  for (double budget : {0.01, 0.02, 0.05, 0.1, 0.2, 0.5}) {
+    DistributedOptions o;
+    o.solver = "asapp";
+    o.asapp.dgs.weighting = ChordalWeighting::kSeSync;
+    o.asapp.time_budget_s = budget;
+    Result<Budgeted> point = run(o);
+    if (!point.ok()) return point.status();
+    curves[1].push_back(*point);
+  }
+  const double optimum = central->optimum_chordal;
+  const auto gap = [&](double cost) {
+    return std::log10(std::max((cost - optimum) / optimum, 1e-6));
+  };
+  double min_x = std::log10(central->time_s), max_x = min_x, min_y = -6.0, max_y = -6.0;
+  for (const auto& curve : curves) {
+    for (const Budgeted& p : curve) {
+      min_x = std::min(min_x, std::log10(p.time_s));
+      max_x = std::max(max_x, std::log10(p.time_s));
+      min_y = std::min(min_y, gap(p.cost));
+      max_y = std::max(max_y, gap(p.cost));
+    }
+  }
+  constexpr double kChart = 420.0;
+  constexpr double kMargin = 70.0;
+  Svg svg(kChart + 2 * kMargin + 140, kChart + 140);
+  svg.Text((kChart + 2 * kMargin + 140) / 2,
+           24,
+           fmt::format("{}: cost against time, {} robots (Proposed partition)",
+                       std::filesystem::path(options.path).filename().string(),
+                       incremental.num_parts),
+           15,
+           "middle",
+           true);
+  const Panel panel(kMargin,
+                    50,
+                    kChart,
+                    kChart,
+                    min_x - 0.1,
+                    max_x + 0.1,
+                    min_y - 0.2,
+                    max_y + 0.2,
+                    Panel::Aspect::kFill);
+  const char* names[] = {"DGS (sweeps per stage)", "ASAPP (simulated s)"};
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    std::vector<std::pair<double, double>> line;
+    for (const Budgeted& p : curves[c]) {
+      line.emplace_back(panel.X(std::log10(p.time_s)), panel.Y(gap(p.cost)));
+      svg.Circle(line.back().first, line.back().second, 3, PartColour(c));
+    }
+    svg.Polyline(line, PartColour(c), 1.5);
+    svg.Rect(kMargin + kChart + 20, 70 + 20.0 * static_cast<double>(c), 14, 4, PartColour(c));
+    svg.Text(kMargin + kChart + 38, 76 + 20.0 * static_cast<double>(c), names[c], 11);
+  }
+  svg.Circle(panel.X(std::log10(central->time_s)), panel.Y(-6.0), 4, "#000000");
+  svg.Circle(kMargin + kChart + 27, 112, 4, "#000000");
+  svg.Text(kMargin + kChart + 38, 116, "central (Ceres; reaches F*)", 11);
+  panel.Axes(&svg, "log10 time (s)", "log10 (F - F*) / F*");
+  return svg.Write(options.output);
+}
+
 int RunPlot(PlotOptions options) {
   if (options.method != "both") {
     partition::PartitionMethod method{};
@@ -341,6 +439,7 @@ int RunPlot(PlotOptions options) {
       [&](const auto& sc) {
         if (options.kind == "metrics") return PlotMetrics(sc, options);
         if (options.kind == "subswarms") return PlotSubswarms(sc, options);
+        if (options.kind == "convergence") return PlotConvergence(sc, options);
         return Plot(sc, options);
       },
       *scenario);
@@ -367,8 +466,9 @@ void AddPlotCommand(CLI::App* app, int* exit_code) {
                    options->kind,
                    "partition: the final parts on the graph; metrics: imbalance, cut and volume "
                    "after every keyframe, Baseline, NoFennel and Proposed; subswarms: each "
-                   "sub-swarm's graph after a simulation over an ad hoc network (Fig. 4)")
-      ->check(CLI::IsMember({"partition", "metrics", "subswarms"}))
+                   "sub-swarm's graph after a simulation over an ad hoc network (Fig. 4); "
+                   "convergence: cost against time for DGS and ASAPP")
+      ->check(CLI::IsMember({"partition", "metrics", "subswarms", "convergence"}))
       ->capture_default_str();
   std::vector<std::string> methods = partition::PartitionMethodNames();
   methods.push_back("both");

@@ -495,6 +495,13 @@ TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
   EXPECT_NE(subswarms.find("baseline: robots {"), std::string::npos);
   EXPECT_NE(subswarms.find("proposed: robots {"), std::string::npos);
   EXPECT_NE(subswarms.find(" of 200 keyframes"), std::string::npos);
+  const std::string convergence = (dir_ / "convergence.svg").string();
+  ASSERT_EQ(Run("plot " + graph + " --robots 4 --kind convergence -o " + convergence).exit_code, 0);
+  const std::string curves = ReadAll(convergence);
+  EXPECT_NE(curves.find(">DGS (sweeps per stage)<"), std::string::npos);
+  EXPECT_NE(curves.find(">ASAPP (simulated s)<"), std::string::npos);
+  EXPECT_EQ(curves.find("<polyline", curves.find("<polyline", curves.find("<polyline") + 1) + 1),
+            std::string::npos);  // two curves
   const CliRun bad = Run("plot " + graph + " --robots 4 -o " + (dir_ / "city.pdf").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find(".svg or .png"), std::string::npos) << bad.err;
