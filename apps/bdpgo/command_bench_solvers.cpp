@@ -219,12 +219,11 @@ Status RunFullGraph(const sim::Scenario<D>& scenario,
                     const BenchSolverOptions& options,
                     Progress* progress,
                     Table* table) {
-  partition::IncrementalOptions incremental = options.partitioner.incremental;
-  incremental.method = partition::PartitionMethod::kProposed;
-  ScenarioReplay<D> replay(scenario, incremental);
-  while (!replay.Done()) replay.Step();
-  const PoseGraph<D> graph = replay.DeliveredGraph();
-  const std::vector<RobotId> owners = replay.Owners();
+  const partition::IncrementalOptions& incremental = options.partitioner.incremental;
+  const ReplayedGraph<D> replayed =
+      ReplayAll(scenario, incremental, partition::PartitionMethod::kProposed);
+  const PoseGraph<D>& graph = replayed.graph;
+  const std::vector<RobotId>& owners = replayed.owners;
   progress->Step(fmt::format("{} full graph, central", dataset));
   Result<CentralReference> central = SolveCentralReference(graph);
   if (!central.ok()) return central.status();

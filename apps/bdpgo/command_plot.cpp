@@ -337,12 +337,11 @@ struct Budgeted {
 // simulated time), the cost the chordal one with SE-Sync weights, as a gap to the central F*.
 template <int D>
 Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& options) {
-  partition::IncrementalOptions incremental = options.partitioner.incremental;
-  incremental.method = partition::PartitionMethod::kProposed;
-  ScenarioReplay<D> replay(scenario, incremental);
-  while (!replay.Done()) replay.Step();
-  const PoseGraph<D> graph = replay.DeliveredGraph();
-  const std::vector<RobotId> owners = replay.Owners();
+  const partition::IncrementalOptions& incremental = options.partitioner.incremental;
+  const ReplayedGraph<D> replayed =
+      ReplayAll(scenario, incremental, partition::PartitionMethod::kProposed);
+  const PoseGraph<D>& graph = replayed.graph;
+  const std::vector<RobotId>& owners = replayed.owners;
   Result<CentralReference> central = SolveCentralReference(graph);
   if (!central.ok()) return central.status();
   const auto run = [&](const DistributedOptions& o) -> Result<Budgeted> {

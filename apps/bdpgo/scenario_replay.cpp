@@ -62,7 +62,23 @@ std::vector<partition::PartId> ScenarioReplay<D>::LabelsByScenarioVertex() const
   return labels;
 }
 
+template <int D>
+ReplayedGraph<D> ReplayAll(const sim::Scenario<D>& scenario,
+                           partition::IncrementalOptions options,
+                           partition::PartitionMethod method) {
+  options.method = method;
+  ScenarioReplay<D> replay(scenario, options);
+  while (!replay.Done()) replay.Step();
+  return {replay.DeliveredGraph(), replay.Owners()};
+}
+
 template class ScenarioReplay<2>;
 template class ScenarioReplay<3>;
+template ReplayedGraph<2> ReplayAll(const sim::Scenario<2>&,
+                                    partition::IncrementalOptions,
+                                    partition::PartitionMethod);
+template ReplayedGraph<3> ReplayAll(const sim::Scenario<3>&,
+                                    partition::IncrementalOptions,
+                                    partition::PartitionMethod);
 
 }  // namespace bdpgo::cli

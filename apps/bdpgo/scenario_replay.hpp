@@ -38,4 +38,16 @@ class ScenarioReplay {
   std::size_t next_ = 0;
 };
 
+// The whole stream replayed with `method`: the graph of every keyframe and their owners, the
+// input of a distributed solve on the swarm's final partition.
+template <int D>
+struct ReplayedGraph {
+  PoseGraph<D> graph;
+  std::vector<RobotId> owners;
+};
+template <int D>
+ReplayedGraph<D> ReplayAll(const sim::Scenario<D>& scenario,
+                           partition::IncrementalOptions options,
+                           partition::PartitionMethod method);
+
 }  // namespace bdpgo::cli
