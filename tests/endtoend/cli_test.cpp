@@ -32,6 +32,13 @@ std::string ReadAll(const std::filesystem::path& path) {
   return s.str();
 }
 
+std::size_t Occurrences(const std::string& text, const std::string& needle) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+    ++count;
+  return count;
+}
+
 void ExpectKeys(const nlohmann::json& document, std::initializer_list<const char*> keys) {
   for (const char* key : keys) EXPECT_TRUE(document.contains(key)) << key;
 }
@@ -471,22 +478,14 @@ TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
   EXPECT_NE(text.find(">baseline<"), std::string::npos);
   EXPECT_NE(text.find(">proposed<"), std::string::npos);
   EXPECT_NE(text.find(">robot 3<"), std::string::npos);
-  std::size_t circles = 0;
-  for (std::size_t at = text.find("<circle"); at != std::string::npos;
-       at = text.find("<circle", at + 1))
-    ++circles;
-  EXPECT_EQ(circles, 2u * 200u);  // every keyframe, in each panel
+  EXPECT_EQ(Occurrences(text, "<circle"), 2u * 200u);  // every keyframe, in each panel
   const std::string png = (dir_ / "city.png").string();
   ASSERT_EQ(Run("plot " + graph + " --robots 4 --method proposed -o " + png).exit_code, 0);
   EXPECT_EQ(ReadAll(png).substr(1, 3), "PNG");
   const std::string metrics = (dir_ / "metrics.svg").string();
   ASSERT_EQ(Run("plot " + graph + " --robots 4 --kind metrics -o " + metrics).exit_code, 0);
   const std::string chart = ReadAll(metrics);
-  std::size_t lines = 0;
-  for (std::size_t at = chart.find("<polyline"); at != std::string::npos;
-       at = chart.find("<polyline", at + 1))
-    ++lines;
-  EXPECT_EQ(lines, 9u);  // imbalance, cut and volume for three methods
+  EXPECT_EQ(Occurrences(chart, "<polyline"), 9u);  // imbalance, cut and volume, three methods
   EXPECT_NE(chart.find(">nofennel<"), std::string::npos);
   const std::string split = (dir_ / "split.svg").string();
   ASSERT_EQ(Run("plot " + graph + " --robots 4 --kind subswarms --range 5 -o " + split).exit_code,
@@ -500,8 +499,7 @@ TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
   const std::string curves = ReadAll(convergence);
   EXPECT_NE(curves.find(">DGS (sweeps per stage)<"), std::string::npos);
   EXPECT_NE(curves.find(">ASAPP (simulated s)<"), std::string::npos);
-  EXPECT_EQ(curves.find("<polyline", curves.find("<polyline", curves.find("<polyline") + 1) + 1),
-            std::string::npos);  // two curves
+  EXPECT_EQ(Occurrences(curves, "<polyline"), 2u);  // two curves
   const CliRun bad = Run("plot " + graph + " --robots 4 -o " + (dir_ / "city.pdf").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find(".svg or .png"), std::string::npos) << bad.err;
