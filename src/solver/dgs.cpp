@@ -98,9 +98,15 @@ class DgsRun {
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
       for (VertexIndex v : blocks_[b].own) block_of_[v] = b;
     }
+    // A robot's setup (its fill-reducing order) is work of the solve too: the first round.
     robots_.reserve(blocks_.size());
-    for (std::uint32_t b = 0; b < blocks_.size(); ++b)
+    timer_.BeginRound();
+    for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
+      const ThreadCpuStopwatch watch;
       robots_.emplace_back(graph, blocks_[b], b, block_of_, anchors_, options.weighting);
+      timer_.Record(blocks_[b].robot, watch.ElapsedSeconds());
+    }
+    timer_.EndRound();
     turns_ = TurnOrder(blocks_, block_of_, anchors_);
     poses_.reserve(graph.num_vertices());
     for (VertexIndex v = 0; v < graph.num_vertices(); ++v) poses_.push_back(graph.vertex(v).pose);

@@ -79,10 +79,23 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
   std::optional<EliminationOrder> order;
   if (position_of_local.size() >= kNestedDissectionFrom) order = ChooseEliminationOrder(adjacency);
   if (!order) order = ApproximateMinimumDegreeOrder(adjacency);
+  block_factor_flops_ = FactorizationFlops(adjacency, *order);
   slot_.assign(m, -1);
   for (std::size_t k = 0; k < order->size(); ++k)
     slot_[position_of_local[(*order)[k]]] = static_cast<int>(k);
   num_unknowns_ = static_cast<int>(order->size());
+  for (EdgeIndex e : problem_.internal) {
+    const int a = SlotOf(graph_.edge(e).from);
+    const int b = SlotOf(graph_.edge(e).to);
+    if (a >= 0 && b >= 0 && a != b) coupled_slots_.emplace_back(a, b);
+  }
+}
+
+template <int D>
+void DgsRobot<D>::ResetMatrices(int block) {
+  internal_matrix_.emplace(block, num_unknowns_, coupled_slots_);
+  local_matrix_ = internal_matrix_;
+  factorization_.reset();
 }
 
 template <int D>
@@ -143,26 +156,24 @@ Status DgsRobot<D>::CheckAnchored(const std::vector<bool>& active) const {
 }
 
 template <int D>
-Status DgsRobot<D>::Factor(int block, const std::vector<bool>& active) {
+Status DgsRobot<D>::Factor(const std::vector<bool>& active) {
   if (factorization_ && active == factored_mask_) return Status::Ok();
   BDPGO_RETURN_IF_ERROR(CheckAnchored(active));
-  // Inactive separators enter with weight 0: every active set has the same pattern, so the
-  // ordering and symbolic analysis are done once per stage.
-  Triplets triplets = internal_matrix_;
+  local_matrix_->CopyValuesFrom(*internal_matrix_);
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
     const Coupling& c = couplings_[s];
-    if (c.slot >= 0)
-      AddScaledBlock(&triplets, block * c.slot, block * c.slot, c.diagonal, active[s] ? 1.0 : 0.0);
+    if (active[s] && c.slot >= 0) local_matrix_->Add(c.slot, c.slot, c.diagonal);
   }
-  const int size = block * num_unknowns_;
-  SparseMatrix h(size, size);
-  h.setFromTriplets(triplets.begin(), triplets.end());
+  // Every active set has the same pattern: the ordering and symbolic analysis are done once per
+  // stage.
+  const SparseMatrix& h = local_matrix_->matrix();
   if (!factorization_) {
-    factorization_ = std::make_unique<Factorization>();
-    factorization_->analyzePattern(h);
+    const double block = local_matrix_->block();
+    factorization_ = std::make_unique<LocalCholesky>(
+        CholeskyMethodFor(block_factor_flops_ * block * block * block));
+    factorization_->Analyze(h);
   }
-  factorization_->factorize(h);
-  if (factorization_->info() != Eigen::Success) {
+  if (!factorization_->Factorize(h)) {
     factorization_.reset();
     return Status::FailedPrecondition(
         fmt::format("robot {}: the local system could not be factored", problem_.robot));
@@ -178,7 +189,7 @@ Result<double> DgsRobot<D>::Step(const std::vector<bool>& updated,
                                  Contribution contribution) {
   if (num_unknowns_ == 0) return 0.0;
   const std::vector<bool> active = ActiveMask(updated);
-  BDPGO_RETURN_IF_ERROR(Factor(Rows, active));
+  BDPGO_RETURN_IF_ERROR(Factor(active));
   Eigen::MatrixXd rhs = internal_rhs_;
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
     const Coupling& c = couplings_[s];
@@ -189,7 +200,7 @@ Result<double> DgsRobot<D>::Step(const std::vector<bool>& updated,
 
 template <int D>
 double DgsRobot<D>::SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation) {
-  const Eigen::MatrixXd solved = factorization_->solve(rhs);
+  const Eigen::MatrixXd solved = factorization_->Solve(rhs);
   const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
   const double change = (next - x_).norm();
   x_ = next;
@@ -209,7 +220,7 @@ void DgsRobot<D>::Publish(std::span<Block> shared) const {
 template <int D>
 void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
   const RotationBlock<D> identity = RotationBlock<D>::Identity();
-  internal_matrix_.clear();
+  ResetMatrices(D);
   internal_rhs_ = Eigen::MatrixXd::Zero(D * num_unknowns_, D);
   for (EdgeIndex e : problem_.internal) {
     const Edge<D>& edge = graph_.edge(e);
@@ -218,15 +229,10 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
     const int si = SlotOf(edge.from);
     const int sj = SlotOf(edge.to);
     // Residual X_j − R̃ᵀ X_i.
-    if (si >= 0) AddBlock(&internal_matrix_, D * si, D * si, (kappa * identity).eval());
-    if (sj >= 0) AddBlock(&internal_matrix_, D * sj, D * sj, (kappa * identity).eval());
+    if (si >= 0) internal_matrix_->Add(si, si, kappa * identity);
+    if (sj >= 0) internal_matrix_->Add(sj, sj, kappa * identity);
     if (si >= 0 && sj >= 0) {
-      // Only the lower triangle: the factorization reads no more.
-      if (si > sj) {
-        AddBlock(&internal_matrix_, D * si, D * sj, (-kappa * rm).eval());
-      } else {
-        AddBlock(&internal_matrix_, D * sj, D * si, (-kappa * rm.transpose()).eval());
-      }
+      if (si != sj) internal_matrix_->Add(si, sj, -kappa * rm);
     } else if (si >= 0) {
       internal_rhs_.middleRows<D>(D * si) += kappa * rm * poses[edge.to].rotation().transpose();
     } else if (sj >= 0) {
@@ -300,7 +306,7 @@ ChordalResidualVector<D> DgsRobot<D>::Linearize(const Edge<D>& edge,
 template <int D>
 void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
   constexpr int kT = kTangentDim<D>;
-  internal_matrix_.clear();
+  ResetMatrices(kT);
   internal_rhs_ = Eigen::MatrixXd::Zero(kT * num_unknowns_, 1);
   ChordalJacobian<D> ji;
   ChordalJacobian<D> jj;
@@ -310,20 +316,14 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
     const int si = SlotOf(edge.from);
     const int sj = SlotOf(edge.to);
     if (si >= 0) {
-      AddBlock(&internal_matrix_, kT * si, kT * si, (ji.transpose() * ji).eval());
+      internal_matrix_->Add(si, si, ji.transpose() * ji);
       internal_rhs_.middleRows<kT>(kT * si) -= ji.transpose() * r;
     }
     if (sj >= 0) {
-      AddBlock(&internal_matrix_, kT * sj, kT * sj, (jj.transpose() * jj).eval());
+      internal_matrix_->Add(sj, sj, jj.transpose() * jj);
       internal_rhs_.middleRows<kT>(kT * sj) -= jj.transpose() * r;
     }
-    if (si >= 0 && sj >= 0) {
-      if (si > sj) {
-        AddBlock(&internal_matrix_, kT * si, kT * sj, (ji.transpose() * jj).eval());
-      } else {
-        AddBlock(&internal_matrix_, kT * sj, kT * si, (jj.transpose() * ji).eval());
-      }
-    }
+    if (si >= 0 && sj >= 0 && si != sj) internal_matrix_->Add(si, sj, ji.transpose() * jj);
   }
   for (Coupling& c : couplings_) {
     const Edge<D>& edge = graph_.edge(c.edge);

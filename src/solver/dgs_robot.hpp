@@ -13,15 +13,16 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
-
-#include <Eigen/SparseCholesky>
 
 #include <bdpgo/core/costs.hpp>
 #include <bdpgo/core/pose_graph.hpp>
 #include <bdpgo/solver/robot_problem.hpp>
 
+#include "solver/block_sparse_matrix.hpp"
+#include "solver/local_cholesky.hpp"
 #include "solver/sparse_blocks.hpp"
 
 namespace bdpgo::solver::detail {
@@ -89,16 +90,15 @@ class DgsRobot {
     Eigen::MatrixXd coupling;
     Eigen::VectorXd constant;  // stage 2 only
   };
-  // The unknowns are numbered in a fill-reducing order already.
-  using Factorization =
-      Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
   [[nodiscard]] std::vector<bool> ActiveMask(const std::vector<bool>& updated) const;
   // OK, or which own poses no anchor or active separator ties down.
   [[nodiscard]] Status CheckAnchored(const std::vector<bool>& active) const;
-  // Factors the local matrix (blocks of `block` rows per unknown pose) for the active set, unless
-  // the current factorization is for that set already.
-  Status Factor(int block, const std::vector<bool>& active);
+  // Starts a stage's matrices, zero, with blocks of `block` rows per unknown pose.
+  void ResetMatrices(int block);
+  // Factors the local matrix for the active set, unless the current factorization is for that
+  // set already.
+  Status Factor(const std::vector<bool>& active);
   // One step of either stage: factors for the active set, adds contribution(c) (a block of
   // `Rows` rows) to the right-hand side for every active separator c, solves and relaxes.
   template <int Rows, typename Contribution>
@@ -130,12 +130,16 @@ class DgsRobot {
   ChordalWeighting weighting_;
   std::vector<int> slot_;  // by own position; −1 for anchors
   int num_unknowns_ = 0;
+  std::vector<std::pair<int, int>> coupled_slots_;  // the internal edges between unknowns
+  double block_factor_flops_ = 0.0;                 // of the factor with one entry per pose block
 
   // The current stage.
-  Triplets internal_matrix_;      // H of the internal edges, off-diagonal blocks below only
+  // H of the internal edges, and the local matrix factored: H plus the active separators' terms.
+  std::optional<BlockSparseMatrix> internal_matrix_;
+  std::optional<BlockSparseMatrix> local_matrix_;
   Eigen::MatrixXd internal_rhs_;  // from the internal edges to anchors
   std::vector<Coupling> couplings_;
-  std::unique_ptr<Factorization> factorization_;  // Eigen's factorizations do not move
+  std::unique_ptr<LocalCholesky> factorization_;
   std::vector<bool> factored_mask_;
   Eigen::MatrixXd x_;  // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
 };

@@ -4,7 +4,6 @@
 #include <numeric>
 
 #include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 namespace bdpgo::solver::detail {
@@ -72,17 +71,29 @@ EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
 
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
   const std::size_t n = NumVertices(adjacency);
-  if (n == 0) return 0.0;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation(static_cast<int>(n));
-  for (std::size_t k = 0; k < n; ++k) permutation.indices()[order[k]] = static_cast<int>(k);
-  const SparseMatrix permuted = permutation * PatternMatrix(adjacency) * permutation.transpose();
-  Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> cholesky(permuted);
-  const SparseMatrix factor = cholesky.matrixL();
-  double flops = 0.0;
-  for (Eigen::Index j = 0; j < factor.outerSize(); ++j) {
-    const double count = factor.outerIndexPtr()[j + 1] - factor.outerIndexPtr()[j];
-    flops += count * count;
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> position(n);
+  for (std::size_t k = 0; k < n; ++k) position[order[k]] = k;
+  // The column counts of the symbolic factor by the elimination tree (the row subtrees of LDL's
+  // symbolic phase): row i of L holds every column on the tree paths from A's entries of row i
+  // up to i. O(non-zeros of L), no numeric work.
+  std::vector<std::size_t> parent(n, kNone);
+  std::vector<std::size_t> visited(n, kNone);
+  std::vector<double> count(n, 1.0);  // the diagonal
+  for (std::size_t i = 0; i < n; ++i) {
+    visited[i] = i;
+    const VertexIndex v = order[i];
+    for (std::uint32_t e = adjacency.offsets[v]; e < adjacency.offsets[v + 1]; ++e) {
+      for (std::size_t k = position[adjacency.targets[e]]; k < i && visited[k] != i;
+           k = parent[k]) {
+        if (parent[k] == kNone) parent[k] = i;
+        count[k] += 1.0;
+        visited[k] = i;
+      }
+    }
   }
+  double flops = 0.0;
+  for (double c : count) flops += c * c;
   return flops;
 }
 
