@@ -138,6 +138,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   AddBenchSolverCommands(bench, exit_code);
   AddBenchSplitCommand(bench, exit_code);
   AddBenchLcmCommand(bench, exit_code);
+  AddBenchPaperCommand(bench, exit_code);
 }
 
 }  // namespace bdpgo::cli

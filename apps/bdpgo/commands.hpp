@@ -23,6 +23,8 @@ void AddBenchPartitionCommand(CLI::App* bench, int* exit_code);
 void AddBenchSolverCommands(CLI::App* bench, int* exit_code);
 // Registers `split` (the network-split experiment) under the `bench` command.
 void AddBenchSplitCommand(CLI::App* bench, int* exit_code);
+// Registers `paper` (the whole evaluation into docs/results.md) under the `bench` command.
+void AddBenchPaperCommand(CLI::App* bench, int* exit_code);
 // Registers `lcm` (transfer times over LCM) under the `bench` command.
 void AddBenchLcmCommand(CLI::App* bench, int* exit_code);
 

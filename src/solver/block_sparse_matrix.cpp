@@ -28,7 +28,8 @@ BlockSparseMatrix::BlockSparseMatrix(int block,
   Eigen::VectorXi entries(size);
   for (int j = 0; j < num_blocks; ++j) {
     const int stored_blocks = column_offsets_[j + 1] - column_offsets_[j];
-    for (int k = 0; k < block; ++k) entries[j * block + k] = (block - k) + block * (stored_blocks - 1);
+    for (int k = 0; k < block; ++k)
+      entries[j * block + k] = (block - k) + block * (stored_blocks - 1);
   }
   matrix_.reserve(entries);
   // In column order and ascending rows, as the value layout of Add assumes.
@@ -37,7 +38,8 @@ BlockSparseMatrix::BlockSparseMatrix(int block,
       const int column = j * block + k;
       for (int r = k; r < block; ++r) matrix_.insert(j * block + r, column) = 0.0;
       for (int p = column_offsets_[j] + 1; p < column_offsets_[j + 1]; ++p) {
-        for (int r = 0; r < block; ++r) matrix_.insert(rows_of_column_[p] * block + r, column) = 0.0;
+        for (int r = 0; r < block; ++r)
+          matrix_.insert(rows_of_column_[p] * block + r, column) = 0.0;
       }
     }
   }

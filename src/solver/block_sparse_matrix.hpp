@@ -20,7 +20,9 @@ class BlockSparseMatrix {
   // num_blocks × num_blocks blocks of block × block entries. `off_diagonal` lists the blocks
   // (i, j), i ≠ j, that may hold values (either triangle, repeats allowed); every diagonal block
   // is always there. The diagonal blocks store their lower triangle only.
-  BlockSparseMatrix(int block, int num_blocks, const std::vector<std::pair<int, int>>& off_diagonal);
+  BlockSparseMatrix(int block,
+                    int num_blocks,
+                    const std::vector<std::pair<int, int>>& off_diagonal);
 
   [[nodiscard]] int block() const { return block_; }
   [[nodiscard]] const Matrix& matrix() const { return matrix_; }
@@ -34,7 +36,9 @@ class BlockSparseMatrix {
 
  private:
   // The index in the value array of the entry (block row i, column k of block column j).
-  [[nodiscard]] int ColumnStart(int j, int k) const { return matrix_.outerIndexPtr()[j * block_ + k]; }
+  [[nodiscard]] int ColumnStart(int j, int k) const {
+    return matrix_.outerIndexPtr()[j * block_ + k];
+  }
   // Adds entry(r, k) at row r, column k of the stored block (i, j), i ≥ j.
   template <typename Entry>
   void AddStored(int i, int j, Entry entry);

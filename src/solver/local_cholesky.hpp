@@ -33,8 +33,7 @@ class LocalCholesky {
   [[nodiscard]] Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const;
 
  private:
-  using Simplicial =
-      Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+  using Simplicial = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
   using Supernodal = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
 
   // Eigen's factorizations do not move; one of the two is set.

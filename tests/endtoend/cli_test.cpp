@@ -467,6 +467,62 @@ TEST_F(CliTest, AgentAndReplayNameBadOptionsBeforeJoiningTheSwarm) {
   EXPECT_NE(speed.err.find("--speed"), std::string::npos) << speed.err;
 }
 
+// The whole evaluation, quick, on small stand-ins for two of the paper's files (and the Grid it
+// generates): every stage runs, the page holds each table and picture, and a second run keeps
+// what is done unless its options changed.
+TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
+  const std::filesystem::path data = dir_ / "data";
+  std::filesystem::create_directories(data);
+  ASSERT_EQ(
+      Run("generate torus --rings 4 --poses-per-ring 25 -o " + (data / "torus3D.g2o").string())
+          .exit_code,
+      0);
+  ASSERT_EQ(Run("generate manhattan2d --poses 120 -o " + (data / "input_INTEL_g2o.g2o").string())
+                .exit_code,
+            0);
+  const std::filesystem::path out = dir_ / "page";  // dir_ / "out" holds stdout
+  const std::string command =
+      "bench paper --quick --data-dir " + data.string() + " --out " + out.string();
+  const CliRun first = Run(command + " --grid-side 4");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string page = ReadAll(out / "results.md");
+  for (const char* heading : {"## Central reference solver",
+                              "## Partitioning (Table I)",
+                              "## DGS (Table II)",
+                              "## ASAPP (Table III)",
+                              "## The network-split experiment",
+                              "## Pictures"})
+    EXPECT_NE(page.find(heading), std::string::npos) << heading;
+  EXPECT_NE(page.find("| Torus | proposed |"), std::string::npos);
+  EXPECT_NE(page.find("paper time ms"), std::string::npos);  // the paper's numbers beside ours
+  EXPECT_NE(page.find("hardware threads"), std::string::npos);  // the machine
+  for (const char* image : {"torus_partition",
+                            "intel_partition",
+                            "intel_metrics",
+                            "intel_split",
+                            "intel_convergence"}) {
+    const std::string file = std::string("images/") + image + ".png";
+    EXPECT_NE(page.find("](" + file + ")"), std::string::npos) << image;
+    EXPECT_EQ(ReadAll(out / file).substr(1, 3), "PNG") << image;
+  }
+  const auto dgs_time = std::filesystem::last_write_time(out / "results/dgs.csv");
+  const CliRun again = Run(command + " --grid-side 4");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(Occurrences(again.err, "done earlier"), 10u) << again.err;
+  EXPECT_EQ(std::filesystem::last_write_time(out / "results/dgs.csv"), dgs_time);
+  // Another Grid: the four benchmarks with the Grid run again, the rest is kept.
+  const CliRun changed = Run(command + " --grid-side 5");
+  ASSERT_EQ(changed.exit_code, 0) << changed.err;
+  EXPECT_EQ(Occurrences(changed.err, "done earlier"), 6u) << changed.err;
+  EXPECT_NE(ReadAll(out / "results.md").find("--grid-side 5"), std::string::npos);
+}
+
+TEST_F(CliTest, BenchPaperNamesAMissingDataFolder) {
+  const CliRun run = Run("bench paper --data-dir " + (dir_ / "nowhere").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("nowhere: no such folder"), std::string::npos) << run.err;
+}
+
 TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
   const std::string graph = (dir_ / "city.g2o").string();
   ASSERT_EQ(Run("generate manhattan2d --poses 200 -o " + graph).exit_code, 0);

@@ -2,7 +2,6 @@
 #include <random>
 
 #include <Eigen/Cholesky>
-
 #include <gtest/gtest.h>
 
 #include "solver/block_sparse_matrix.hpp"
@@ -26,7 +25,7 @@ struct TestSystem {
   static constexpr int kBlock = 6;
   static constexpr int kBlocks = 40;
   BlockSparseMatrix sparse{kBlock, kBlocks, Couplings()};
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(kBlock * kBlocks, kBlock * kBlocks);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(kBlock * kBlocks, kBlock* kBlocks);
 
   static std::vector<std::pair<int, int>> Couplings() {
     std::vector<std::pair<int, int>> pairs;

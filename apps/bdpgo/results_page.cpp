@@ -1,0 +1,163 @@
+#include "results_page.hpp"
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include "benchmark_datasets.hpp"
+
+namespace bdpgo::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Section {
+  const char* heading;
+  const char* protocol;  // no numbers: they are in the tables
+};
+
+// The benchmarks' sections, by stage name, in page order.
+const std::vector<std::pair<std::string, Section>>& BenchSections() {
+  static const std::vector<std::pair<std::string, Section>> sections = {
+      {"central",
+       {"Central reference solver",
+        "Levenberg–Marquardt (Ceres, one thread) from the chordal initialization, stopping at a "
+        "relative cost decrease below 1e-12, on the χ² and on the chordal cost; *LM time* is the "
+        "iterations alone, *init* the chordal initialization, the median of the runs. Grid is "
+        "generated (`bdpgo generate grid3d`, seed 1). The chordal optimum is a different point "
+        "from the χ² optimum; each is lowest in its own cost."}},
+      {"partition",
+       {"Partitioning (Table I)",
+        "Each dataset's scenario (10 robots; the means over the scenarios of the seeds) streamed "
+        "keyframe by keyframe through each method: Baseline (the robots' own trajectories), "
+        "NoFennel (repartitioning only) and Proposed (FENNEL for each keyframe plus periodic "
+        "repartitioning). Imbalance, cut and volume are averaged over every step of the run; the "
+        "overhead is the partitioning wall time per keyframe. bdpgo's repartitioning rule is the "
+        "default (`partition.md` says how and why it differs from the paper's)."}},
+      {"dgs",
+       {"DGS (Table II)",
+        "The paper's protocol: the scenario of each dataset (10 robots, seed 1), a DGS solve every "
+        "10 keyframes from the raw initial values on the partition the swarm has at that moment, "
+        "evenly spaced solves over the run, the means. DGS: thresholds 0.1 / 0.1, at most 100 "
+        "sweeps per stage, unit weights, flagged initialization, Gauss–Seidel. *time* is the "
+        "critical path (Σ over rounds of the slowest robot's CPU time, the robots' set-up "
+        "included), *util.* Σ t_i / (n · max t_i), costs the ½·unit-weight chordal error of "
+        "distributed-mapper (the paper's unit), *comm* 32 bytes per pose read per sweep. The "
+        "scenarios are ours, so costs compare only roughly with the paper's. The full graphs: "
+        "DGS with 10 robots and with 1 (the centralized two-stage solution) and the central "
+        "solver in the same run; the gap is (F − F*)/F* in the SE-Sync-weighted chordal cost."}},
+      {"asapp",
+       {"ASAPP (Table III)",
+        "The same protocol, fewer solves per run, each a budget of simulated seconds (the paper: "
+        "5 s), initialized by DGS, automatic step size, 20 ms message latency, measured step "
+        "times. *iter. imbalance* is min/max of the robots' iterations; costs are the "
+        "SE-Sync-weighted chordal F (the paper's unit is not stated; its numbers are not "
+        "comparable)."}},
+      {"split",
+       {"The network-split experiment",
+        "Intel, 10 robots. *split*: an ad hoc network (10 m radio range) that splits the swarm "
+        "into sub-swarms; *failure*: a router network where one robot fails halfway. Per "
+        "sub-swarm at the end: the keyframes its graph holds out of those made, whether it is "
+        "connected, and its cost against the central optimum on the same keyframes."}},
+  };
+  return sections;
+}
+
+// The plots, by stage name, with their captions.
+const std::vector<std::pair<std::string, std::string>>& PlotCaptions() {
+  static const std::vector<std::pair<std::string, std::string>> captions = {
+      {"torus_partition", "Torus, 10 robots: the final partition, Baseline beside Proposed"},
+      {"intel_partition", "Intel, 10 robots: the final partition, Baseline beside Proposed"},
+      {"intel_metrics", "Intel, 10 robots: imbalance, cut and volume over the run"},
+      {"intel_split", "Intel, ad hoc network (10 m), scenario seed 2: each sub-swarm's graph"},
+      {"intel_convergence", "Intel, 10 robots, Proposed: the gap to F* against time, DGS and ASAPP"},
+  };
+  return captions;
+}
+
+std::string MachineDescription() {
+  utsname system{};
+  uname(&system);
+  const double memory_gib = static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+                            static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0 * 1024.0);
+  return fmt::format("{}, {:.0f} GiB, {} {}; bdpgo built by g++ {} ({})",
+                     DescribeMachine(),
+                     memory_gib,
+                     system.sysname,
+                     system.release,
+                     __VERSION__,
+                     BDPGO_BUILD_TYPE);
+}
+
+Result<std::string> ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) return Status::IoError(fmt::format("{}: cannot read the stage's output", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void WriteHeader(const ResultsPage& page, std::ostream& out) {
+  double seconds = 0.0;
+  for (const FinishedStage& done : page.stages) seconds += done.record.seconds;
+  out << "# Results\n\n"
+      << "Generated by `" << page.command << "` (do not edit; run it again). Every number below "
+      << "was measured by that command on this machine:\n\n"
+      << "- " << MachineDescription() << ";\n"
+      << fmt::format("- written {:%Y-%m-%d %H:%M} UTC; the stages took {:.1f} minutes in all.\n\n",
+                     std::chrono::floor<std::chrono::minutes>(std::chrono::system_clock::now()),
+                     seconds / 60.0)
+      << "| stage | command | minutes |\n|---|---|---|\n";
+  for (const FinishedStage& done : page.stages) {
+    out << fmt::format(
+        "| {} | `{}` | {:.1f} |\n", done.stage.name, done.record.command, done.record.seconds / 60.0);
+  }
+  for (const std::string& name : page.skipped) {
+    out << fmt::format("| {} | not run: its dataset is not in the data folder | |\n", name);
+  }
+  out << "\n";
+}
+
+}  // namespace
+
+Status WriteResultsPage(const ResultsPage& page, const fs::path& out_dir) {
+  std::map<std::string, const FinishedStage*> by_name;
+  for (const FinishedStage& done : page.stages) by_name[done.stage.name] = &done;
+  std::ostringstream out;
+  WriteHeader(page, out);
+  for (const auto& [name, section] : BenchSections()) {
+    const auto it = by_name.find(name);
+    if (it == by_name.end()) continue;
+    Result<std::string> tables = ReadText(out_dir / it->second->stage.output);
+    if (!tables.ok()) return tables.status();
+    out << "## " << section.heading << "\n\n"
+        << section.protocol << " CSV: `" << it->second->stage.artefact.string() << "`.\n\n"
+        << *tables << "\n";
+  }
+  bool heading = false;
+  for (const auto& [name, caption] : PlotCaptions()) {
+    const auto it = by_name.find(name);
+    if (it == by_name.end()) continue;
+    if (!heading) out << "## Pictures\n\n";
+    heading = true;
+    out << fmt::format("![{}]({})\n\n*{}* (`{}`)\n\n",
+                       caption,
+                       it->second->stage.artefact.string(),
+                       caption,
+                       it->second->record.command);
+  }
+  const fs::path path = out_dir / "results.md";
+  std::ofstream file(path);
+  file << out.str();
+  if (!file) return Status::IoError(fmt::format("{}: cannot write the results page", path.string()));
+  return Status::Ok();
+}
+
+}  // namespace bdpgo::cli
