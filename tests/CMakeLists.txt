@@ -104,6 +104,10 @@ add_test(NAME SwarmLinksNoMiddleware
                  "-DDEPENDENCIES=${swarm_dependencies}"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_no_middleware.cmake)
 
+# docs/cli.md is the program's own --help (scripts/cli_reference.sh writes it).
+add_test(NAME CliReferenceIsCurrent
+         COMMAND bash -c "${PROJECT_SOURCE_DIR}/scripts/cli_reference.sh $<TARGET_FILE:bdpgo> | diff -u ${PROJECT_SOURCE_DIR}/docs/cli.md - || { echo 'docs/cli.md is stale: run scripts/cli_reference.sh build/release/apps/bdpgo/bdpgo > docs/cli.md'; exit 1; }")
+
 # The installed package: find_package(bdpgo) from a fresh prefix builds and runs two examples.
 set(example_flags "")
 if(BDPGO_ENABLE_ASAN)

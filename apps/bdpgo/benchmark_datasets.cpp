@@ -40,6 +40,13 @@ std::string CpuModel() {
 
 Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir,
                                                             int grid_side) {
+  std::error_code folder_error;
+  if (!data_dir.empty() && !std::filesystem::is_directory(data_dir, folder_error)) {
+    return Status::NotFound(
+        fmt::format("--data-dir {}: no such folder (it should hold the paper's g2o files; see "
+                    "../shared/datasets/README.md)",
+                    data_dir.string()));
+  }
   std::vector<BenchmarkDataset> datasets;
   for (const PaperDataset& paper : kPaperFiles) {
     const std::filesystem::path path = data_dir / paper.file;

@@ -17,8 +17,8 @@ struct BenchmarkDataset {
 };
 
 // Loads those present in `data_dir` (an empty path: none) and generates the Grid with
-// grid_side³ poses (the paper's: 20). A dataset file that exists but does not load is an error; a
-// missing one is skipped with a note on stderr.
+// grid_side³ poses (the paper's: 20). A data folder that does not exist and a dataset file that
+// exists but does not load are errors; a missing file is skipped with a note on stderr.
 Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir,
                                                             int grid_side);
 

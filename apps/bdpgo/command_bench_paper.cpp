@@ -40,10 +40,10 @@ int RunBenchPaper(const PaperOptions& options) {
         fmt::format("--grid-side {} must be at least 2", options.grid_side)));
   }
   if (!fs::is_directory(options.data_dir)) {
-    return ReportError(Status::NotFound(fmt::format(
-        "--data-dir {}: no such folder (it holds the paper's g2o datasets; see "
-        "../shared/datasets/README.md)",
-        options.data_dir)));
+    return ReportError(Status::NotFound(
+        fmt::format("--data-dir {}: no such folder (it holds the paper's g2o datasets; see "
+                    "../shared/datasets/README.md)",
+                    options.data_dir)));
   }
   if (const Status made = MakeFolders(options.out_dir); !made.ok()) return ReportError(made);
   ResultsPage page;
@@ -67,7 +67,10 @@ int RunBenchPaper(const PaperOptions& options) {
     page.stages.push_back({stage, *record});
   }
   for (const std::string& name : page.skipped)
-    fmt::print(stderr, "bdpgo: note: stage {} skipped: its dataset is not in {}\n", name, options.data_dir);
+    fmt::print(stderr,
+               "bdpgo: note: stage {} skipped: its dataset is not in {}\n",
+               name,
+               options.data_dir);
   if (const Status written = WriteResultsPage(page, options.out_dir); !written.ok())
     return ReportError(written);
   fmt::print("wrote {}\n", (options.out_dir / "results.md").string());
@@ -83,7 +86,8 @@ void AddBenchPaperCommand(CLI::App* bench, int* exit_code) {
       "paper",
       "The paper's whole evaluation into docs/results.md: Tables I-III, the network split, plots\n"
       "  e.g. bdpgo bench paper --data-dir ../shared/datasets   (about 30 minutes; resumable)\n"
-      "       bdpgo bench paper --quick --out /tmp/check          (a few minutes: does it all run?)");
+      "       bdpgo bench paper --quick --out /tmp/check          (a few minutes: does it all "
+      "run?)");
   command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
       ->capture_default_str();
   command->add_option("--out", options->out_dir, "Folder for results.md, results/ and images/")

@@ -55,10 +55,14 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
                                            std::size_t robots,
                                            const DistributedOptions& options) {
   if (owner.size() != graph.num_vertices()) {
-    return Status::InvalidArgument("the partition does not match the graph");
+    return Status::InvalidArgument(fmt::format(
+        "the partition has {} owners for {} poses", owner.size(), graph.num_vertices()));
   }
   for (RobotId r : owner) {
-    if (r >= robots) return Status::InvalidArgument("the partition names a robot out of range");
+    if (r >= robots) {
+      return Status::InvalidArgument(
+          fmt::format("the partition names robot {}, beyond the swarm's {} robots", r, robots));
+    }
   }
   std::size_t additional = 0;
   const PoseGraph<D> connected = WithAdditionalEdges(graph, owner, robots, &additional);

@@ -1,13 +1,12 @@
 #include "paper_stages.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <fcntl.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <fmt/format.h>
 
@@ -64,7 +63,11 @@ PaperStage PlotStage(const std::string& image,
   stage.title = title;
   stage.output = fs::path("results") / (image + ".log");
   stage.artefact = fs::path("images") / (image + ".png");
-  stage.args = {"plot", dataset.string(), "--robots", "10", "-o",
+  stage.args = {"plot",
+                dataset.string(),
+                "--robots",
+                "10",
+                "-o",
                 (options.out_dir / stage.artefact).string()};
   for (std::string& arg : extra) stage.args.push_back(std::move(arg));
   return stage;
@@ -73,7 +76,8 @@ PaperStage PlotStage(const std::string& image,
 Status WriteStamp(const fs::path& path, const StageRecord& record) {
   std::ofstream out(path);
   out << record.command << '\n' << fmt::format("{:.1f}", record.seconds) << '\n';
-  if (!out) return Status::IoError(fmt::format("{}: cannot write the stage's stamp", path.string()));
+  if (!out)
+    return Status::IoError(fmt::format("{}: cannot write the stage's stamp", path.string()));
   return Status::Ok();
 }
 
@@ -129,11 +133,8 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
                                intel,
                                options,
                                {"--kind", "subswarms", "--seed", "2"}));
-    stages.push_back(PlotStage("intel_convergence",
-                               "Intel's convergence",
-                               intel,
-                               options,
-                               {"--kind", "convergence"}));
+    stages.push_back(PlotStage(
+        "intel_convergence", "Intel's convergence", intel, options, {"--kind", "convergence"}));
   } else {
     for (const char* name :
          {"split", "intel_partition", "intel_metrics", "intel_split", "intel_convergence"})
@@ -187,8 +188,7 @@ Result<StageRecord> RunStage(const PaperStage& stage,
   }
   StageRecord record;
   record.command = CommandLine(stage);
-  record.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   BDPGO_RETURN_IF_ERROR(WriteStamp(StampPath(stage, out_dir), record));
   return record;
 }

@@ -1,12 +1,11 @@
 #include "results_page.hpp"
 
-#include <sys/utsname.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <sys/utsname.h>
+#include <unistd.h>
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -77,7 +76,8 @@ const std::vector<std::pair<std::string, std::string>>& PlotCaptions() {
       {"intel_partition", "Intel, 10 robots: the final partition, Baseline beside Proposed"},
       {"intel_metrics", "Intel, 10 robots: imbalance, cut and volume over the run"},
       {"intel_split", "Intel, ad hoc network (10 m), scenario seed 2: each sub-swarm's graph"},
-      {"intel_convergence", "Intel, 10 robots, Proposed: the gap to F* against time, DGS and ASAPP"},
+      {"intel_convergence",
+       "Intel, 10 robots, Proposed: the gap to F* against time, DGS and ASAPP"},
   };
   return captions;
 }
@@ -116,8 +116,10 @@ void WriteHeader(const ResultsPage& page, std::ostream& out) {
                      seconds / 60.0)
       << "| stage | command | minutes |\n|---|---|---|\n";
   for (const FinishedStage& done : page.stages) {
-    out << fmt::format(
-        "| {} | `{}` | {:.1f} |\n", done.stage.name, done.record.command, done.record.seconds / 60.0);
+    out << fmt::format("| {} | `{}` | {:.1f} |\n",
+                       done.stage.name,
+                       done.record.command,
+                       done.record.seconds / 60.0);
   }
   for (const std::string& name : page.skipped) {
     out << fmt::format("| {} | not run: its dataset is not in the data folder | |\n", name);
@@ -156,7 +158,8 @@ Status WriteResultsPage(const ResultsPage& page, const fs::path& out_dir) {
   const fs::path path = out_dir / "results.md";
   std::ofstream file(path);
   file << out.str();
-  if (!file) return Status::IoError(fmt::format("{}: cannot write the results page", path.string()));
+  if (!file)
+    return Status::IoError(fmt::format("{}: cannot write the results page", path.string()));
   return Status::Ok();
 }
 

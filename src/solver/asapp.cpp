@@ -144,7 +144,10 @@ bool FromString(std::string_view name, StepTiming* timing) {
 
 Status AsappOptions::Validate() const {
   if (!(step_size >= 0.0) || !std::isfinite(step_size)) {
-    return Status::InvalidArgument(fmt::format("asapp step_size = {:g} must be >= 0", step_size));
+    return Status::InvalidArgument(
+        fmt::format("asapp step_size = {:g} must be >= 0 (0 chooses 0.5/L, where L bounds the "
+                    "gradient's Lipschitz constant)",
+                    step_size));
   }
   if (!(step_scale > 0.0 && step_scale < 2.0)) {
     return Status::InvalidArgument(

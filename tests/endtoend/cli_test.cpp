@@ -494,7 +494,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## Pictures"})
     EXPECT_NE(page.find(heading), std::string::npos) << heading;
   EXPECT_NE(page.find("| Torus | proposed |"), std::string::npos);
-  EXPECT_NE(page.find("paper time ms"), std::string::npos);  // the paper's numbers beside ours
+  EXPECT_NE(page.find("paper time ms"), std::string::npos);     // the paper's numbers beside ours
   EXPECT_NE(page.find("hardware threads"), std::string::npos);  // the machine
   for (const char* image : {"torus_partition",
                             "intel_partition",
@@ -521,6 +521,11 @@ TEST_F(CliTest, BenchPaperNamesAMissingDataFolder) {
   const CliRun run = Run("bench paper --data-dir " + (dir_ / "nowhere").string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("nowhere: no such folder"), std::string::npos) << run.err;
+  const CliRun dgs = Run("bench dgs --data-dir " + (dir_ / "nowhere").string());
+  EXPECT_EQ(dgs.exit_code, 2);
+  EXPECT_NE(dgs.err.find("--data-dir " + (dir_ / "nowhere").string() + ": no such folder"),
+            std::string::npos)
+      << dgs.err;
 }
 
 TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
