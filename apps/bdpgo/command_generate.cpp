@@ -92,7 +92,8 @@ void AddGenerateCommand(CLI::App* app, int* exit_code) {
   auto grid = std::make_shared<io::Grid3dOptions>();
   CLI::App* c = AddGenerator(generate,
                              "grid3d",
-                             "The paper's Grid: a walk through a side^3 lattice",
+                             "The paper's Grid: a walk through a side^3 lattice\n"
+                             "  e.g. bdpgo generate grid3d --side 20 -o grid.g2o",
                              grid,
                              io::GenerateGrid3d,
                              exit_code);
@@ -105,7 +106,8 @@ void AddGenerateCommand(CLI::App* app, int* exit_code) {
   auto torus = std::make_shared<io::TorusOptions>();
   c = AddGenerator(generate,
                    "torus",
-                   "A helix around a torus (like torus3D)",
+                   "A helix around a torus (like torus3D)\n"
+                   "  e.g. bdpgo generate torus --rings 50 --poses-per-ring 100 -o torus.g2o",
                    torus,
                    io::GenerateTorus,
                    exit_code);
@@ -121,7 +123,8 @@ void AddGenerateCommand(CLI::App* app, int* exit_code) {
   auto sphere = std::make_shared<io::SphereOptions>();
   c = AddGenerator(generate,
                    "sphere",
-                   "A pole-to-pole helix on a sphere (like sphere2500)",
+                   "A pole-to-pole helix on a sphere (like sphere2500)\n"
+                   "  e.g. bdpgo generate sphere --seed 3 -o sphere.g2o",
                    sphere,
                    io::GenerateSphere,
                    exit_code);
@@ -137,7 +140,8 @@ void AddGenerateCommand(CLI::App* app, int* exit_code) {
   auto manhattan = std::make_shared<io::ManhattanOptions>();
   c = AddGenerator(generate,
                    "manhattan2d",
-                   "A planar Manhattan world (like M3500)",
+                   "A planar Manhattan world (like M3500)\n"
+                   "  e.g. bdpgo generate manhattan2d --poses 3500 -o city.g2o",
                    manhattan,
                    io::GenerateManhattan,
                    exit_code);
