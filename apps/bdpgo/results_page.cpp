@@ -64,7 +64,11 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "Intel, 10 robots. *split*: an ad hoc network (10 m radio range) that splits the swarm "
         "into sub-swarms; *failure*: a router network where one robot fails halfway. Per "
         "sub-swarm at the end: the keyframes its graph holds out of those made, whether it is "
-        "connected, and its cost against the central optimum on the same keyframes."}},
+        "connected, and its cost against the central optimum on the same keyframes. The paper "
+        "reports this experiment in words and pictures only (its Fig. 4): three sub-swarms at "
+        "the end; with Baseline each optimizes only its own robots' poses, with BDPGO each "
+        "sub-swarm's graph is far more complete; a failed robot's poses are kept by the "
+        "others."}},
   };
   return sections;
 }
