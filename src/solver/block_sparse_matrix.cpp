@@ -25,6 +25,7 @@ BlockSparseMatrix::BlockSparseMatrix(int block,
   }
   const int size = block * num_blocks;
   matrix_.resize(size, size);
+  if (size == 0) return;  // a robot with anchors only; Eigen cannot reserve an empty matrix
   Eigen::VectorXi entries(size);
   for (int j = 0; j < num_blocks; ++j) {
     const int stored_blocks = column_offsets_[j + 1] - column_offsets_[j];

@@ -61,6 +61,12 @@ TEST(BlockSparseMatrixTest, HoldsTheLowerTriangleOfTheAssembledMatrix) {
   EXPECT_LT((stored - lower).norm(), 1e-12 * lower.norm());
 }
 
+TEST(BlockSparseMatrixTest, MayBeEmpty) {
+  const BlockSparseMatrix empty(6, 0, {});
+  EXPECT_EQ(empty.matrix().rows(), 0);
+  EXPECT_EQ(empty.matrix().nonZeros(), 0);
+}
+
 TEST(BlockSparseMatrixTest, CopiesValuesBetweenMatricesOfOnePattern) {
   const TestSystem a(1);
   TestSystem b(2);
