@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -76,14 +75,14 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
   // to compute); the unknowns are numbered in it and factored without reordering. Nested
   // dissection is scored against AMD only where the block is large enough to gain from it.
   constexpr std::size_t kNestedDissectionFrom = 300;
-  std::optional<EliminationOrder> order;
-  if (position_of_local.size() >= kNestedDissectionFrom) order = ChooseEliminationOrder(adjacency);
-  if (!order) order = ApproximateMinimumDegreeOrder(adjacency);
-  block_factor_flops_ = FactorizationFlops(adjacency, *order);
+  const ScoredOrder scored =
+      ScoreEliminationOrders(adjacency, position_of_local.size() >= kNestedDissectionFrom);
+  block_factor_flops_ = scored.flops;
+  const EliminationOrder& order = scored.order;
   slot_.assign(m, -1);
-  for (std::size_t k = 0; k < order->size(); ++k)
-    slot_[position_of_local[(*order)[k]]] = static_cast<int>(k);
-  num_unknowns_ = static_cast<int>(order->size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    slot_[position_of_local[order[k]]] = static_cast<int>(k);
+  num_unknowns_ = static_cast<int>(order.size());
   for (EdgeIndex e : problem_.internal) {
     const int a = SlotOf(graph_.edge(e).from);
     const int b = SlotOf(graph_.edge(e).to);

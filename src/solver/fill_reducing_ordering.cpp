@@ -2,6 +2,7 @@
 
 #include <metis.h>
 #include <numeric>
+#include <utility>
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
@@ -97,12 +98,19 @@ double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& or
   return flops;
 }
 
+ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency, bool try_nested_dissection) {
+  ScoredOrder amd{ApproximateMinimumDegreeOrder(adjacency), 0.0, false};
+  amd.flops = FactorizationFlops(adjacency, amd.order);
+  if (!try_nested_dissection) return amd;
+  ScoredOrder nested{NestedDissectionOrder(adjacency), 0.0, true};
+  nested.flops = FactorizationFlops(adjacency, nested.order);
+  return nested.flops < 0.8 * amd.flops ? nested : amd;
+}
+
 std::optional<EliminationOrder> ChooseEliminationOrder(const Adjacency& adjacency) {
-  EliminationOrder nested = NestedDissectionOrder(adjacency);
-  const double nested_flops = FactorizationFlops(adjacency, nested);
-  const double amd_flops = FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency));
-  if (nested_flops < 0.8 * amd_flops) return nested;
-  return std::nullopt;
+  ScoredOrder scored = ScoreEliminationOrders(adjacency, true);
+  if (!scored.nested_dissection) return std::nullopt;
+  return std::move(scored.order);
 }
 
 }  // namespace bdpgo::solver::detail

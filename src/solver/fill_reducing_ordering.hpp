@@ -24,8 +24,18 @@ EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency);
 // pattern eliminated in `order`: proportional to the flops of the block factorization.
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order);
 
-// Nested dissection when its factorization needs under 80% of AMD's flops; nullopt otherwise
-// (leave the choice to Ceres).
+struct ScoredOrder {
+  EliminationOrder order;
+  double flops = 0.0;  // FactorizationFlops of the order
+  bool nested_dissection = false;
+};
+
+// Nested dissection when its factorization needs under 80% of AMD's flops (tried only if
+// `try_nested_dissection`), else AMD; each order's flops are counted once.
+ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency, bool try_nested_dissection);
+
+// Nested dissection when ScoreEliminationOrders picks it; nullopt otherwise (leave the choice to
+// Ceres).
 std::optional<EliminationOrder> ChooseEliminationOrder(const Adjacency& adjacency);
 
 }  // namespace bdpgo::solver::detail

@@ -69,6 +69,20 @@ TEST(FillReducingOrderingTest, FlopsCountTheFillOfTheOrder) {
   EXPECT_DOUBLE_EQ(FactorizationFlops(star, hub_last), 5 * 4 + 1);
 }
 
+TEST(FillReducingOrderingTest, TheScoredOrderCarriesItsOwnFlops) {
+  io::Grid3dOptions options;
+  options.side = 12;
+  const Adjacency adjacency =
+      BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
+  const ScoredOrder nested = ScoreEliminationOrders(adjacency, true);
+  EXPECT_TRUE(nested.nested_dissection);
+  EXPECT_DOUBLE_EQ(nested.flops, FactorizationFlops(adjacency, nested.order));
+  const ScoredOrder amd = ScoreEliminationOrders(adjacency, false);
+  EXPECT_FALSE(amd.nested_dissection);
+  EXPECT_EQ(amd.order, ApproximateMinimumDegreeOrder(adjacency));
+  EXPECT_DOUBLE_EQ(amd.flops, FactorizationFlops(adjacency, amd.order));
+}
+
 TEST(FillReducingOrderingTest, EmptyGraph) {
   const Adjacency empty = BuildAdjacency(PoseGraph<2>());
   EXPECT_TRUE(NestedDissectionOrder(empty).empty());
