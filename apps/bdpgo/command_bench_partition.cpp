@@ -144,9 +144,15 @@ std::vector<SeedMeans> RunDataset(const BenchmarkDataset& dataset,
 
 std::string DescribeRule(const BenchPartitionOptions& options) {
   const partition::IncrementalOptions& o = options.partitioner.incremental;
+  const bool balances_work =
+      o.fennel.max_work_imbalance > 0.0 || o.repartition.work_tolerance > 0.0;
+  const std::string work = balances_work ? fmt::format(", work: FENNEL max {:g}, tolerance {:g}",
+                                                       o.fennel.max_work_imbalance,
+                                                       o.repartition.work_tolerance)
+                                         : "";
   return fmt::format(
       "{}: dn = {}, growth trigger {:g}, FENNEL nu {:g} ({} count), max imbalance {:g}, backend "
-      "{}, tolerance {:g}, em {:g}",
+      "{}, tolerance {:g}, em {:g}{}",
       options.partitioner.paper_rule ? "the paper's rule" : "bdpgo's rule",
       o.repartition_interval,
       o.growth_trigger,
@@ -155,7 +161,8 @@ std::string DescribeRule(const BenchPartitionOptions& options) {
       o.fennel.max_imbalance,
       BackendName(o),
       o.repartition.imbalance_tolerance,
-      o.repartition.migration_cost);
+      o.repartition.migration_cost,
+      work);
 }
 
 int RunBenchPartition(BenchPartitionOptions options) {

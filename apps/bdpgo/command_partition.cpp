@@ -40,6 +40,7 @@ nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& opti
           {"final_imbalance", run.final_metrics.imbalance},
           {"final_cut", run.final_metrics.cut},
           {"final_volume", run.final_metrics.volume},
+          {"final_work_imbalance", run.final_metrics.work_imbalance},
           {"overhead_ms_per_keyframe", run.OverheadMsPerKeyframe()},
           {"fennel_ms_per_keyframe", run.PlacementMsPerKeyframe()},
           {"repartition_ms_per_keyframe", run.RepartitionMsPerKeyframe()},
@@ -61,10 +62,13 @@ void PrintHuman(const nlohmann::json& j) {
              j["imbalance"].get<double>(),
              j["cut"].get<double>(),
              j["volume"].get<double>());
-  fmt::print("  at the end:            imbalance {:.3f}, cut {:.4f}, volume {:.4f}\n",
-             j["final_imbalance"].get<double>(),
-             j["final_cut"].get<double>(),
-             j["final_volume"].get<double>());
+  fmt::print(
+      "  at the end:            imbalance {:.3f}, cut {:.4f}, volume {:.4f}, work imbalance "
+      "{:.3f}\n",
+      j["final_imbalance"].get<double>(),
+      j["final_cut"].get<double>(),
+      j["final_volume"].get<double>(),
+      j["final_work_imbalance"].get<double>());
   fmt::print(
       "  overhead {:.4f} ms/keyframe (placement {:.4f}, repartition {:.4f}); one METIS from "
       "scratch {:.2f} ms\n",

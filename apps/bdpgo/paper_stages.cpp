@@ -31,15 +31,17 @@ std::vector<std::string> QuickArgs(const std::string& bench) {
   return {};
 }
 
+// `bdpgo bench <bench>`, its files named after the stage (by default the benchmark).
 PaperStage BenchStage(const std::string& bench,
                       const std::string& title,
                       const PaperOptions& options,
-                      bool has_grid) {
+                      bool has_grid,
+                      const std::string& name = {}) {
   PaperStage stage;
-  stage.name = bench;
+  stage.name = name.empty() ? bench : name;
   stage.title = title;
-  stage.output = fs::path("results") / (bench + ".md");
-  stage.artefact = fs::path("results") / (bench + ".csv");
+  stage.output = fs::path("results") / (stage.name + ".md");
+  stage.artefact = fs::path("results") / (stage.name + ".csv");
   stage.args = {"bench", bench, "--data-dir", options.data_dir};
   if (has_grid) {
     stage.args.push_back("--grid-side");
@@ -50,6 +52,16 @@ PaperStage BenchStage(const std::string& bench,
   if (options.quick) {
     for (std::string& arg : QuickArgs(bench)) stage.args.push_back(std::move(arg));
   }
+  return stage;
+}
+
+// The benchmark again, on partitions that also balance the solvers' work (partition.md).
+PaperStage WorkBalancedStage(const std::string& bench,
+                             const std::string& title,
+                             const PaperOptions& options) {
+  PaperStage stage = BenchStage(bench, title, options, true, bench + "_work");
+  for (const char* arg : {"--fennel-max-work", "1.05", "--work-tolerance", "0.02"})
+    stage.args.emplace_back(arg);
   return stage;
 }
 
@@ -121,6 +133,8 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
       BenchStage("partition", "Table I, partitioning", options, true),
       BenchStage("dgs", "Table II, DGS", options, true),
       BenchStage("asapp", "Table III, ASAPP", options, true),
+      WorkBalancedStage("dgs", "Table II on work-balanced partitions", options),
+      WorkBalancedStage("asapp", "Table III on work-balanced partitions", options),
   };
   const bool has_intel = fs::exists(intel);
   if (has_intel) {

@@ -59,6 +59,18 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                        "Count FENNEL's load limit from the vertices placed so far or the expected "
                        "count [current]")
           ->check(CLI::IsMember({"current", "expected"})),
+      command
+          ->add_option("--work-tolerance",
+                       o.repartition.work_tolerance,
+                       "Repartitions also balance the solvers' work (3 + 2 per edge end, per pose) "
+                       "to this fraction of the mean (0: the pose count only)")
+          ->capture_default_str(),
+      command
+          ->add_option("--fennel-max-work",
+                       o.fennel.max_work_imbalance,
+                       "FENNEL also fills a part up when its work would pass this multiple of the "
+                       "mean (0: off)")
+          ->capture_default_str(),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);
   command->add_option("--migration-cost", o.repartition.migration_cost, "em, in cut edges per move")

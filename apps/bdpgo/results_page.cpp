@@ -52,6 +52,11 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "scenarios are ours, so costs compare only roughly with the paper's. The full graphs: "
         "DGS with 10 robots and with 1 (the centralized two-stage solution) and the central "
         "solver in the same run; the gap is (F − F*)/F* in the SE-Sync-weighted chordal cost."}},
+      {"dgs_work",
+       {"DGS on work-balanced partitions",
+        "Table II's protocol and DGS, on partitions that balance the solvers' work (3 + 2 per "
+        "edge end of each pose) besides the pose count: `--fennel-max-work 1.05 --work-tolerance "
+        "0.02` (`partition.md` has the trade-off: a larger cut and a slower repartition)."}},
       {"asapp",
        {"ASAPP (Table III)",
         "The same protocol, fewer solves per run, each a budget of simulated seconds (the paper: "
@@ -59,6 +64,10 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "times. *iter. imbalance* is min/max of the robots' iterations; costs are the "
         "SE-Sync-weighted chordal F (the paper's unit is not stated; its numbers are not "
         "comparable)."}},
+      {"asapp_work",
+       {"ASAPP on work-balanced partitions",
+        "Table III's protocol and ASAPP, on the work-balanced partitions of the section on DGS "
+        "above."}},
       {"split",
        {"The network-split experiment",
         "Intel, 10 robots. *split*: an ad hoc network (10 m radio range) that splits the swarm "

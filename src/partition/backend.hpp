@@ -11,15 +11,17 @@
 
 namespace bdpgo::partition::detail {
 
-// A library call. Inputs satisfy the contract: n > k ≥ 2, old labels < k or kNoPart. Returns
-// nullopt when the library fails; the labels it returns are checked by the caller.
+// A library call. Inputs satisfy the contract: n > k ≥ 2, old labels < k or kNoPart. `work` is
+// one WorkWeights entry per vertex when the options balance work too, else empty. Returns nullopt
+// when the library fails; the labels it returns are checked by the caller.
 class Backend {
  public:
   virtual ~Backend() = default;
   [[nodiscard]] virtual const char* name() const = 0;
   virtual std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                                      std::span<const PartId> old_labels,
-                                                     std::size_t num_parts) = 0;
+                                                     std::size_t num_parts,
+                                                     std::span<const std::uint32_t> work) = 0;
 };
 
 std::unique_ptr<Backend> CreateScotchBackend(const RepartitionOptions& options);
@@ -30,8 +32,13 @@ std::unique_ptr<Backend> CreateUraPickBackend(const RepartitionOptions& options)
 // Old labels with everything ≥ k mapped to kNoPart.
 std::vector<PartId> SanitizeLabels(std::span<const PartId> labels, std::size_t num_parts);
 
-// labels < k, no part above ⌈(1 + tolerance)·n/k⌉, and no empty part (n ≥ k here).
-bool IsAcceptable(std::span<const PartId> labels, std::size_t num_parts, double tolerance);
+// labels < k, no part above ⌈(1 + imbalance_tolerance)·n/k⌉, no empty part (n ≥ k here), and
+// with `work`, no part's work above (1 + work_tolerance) times the mean, or the mean plus the
+// heaviest pose where one pose outweighs that margin (a small graph).
+bool IsAcceptable(std::span<const PartId> labels,
+                  std::size_t num_parts,
+                  const RepartitionOptions& options,
+                  std::span<const std::uint32_t> work);
 
 // Cut pairs and migrations of `labels` against `old_labels`, by the definitions of metrics.hpp
 // and Partition::CountMigrations.

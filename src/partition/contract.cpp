@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <bdpgo/partition/metrics.hpp>
@@ -14,18 +15,44 @@ std::vector<PartId> SanitizeLabels(std::span<const PartId> labels, std::size_t n
   return clean;
 }
 
-bool IsAcceptable(std::span<const PartId> labels, std::size_t num_parts, double tolerance) {
+namespace {
+
+bool WorkIsBalanced(std::span<const PartId> labels,
+                    std::size_t num_parts,
+                    double tolerance,
+                    std::span<const std::uint32_t> work) {
+  std::vector<double> part_work(num_parts, 0.0);
+  double total = 0.0;
+  std::uint32_t heaviest = 0;
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    part_work[labels[v]] += work[v];
+    total += work[v];
+    heaviest = std::max(heaviest, work[v]);
+  }
+  const double mean = total / static_cast<double>(num_parts);
+  const double limit = std::max((1.0 + tolerance) * mean, mean + heaviest);
+  return *std::max_element(part_work.begin(), part_work.end()) <= limit;
+}
+
+}  // namespace
+
+bool IsAcceptable(std::span<const PartId> labels,
+                  std::size_t num_parts,
+                  const RepartitionOptions& options,
+                  std::span<const std::uint32_t> work) {
+  BDPGO_ASSERT(work.empty() || work.size() == labels.size(), "one work weight per vertex");
   std::vector<std::size_t> sizes(num_parts, 0);
   for (PartId p : labels) {
     if (p >= num_parts) return false;
     ++sizes[p];
   }
   const double average = static_cast<double>(labels.size()) / static_cast<double>(num_parts);
-  const auto limit = static_cast<std::size_t>(std::ceil((1.0 + tolerance) * average - 1e-9));
+  const auto limit =
+      static_cast<std::size_t>(std::ceil((1.0 + options.imbalance_tolerance) * average - 1e-9));
   for (std::size_t size : sizes) {
     if (size == 0 || size > limit) return false;
   }
-  return true;
+  return work.empty() || WorkIsBalanced(labels, num_parts, options.work_tolerance, work);
 }
 
 LabelCosts EvaluateLabels(const Adjacency& graph,

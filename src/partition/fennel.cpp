@@ -30,6 +30,11 @@ Status FennelOptions::Validate() const {
     return Status::InvalidArgument(
         fmt::format("fennel max_imbalance = {:g} must be 0 (off) or >= 1", max_imbalance));
   }
+  if (!(max_work_imbalance == 0.0 ||
+        (max_work_imbalance >= 1.0 && std::isfinite(max_work_imbalance)))) {
+    return Status::InvalidArgument(fmt::format(
+        "fennel max_work_imbalance = {:g} must be 0 (off) or >= 1", max_work_imbalance));
+  }
   return Status::Ok();
 }
 
@@ -64,8 +69,10 @@ std::size_t Fennel::capacity() const {
 
 PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
                       std::span<const std::size_t> sizes,
-                      const std::vector<bool>& eligible) const {
+                      const std::vector<bool>& eligible,
+                      const PlacementWork& work) const {
   BDPGO_ASSERT(sizes.size() == num_parts_, "one size per part");
+  BDPGO_ASSERT(work.parts.empty() || work.parts.size() == num_parts_, "one work per part");
   BDPGO_ASSERT(eligible.empty() || eligible.size() == num_parts_, "one eligibility flag per part");
   std::vector<std::size_t> neighbours_in(num_parts_, 0);
   for (PartId p : neighbour_parts) {
@@ -81,8 +88,15 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
   for (PartId p = 0; p < num_parts_; ++p) {
     if (eligible.empty() || eligible[p]) smallest_size = std::min(smallest_size, sizes[p]);
   }
+  const bool cap_work = options_.max_work_imbalance > 0.0 && !work.parts.empty();
+  const double work_cap =
+      cap_work ? options_.max_work_imbalance *
+                     (std::accumulate(work.parts.begin(), work.parts.end(), 0.0) + work.vertex) /
+                     static_cast<double>(num_parts_)
+               : 0.0;
   const auto full = [&](PartId p) {
     if (sizes[p] >= cap) return true;
+    if (cap_work && work.parts[p] + work.vertex > work_cap) return true;
     return options_.max_imbalance > 0.0 &&
            static_cast<double>(sizes[p] + 1) >
                options_.max_imbalance * static_cast<double>(smallest_size);

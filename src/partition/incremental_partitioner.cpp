@@ -5,6 +5,7 @@
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
+#include <bdpgo/partition/work.hpp>
 
 namespace bdpgo::partition {
 namespace {
@@ -57,7 +58,8 @@ IncrementalPartitioner::IncrementalPartitioner(const IncrementalOptions& options
     : options_(options),
       partition_(options.num_parts, 0),
       fennel_(options.num_parts, options.fennel),
-      repartitioner_(CreateRepartitioner(RepartitionOptionsFor(options))) {
+      repartitioner_(CreateRepartitioner(RepartitionOptionsFor(options))),
+      part_work_(options.num_parts, 0.0) {
   BDPGO_ASSERT(options.Validate().ok(), "validate IncrementalOptions first");
 }
 
@@ -73,13 +75,16 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
     if (at != mine.end() && *at == w) continue;
     mine.insert(at, w);
     neighbours_[w].push_back(v);  // v is the newest vertex: the list stays sorted
+    part_work_[partition_.part(w)] += static_cast<double>(kWorkPerEdgeEnd);
   }
   statistics_.edges += neighbours.size();
   ++statistics_.keyframes;
 
   const Stopwatch placement;
   partition_.AddVertex();
-  partition_.Assign(v, Place(robot, v));
+  const PartId part = Place(robot, v);
+  partition_.Assign(v, part);
+  part_work_[part] += VertexWork(neighbours_[v].size());
   statistics_.placement_time_s += placement.ElapsedSeconds();
 
   if (options_.method == PartitionMethod::kBaseline) return;
@@ -105,7 +110,17 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
   std::vector<PartId> neighbour_parts;
   neighbour_parts.reserve(neighbours_[v].size());
   for (VertexIndex w : neighbours_[v]) neighbour_parts.push_back(partition_.part(w));
-  return fennel_.Choose(neighbour_parts, partition_.sizes());
+  return fennel_.Choose(
+      neighbour_parts,
+      partition_.sizes(),
+      {},
+      {.parts = part_work_, .vertex = static_cast<double>(VertexWork(neighbours_[v].size()))});
+}
+
+void IncrementalPartitioner::RecountPartWork() {
+  std::fill(part_work_.begin(), part_work_.end(), 0.0);
+  for (VertexIndex v = 0; v < neighbours_.size(); ++v)
+    part_work_[partition_.part(v)] += VertexWork(neighbours_[v].size());
 }
 
 void IncrementalPartitioner::Repartition() {
@@ -114,6 +129,7 @@ void IncrementalPartitioner::Repartition() {
   const RepartitionResult result =
       repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
   partition_ = Partition(options_.num_parts, result.labels);
+  RecountPartWork();
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);
   statistics_.repartition_time_s += watch.ElapsedSeconds();
   statistics_.migrations += result.migrated;

@@ -53,9 +53,16 @@ class MetisBackend final : public Backend {
 
   std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                              std::span<const PartId> old_labels,
-                                             std::size_t num_parts) override {
+                                             std::size_t num_parts,
+                                             std::span<const std::uint32_t> work) override {
     idx_t n = static_cast<idx_t>(graph.offsets.size() - 1);
-    idx_t constraints = 1;
+    // With work, two constraints per vertex: its count (1) and its work.
+    idx_t constraints = work.empty() ? 1 : 2;
+    std::vector<idx_t> weights;
+    for (std::uint32_t w : work) {
+      weights.push_back(1);
+      weights.push_back(static_cast<idx_t>(w));
+    }
     idx_t parts = static_cast<idx_t>(num_parts);
     std::vector<idx_t> xadj(graph.offsets.begin(), graph.offsets.end());
     std::vector<idx_t> adjacency(graph.targets.begin(), graph.targets.end());
@@ -67,19 +74,21 @@ class MetisBackend final : public Backend {
     // METIS 5.1 thrashes when 1.03·n/k < ⌈n/k⌉ on small graphs; widen its own tolerance there.
     const double average = static_cast<double>(n) / static_cast<double>(num_parts);
     const double granularity = std::ceil(average) / average - 1.0;
-    options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(
-        std::max(1000.0 * options_.imbalance_tolerance, 1000.0 * granularity + 10.0));
+    const double count_tolerance = std::max(options_.imbalance_tolerance, granularity + 0.01);
+    options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(1000.0 * count_tolerance);
+    std::vector<real_t> tolerances = {static_cast<real_t>(1.0 + count_tolerance),
+                                      static_cast<real_t>(1.0 + options_.work_tolerance)};
     idx_t cut = 0;
     const int status = METIS_PartGraphKway(&n,
                                            &constraints,
                                            xadj.data(),
                                            adjacency.data(),
-                                           nullptr,
+                                           work.empty() ? nullptr : weights.data(),
                                            nullptr,
                                            nullptr,
                                            &parts,
                                            nullptr,
-                                           nullptr,
+                                           work.empty() ? nullptr : tolerances.data(),
                                            options,
                                            &cut,
                                            result.data());

@@ -1,8 +1,29 @@
 #include <algorithm>
+#include <limits>
 
 #include <bdpgo/partition/metrics.hpp>
+#include <bdpgo/partition/work.hpp>
 
 namespace bdpgo::partition {
+namespace {
+
+double WorkImbalance(const Adjacency& adjacency, const Partition& partition) {
+  std::vector<double> work(partition.num_parts(), 0.0);
+  for (VertexIndex v = 0; v < partition.num_vertices(); ++v) {
+    if (partition.part(v) == kNoPart) continue;
+    work[partition.part(v)] += VertexWork(adjacency.offsets[v + 1] - adjacency.offsets[v]);
+  }
+  double heaviest = 0.0;
+  double lightest = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < work.size(); ++p) {
+    if (partition.sizes()[p] == 0) continue;
+    heaviest = std::max(heaviest, work[p]);
+    lightest = std::min(lightest, work[p]);
+  }
+  return heaviest == 0.0 ? 0.0 : heaviest / lightest;
+}
+
+}  // namespace
 
 PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& partition) {
   const std::size_t n = adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
@@ -18,6 +39,7 @@ PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& par
   }
   if (m.parts_in_use == 0) m.smallest_part = 0;
   m.imbalance = m.parts_in_use == 0 ? 0.0 : static_cast<double>(m.largest_part) / m.smallest_part;
+  m.work_imbalance = WorkImbalance(adjacency, partition);
 
   std::vector<PartId> foreign;  // D(v), reused
   for (VertexIndex v = 0; v < n; ++v) {

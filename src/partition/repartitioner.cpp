@@ -5,6 +5,7 @@
 
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/partition/repartitioner.hpp>
+#include <bdpgo/partition/work.hpp>
 
 #include "partition/backend.hpp"
 
@@ -87,9 +88,11 @@ class CheckedRepartitioner final : public Repartitioner {
              const std::vector<PartId>& old,
              std::size_t num_parts,
              RepartitionResult* result) {
+    const std::vector<std::uint32_t> work =
+        options_.work_tolerance > 0.0 ? WorkWeights(graph) : std::vector<std::uint32_t>{};
     for (detail::Backend* backend : {primary_.get(), fallback_.get()}) {
-      std::optional<std::vector<PartId>> labels = backend->Compute(graph, old, num_parts);
-      if (labels && detail::IsAcceptable(*labels, num_parts, options_.imbalance_tolerance)) {
+      std::optional<std::vector<PartId>> labels = backend->Compute(graph, old, num_parts, work);
+      if (labels && detail::IsAcceptable(*labels, num_parts, options_, work)) {
         result->labels = std::move(*labels);
         result->backend = backend->name();
         return;
@@ -116,6 +119,10 @@ Status RepartitionOptions::Validate() const {
   if (!(imbalance_tolerance >= 0.0 && imbalance_tolerance <= 1.0)) {
     return Status::InvalidArgument(
         fmt::format("imbalance_tolerance = {:g} must be in [0, 1]", imbalance_tolerance));
+  }
+  if (!(work_tolerance >= 0.0 && work_tolerance <= 1.0)) {
+    return Status::InvalidArgument(
+        fmt::format("work_tolerance = {:g} must be in [0, 1]", work_tolerance));
   }
   if (!(migration_cost >= 0.01) || !std::isfinite(migration_cost)) {
     return Status::InvalidArgument(fmt::format(

@@ -96,7 +96,8 @@ class ScotchBackend final : public Backend {
 
   std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                              std::span<const PartId> old_labels,
-                                             std::size_t num_parts) override {
+                                             std::size_t num_parts,
+                                             std::span<const std::uint32_t> work) override {
     const auto n = static_cast<SCOTCH_Num>(graph.offsets.size() - 1);
     std::vector<SCOTCH_Num> xadj(graph.offsets.begin(), graph.offsets.end());
     std::vector<SCOTCH_Num> adjacency(graph.targets.begin(), graph.targets.end());
@@ -107,26 +108,30 @@ class ScotchBackend final : public Backend {
     // a robot joins the swarm; decline, and the Repartitioner falls back to METIS + relabel.
     if (has_old_parts && HasEmptyPart(input.old, num_parts)) return std::nullopt;
     std::vector<SCOTCH_Num> parts(static_cast<std::size_t>(n), 0);
+    // Scotch balances one weight: the work when asked to (the count is checked afterwards).
+    std::vector<SCOTCH_Num> vertex_work(work.begin(), work.end());
+    const double balance = work.empty()
+                               ? options_.imbalance_tolerance
+                               : std::min(options_.imbalance_tolerance, options_.work_tolerance);
     SCOTCH_Graph plain;
     SCOTCH_Graph bound;
     SCOTCH_Strat strategy;
     SCOTCH_graphInit(&plain);
     SCOTCH_graphInit(&bound);
     SCOTCH_stratInit(&strategy);
-    bool ok =
-        SCOTCH_graphBuild(&plain,
-                          0,
-                          n,
-                          xadj.data(),
-                          nullptr,
-                          nullptr,
-                          nullptr,
-                          xadj.back(),
-                          adjacency.data(),
-                          nullptr) == 0 &&
-        SCOTCH_graphCheck(&plain) == 0 && SCOTCH_contextBindGraph(&context_, &plain, &bound) == 0 &&
-        SCOTCH_stratGraphMap(
-            &strategy, MultilevelStrategy(num_parts, options_.imbalance_tolerance).c_str()) == 0;
+    bool ok = SCOTCH_graphBuild(&plain,
+                                0,
+                                n,
+                                xadj.data(),
+                                nullptr,
+                                work.empty() ? nullptr : vertex_work.data(),
+                                nullptr,
+                                xadj.back(),
+                                adjacency.data(),
+                                nullptr) == 0 &&
+              SCOTCH_graphCheck(&plain) == 0 &&
+              SCOTCH_contextBindGraph(&context_, &plain, &bound) == 0 &&
+              SCOTCH_stratGraphMap(&strategy, MultilevelStrategy(num_parts, balance).c_str()) == 0;
     if (ok) {
       SCOTCH_contextRandomSeed(&context_, static_cast<SCOTCH_Num>(options_.seed));
       const auto k = static_cast<SCOTCH_Num>(num_parts);

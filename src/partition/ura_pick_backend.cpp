@@ -14,12 +14,14 @@ class UraPickBackend final : public Backend {
 
   std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                              std::span<const PartId> old_labels,
-                                             std::size_t num_parts) override {
+                                             std::size_t num_parts,
+                                             std::span<const std::uint32_t> work) override {
     std::optional<std::vector<PartId>> best;
     double best_score = 0.0;
     for (Backend* candidate : {scotch_.get(), metis_.get()}) {
-      std::optional<std::vector<PartId>> labels = candidate->Compute(graph, old_labels, num_parts);
-      if (!labels || !IsAcceptable(*labels, num_parts, options_.imbalance_tolerance)) continue;
+      std::optional<std::vector<PartId>> labels =
+          candidate->Compute(graph, old_labels, num_parts, work);
+      if (!labels || !IsAcceptable(*labels, num_parts, options_, work)) continue;
       const LabelCosts costs = EvaluateLabels(graph, old_labels, *labels, num_parts);
       const double score = static_cast<double>(costs.cut_pairs) +
                            options_.migration_cost * static_cast<double>(costs.migrated);

@@ -56,6 +56,12 @@ Status AgentOptions::Validate() const {
         "pull period, pull batch, dn, solve period and session timeout must be positive");
   }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
+  if (fennel.max_work_imbalance != 0.0) {
+    // The agent's placement sees part sizes, not the degrees behind their work.
+    return Status::InvalidArgument(
+        "fennel max_work_imbalance: an agent's FENNEL balances pose counts only; balance the "
+        "work with repartition.work_tolerance");
+  }
   BDPGO_RETURN_IF_ERROR(repartition.Validate());
   return session.Validate();
 }

@@ -263,6 +263,15 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   EXPECT_GT(p["repartitions"].get<int>(), 16);
   EXPECT_LT(p["imbalance"].get<double>(), paper["imbalance"].get<double>());
   EXPECT_EQ(Run("partition " + graph + " --paper-rule --interval 10").exit_code, 2);
+  // Balancing the solvers' work as well evens the parts' work at the end.
+  const CliRun work_run =
+      Run("partition " + graph + " --fennel-max-work 1.05 --work-tolerance 0.02 --json");
+  ASSERT_EQ(work_run.exit_code, 0) << work_run.err;
+  const auto work = nlohmann::json::parse(work_run.out);
+  EXPECT_LT(work["final_work_imbalance"].get<double>(), p["final_work_imbalance"].get<double>());
+  const CliRun bad_work = Run("partition " + graph + " --work-tolerance 2");
+  EXPECT_EQ(bad_work.exit_code, 2);
+  EXPECT_NE(bad_work.err.find("work_tolerance = 2"), std::string::npos) << bad_work.err;
   // The trace: a header and one line per keyframe, whose mean imbalance is the reported one.
   const std::string trace = (dir_ / "trace.csv").string();
   ASSERT_EQ(Run("partition " + graph + " --trace " + trace).exit_code, 0);
@@ -490,6 +499,8 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## Partitioning (Table I)",
                               "## DGS (Table II)",
                               "## ASAPP (Table III)",
+                              "## DGS on work-balanced partitions",
+                              "## ASAPP on work-balanced partitions",
                               "## The network-split experiment",
                               "## Pictures"})
     EXPECT_NE(page.find(heading), std::string::npos) << heading;
@@ -508,9 +519,9 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
   const auto dgs_time = std::filesystem::last_write_time(out / "results/dgs.csv");
   const CliRun again = Run(command + " --grid-side 4");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(Occurrences(again.err, "done earlier"), 10u) << again.err;
+  EXPECT_EQ(Occurrences(again.err, "done earlier"), 12u) << again.err;
   EXPECT_EQ(std::filesystem::last_write_time(out / "results/dgs.csv"), dgs_time);
-  // Another Grid: the four benchmarks with the Grid run again, the rest is kept.
+  // Another Grid: the six benchmarks with the Grid run again, the rest is kept.
   const CliRun changed = Run(command + " --grid-side 5");
   ASSERT_EQ(changed.exit_code, 0) << changed.err;
   EXPECT_EQ(Occurrences(changed.err, "done earlier"), 6u) << changed.err;

@@ -59,6 +59,27 @@ TEST(FennelTest, MaxImbalanceFillsPartsUpRelativeToTheSmallest) {
   EXPECT_FALSE(options.Validate().ok());
 }
 
+TEST(FennelTest, MaxWorkImbalanceFillsPartsUpByTheirWork) {
+  FennelOptions options;
+  options.max_work_imbalance = 1.2;
+  Fennel fennel(3, options);
+  fennel.SetExpectedSize(12, 18);
+  const std::vector<PartId> neighbours = {0, 0, 0};
+  const std::vector<std::size_t> sizes = {3, 3, 3};
+  // Works 30, 20, 20 and a vertex of 5: the mean after placing it is 25, the cap 30, so part 0
+  // (30 + 5) is full and part 1, the lower label of the two lighter ones, takes the vertex.
+  const std::vector<double> heavy = {30.0, 20.0, 20.0};
+  EXPECT_EQ(fennel.Choose(neighbours, sizes, {}, {.parts = heavy, .vertex = 5.0}), 1u);
+  // Within the cap (works 24, 23, 23), or without works, the neighbours decide.
+  const std::vector<double> even = {24.0, 23.0, 23.0};
+  EXPECT_EQ(fennel.Choose(neighbours, sizes, {}, {.parts = even, .vertex = 5.0}), 0u);
+  EXPECT_EQ(fennel.Choose(neighbours, sizes), 0u);
+  // Off (0), the works are ignored.
+  EXPECT_EQ(SmallExample().Choose(neighbours, sizes, {}, {.parts = heavy, .vertex = 5.0}), 0u);
+  options.max_work_imbalance = 0.9;
+  EXPECT_NE(options.Validate().message().find("max_work_imbalance"), std::string::npos);
+}
+
 TEST(FennelTest, TiesGoToTheSmallerPartThenTheLowerLabel) {
   const Fennel fennel = SmallExample();
   // Parts 1 and 2 both score 1 − 1.125 at equal sizes: the lower label.

@@ -97,6 +97,37 @@ TEST(IncrementalPartitionerTest, FennelKeepsPartsUnderTheCapBetweenRepartitions)
   EXPECT_EQ(p.statistics().repartitions, 0u);
 }
 
+double WorkImbalance(const IncrementalPartitioner& p) {
+  return ComputeMetrics(p.CurrentAdjacency(), p.partition()).work_imbalance;
+}
+
+TEST(IncrementalPartitionerTest, WorkOptionsBalanceTheSolversWork) {
+  // The grid stream, the first 300 keyframes with loop closures to the keyframes 2 and 5 before.
+  Stream stream = GridStream();
+  for (VertexIndex v = 5; v < 300; ++v) {
+    stream.neighbours[v].push_back(v - 2);
+    stream.neighbours[v].push_back(v - 5);
+  }
+  IncrementalOptions by_count;
+  IncrementalOptions by_work;
+  by_work.fennel.max_work_imbalance = 1.05;
+  by_work.repartition.work_tolerance = 0.03;
+  const IncrementalPartitioner count = StreamThrough(stream, by_count);
+  const IncrementalPartitioner work = StreamThrough(stream, by_work);
+  EXPECT_GT(WorkImbalance(count), WorkImbalance(work) + 0.05) << WorkImbalance(work);
+  EXPECT_LT(ComputeMetrics(work.CurrentAdjacency(), work.partition()).imbalance, 1.10);
+  // FENNEL alone with the paper's load limit (ν = 1.1, no max imbalance), one robot making every
+  // keyframe: the work cap keeps the dense corner's parts from filling up by count alone.
+  by_count.repartition_interval = by_work.repartition_interval = 1000000;
+  by_count.growth_trigger = by_work.growth_trigger = 0.0;
+  by_count.fennel = FennelOptions{};
+  by_work.fennel = FennelOptions{.max_work_imbalance = 1.05};
+  const std::vector<RobotId> one_robot(stream.neighbours.size(), 0);
+  const double fennel_count = WorkImbalance(StreamThrough(stream, by_count, one_robot));
+  const double fennel_work = WorkImbalance(StreamThrough(stream, by_work, one_robot));
+  EXPECT_LT(fennel_work, fennel_count - 0.02) << fennel_work << " " << fennel_count;
+}
+
 TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {
   const Stream stream = GridStream();
   IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);

@@ -47,6 +47,8 @@ TEST(MetricsTest, HandComputedValues) {
   EXPECT_EQ(m.largest_part, 2u);
   EXPECT_EQ(m.smallest_part, 1u);
   EXPECT_DOUBLE_EQ(m.imbalance, 2.0);
+  // Work 3 + 2·degree: degrees 2, 3, 3, 2, 2 (distinct neighbours), parts 7 + 9, 9 + 7 and 7.
+  EXPECT_DOUBLE_EQ(m.work_imbalance, 16.0 / 7.0);
   // Cut pairs: 1-2, 3-4, 0-2, 1-4 (0-1 is inside part 0, twice, and counts not at all).
   EXPECT_EQ(m.cut_pairs, 4u);
   EXPECT_DOUBLE_EQ(m.cut, 0.8);
@@ -75,6 +77,7 @@ TEST(MetricsTest, EmptyGraph) {
   const PartitionMetrics m = ComputeMetrics(BuildAdjacency(PoseGraph<2>()), Partition(3, 0));
   EXPECT_EQ(m.parts_in_use, 0u);
   EXPECT_DOUBLE_EQ(m.imbalance, 0.0);
+  EXPECT_DOUBLE_EQ(m.work_imbalance, 0.0);
   EXPECT_DOUBLE_EQ(m.cut, 0.0);
 }
 

@@ -6,6 +6,7 @@
 #include <bdpgo/io/generators.hpp>
 #include <bdpgo/partition/metrics.hpp>
 #include <bdpgo/partition/repartitioner.hpp>
+#include <bdpgo/partition/work.hpp>
 
 #include "testing/testing.hpp"
 
@@ -30,6 +31,46 @@ std::vector<PartId> StaleLabels(const Adjacency& graph, std::size_t k) {
       CreateRepartitioner(options)->Repartition(graph, std::vector<PartId>(n, kNoPart), k).labels;
   for (std::size_t v = n - n / 10; v < n; ++v) labels[v] = 0;
   return labels;
+}
+
+// A 10³ grid whose first 300 vertices also have loop closures to the vertices 2 and 5 later: their
+// degrees, and so their work, are about twice the others'.
+Adjacency SkewedGridAdjacency() {
+  const Adjacency grid = GridAdjacency(10);
+  const std::size_t n = NumVertices(grid);
+  std::vector<std::vector<VertexIndex>> lists(n);
+  for (VertexIndex v = 0; v < n; ++v)
+    lists[v].assign(grid.targets.begin() + grid.offsets[v],
+                    grid.targets.begin() + grid.offsets[v + 1]);
+  for (VertexIndex v = 0; v + 5 < 300; ++v) {
+    for (VertexIndex w : {v + 2, v + 5}) {
+      lists[v].push_back(w);
+      lists[w].push_back(v);
+    }
+  }
+  Adjacency skewed;
+  skewed.offsets.push_back(0);
+  for (auto& list : lists) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    skewed.targets.insert(skewed.targets.end(), list.begin(), list.end());
+    skewed.offsets.push_back(static_cast<std::uint32_t>(skewed.targets.size()));
+  }
+  return skewed;
+}
+
+// The heaviest part's work over the mean: the quantity the work tolerance bounds.
+double HeaviestWorkOverMean(const Adjacency& graph,
+                            const std::vector<PartId>& labels,
+                            std::size_t k) {
+  const std::vector<std::uint32_t> work = WorkWeights(graph);
+  std::vector<double> parts(k, 0.0);
+  double total = 0.0;
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    parts[labels[v]] += work[v];
+    total += work[v];
+  }
+  return *std::max_element(parts.begin(), parts.end()) / (total / static_cast<double>(k));
 }
 
 double MaxPartOverAverage(const std::vector<PartId>& labels, std::size_t k) {
@@ -162,6 +203,34 @@ INSTANTIATE_TEST_SUITE_P(Backends,
                            return name;
                          });
 
+TEST_P(RepartitionerTest, WorkToleranceBalancesTheWorkAsWellAsTheCount) {
+  const Adjacency graph = SkewedGridAdjacency();
+  const std::vector<PartId> old = StaleLabels(graph, 10);
+  RepartitionOptions options;
+  options.backend = GetParam();
+  const RepartitionResult by_count = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  options.work_tolerance = 0.05;
+  const RepartitionResult by_work = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  EXPECT_NE(by_work.backend, "kept");
+  // Balancing the count alone leaves the dense corner's parts with more work.
+  const double count_only = HeaviestWorkOverMean(graph, by_count.labels, 10);
+  EXPECT_GT(count_only, 1.10);
+  // Both constraints hold (a pose's work is below 0.5 % of a part's here), and the metric
+  // (heaviest over lightest) falls too.
+  EXPECT_LE(HeaviestWorkOverMean(graph, by_work.labels, 10), 1.05 + 1e-9) << count_only;
+  EXPECT_LT(ComputeMetrics(graph, Partition(10, by_work.labels)).work_imbalance,
+            ComputeMetrics(graph, Partition(10, by_count.labels)).work_imbalance);
+  EXPECT_LE(MaxPartOverAverage(by_work.labels, 10), 1.03);
+}
+
+TEST(WorkTest, APoseWeighsThreePlusTwoPerNeighbour) {
+  const Adjacency graph = GridAdjacency(2);  // a cube: every corner has 3 neighbours
+  const std::vector<std::uint32_t> work = WorkWeights(graph);
+  ASSERT_EQ(work.size(), 8u);
+  for (std::uint32_t w : work) EXPECT_EQ(w, 3u + 2u * 3u);
+  EXPECT_EQ(VertexWork(0), 3u);
+}
+
 TEST(ScotchRepartitionerTest, MigrationsFallAsTheMigrationCostRises) {
   const Adjacency graph = GridAdjacency(12);
   const std::vector<PartId> old = StaleLabels(graph, 10);
@@ -190,6 +259,9 @@ TEST(RepartitionOptionsTest, DefaultsAreValidAndRangesAreNamed) {
   options = {};
   options.imbalance_tolerance = -0.1;
   EXPECT_NE(options.Validate().message().find("imbalance_tolerance"), std::string::npos);
+  options = {};
+  options.work_tolerance = 1.5;
+  EXPECT_NE(options.Validate().message().find("work_tolerance"), std::string::npos);
   for (const std::string& name : RepartitionBackendNames()) {
     RepartitionBackend backend;
     ASSERT_TRUE(FromString(name, &backend));

@@ -167,5 +167,14 @@ TEST(AgentIdleTest, NoSessionRepeatsAnUnchangedGraph) {
   EXPECT_EQ(swarm.agent(0).statistics().sessions_started, started + 1);
 }
 
+TEST(AgentOptionsTest, FennelWorkCapIsRefusedWithTheAlternative) {
+  AgentOptions options;
+  ASSERT_TRUE(options.Validate().ok());
+  options.fennel.max_work_imbalance = 1.05;
+  const Status status = options.Validate();
+  EXPECT_NE(status.message().find("max_work_imbalance"), std::string::npos);
+  EXPECT_NE(status.message().find("work_tolerance"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bdpgo::swarm

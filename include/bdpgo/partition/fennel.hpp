@@ -3,7 +3,9 @@
 //   δg(v, P_i) = |P_i ∩ N(v)| − α·γ·|P_i|^(γ−1),   α = n_e · k^(γ−1) / n_v^γ,
 // where N(v) are the neighbours already in the graph and n_v, n_e the expected vertex and edge
 // counts. Parts holding ⌈ν·n_v/k⌉ vertices or more are full and skipped (the hard cap of the
-// paper's scripts, ν = 1.1). Ties go to the smaller part, then to the lower label.
+// paper's scripts, ν = 1.1). Optionally a part is also full when the solvers' work it holds
+// (work.hpp) would pass a multiple of the mean. Ties go to the smaller part, then to the lower
+// label.
 #pragma once
 
 #include <cstddef>
@@ -25,7 +27,16 @@ struct FennelOptions {
   // Also treat a part as full when one more vertex would take it beyond this multiple of the
   // smallest part, which bounds λ_imb between repartitions; 0 turns it off, else ≥ 1.
   double max_imbalance = 0.0;
+  // Also treat a part as full when its work plus the new vertex's would pass this multiple of the
+  // mean work (the new vertex counted); 0 turns it off, else ≥ 1.
+  double max_work_imbalance = 0.0;
   [[nodiscard]] Status Validate() const;
+};
+
+// The work of the parts and of the vertex being placed, for FennelOptions::max_work_imbalance.
+struct PlacementWork {
+  std::span<const double> parts;  // empty: no work cap
+  double vertex = 0.0;
 };
 
 class Fennel {
@@ -50,7 +61,8 @@ class Fennel {
   // full, the smallest one is chosen. Returns kNoPart only if no part is eligible.
   [[nodiscard]] PartId Choose(std::span<const PartId> neighbour_parts,
                               std::span<const std::size_t> sizes,
-                              const std::vector<bool>& eligible = {}) const;
+                              const std::vector<bool>& eligible = {},
+                              const PlacementWork& work = {}) const;
 
  private:
   std::size_t num_parts_;

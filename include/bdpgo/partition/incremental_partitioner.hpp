@@ -40,6 +40,9 @@ struct IncrementalOptions {
   // at least num_parts keyframes). While the graph is small this comes long before dn keyframes,
   // and the repartitions then cost little; 0 turns it off (the paper's fixed dn). In [0, 10].
   double growth_trigger = 0.05;
+  // The solvers' work (work.hpp) is balanced only on request (fennel.max_work_imbalance,
+  // repartition.work_tolerance): it evens ASAPP's iterations at the price of a larger cut and a
+  // slower repartition (docs/partition.md).
   FennelOptions fennel = {.nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   RepartitionOptions repartition = {.backend = RepartitionBackend::kUraPick};  // metis: ignored
 
@@ -77,12 +80,15 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
+  // The work of the poses in each part, from their degrees.
+  void RecountPartWork();
 
   IncrementalOptions options_;
   Partition partition_;
   Fennel fennel_;
   std::unique_ptr<Repartitioner> repartitioner_;
   std::vector<std::vector<VertexIndex>> neighbours_;  // sorted, distinct
+  std::vector<double> part_work_;                     // WorkWeights summed by part
   std::size_t since_repartition_ = 0;
   bool repartitioned_ = false;
   IncrementalStatistics statistics_;

@@ -1,6 +1,7 @@
 // The paper's partition quality metrics, defined once.
 //
 //  λ_imb = max|P_i| / min|P_i| over the parts in use (non-empty parts);
+//  the work imbalance is the same ratio of the parts' solver work (work.hpp), not in the paper;
 //  λ_cut = |E_cut| / |V|, with E_cut the vertex pairs joined by at least one edge whose ends lie
 //          in different parts (parallel measurements count once: they travel together);
 //  λ_vol = comm / |V|, with comm = Σ_v |D(v)| and D(v) the other parts that hold a neighbour of v;
@@ -26,6 +27,7 @@ struct PartitionMetrics {
   std::size_t cut_pairs = 0;
   std::size_t communication_volume = 0;  // Σ_v |D(v)|
   double imbalance = 0.0;                // λ_imb; 1 for one part in use, 0 for none
+  double work_imbalance = 0.0;           // likewise, of the parts' work
   double cut = 0.0;                      // λ_cut
   double volume = 0.0;                   // λ_vol
   [[nodiscard]] std::size_t CommunicationBytes() const {

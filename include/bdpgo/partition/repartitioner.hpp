@@ -38,6 +38,9 @@ struct RepartitionOptions {
   // em: the cost of moving one vertex, in cut edges (ParMETIS itr = 1/em). Scotch resolves it to
   // 0.01, and below 0.005 ignores migration altogether, so it must be ≥ 0.01.
   double migration_cost = 0.01;
+  // Also balance the solvers' work (work.hpp) to within this fraction of the mean: both
+  // constraints then hold. 0 balances the pose count only (the paper's). In [0, 1].
+  double work_tolerance = 0.0;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
 };

@@ -1,0 +1,27 @@
+// The solvers' work a pose brings to its robot: the weight both partitioning stages balance
+// besides the pose count. A solver step costs about 1.5 edge terms per pose (ASAPP's retraction,
+// DGS's diagonal block) plus one term per edge end; the constants were fitted on ASAPP's measured
+// step times on Torus (docs/partition.md). They count half terms, so that METIS and Scotch get
+// integer weights.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
+
+namespace bdpgo::partition {
+
+inline constexpr std::uint32_t kWorkPerPose = 3;
+inline constexpr std::uint32_t kWorkPerEdgeEnd = 2;
+
+// The work of a pose with `degree` distinct neighbours.
+constexpr std::uint32_t VertexWork(std::size_t degree) {
+  return kWorkPerPose + kWorkPerEdgeEnd * static_cast<std::uint32_t>(degree);
+}
+
+// VertexWork of every vertex of the graph.
+std::vector<std::uint32_t> WorkWeights(const Adjacency& graph);
+
+}  // namespace bdpgo::partition
