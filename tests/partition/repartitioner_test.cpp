@@ -36,27 +36,18 @@ std::vector<PartId> StaleLabels(const Adjacency& graph, std::size_t k) {
 // A 10³ grid whose first 300 vertices also have loop closures to the vertices 2 and 5 later: their
 // degrees, and so their work, are about twice the others'.
 Adjacency SkewedGridAdjacency() {
-  const Adjacency grid = GridAdjacency(10);
-  const std::size_t n = NumVertices(grid);
-  std::vector<std::vector<VertexIndex>> lists(n);
-  for (VertexIndex v = 0; v < n; ++v)
-    lists[v].assign(grid.targets.begin() + grid.offsets[v],
-                    grid.targets.begin() + grid.offsets[v + 1]);
+  io::Grid3dOptions options;
+  options.side = 10;
+  PoseGraph<3> graph = testing::ValueOrDie(io::GenerateGrid3d(options)).noisy;
   for (VertexIndex v = 0; v + 5 < 300; ++v) {
     for (VertexIndex w : {v + 2, v + 5}) {
-      lists[v].push_back(w);
-      lists[w].push_back(v);
+      Edge<3> loop_closure;
+      loop_closure.from = v;
+      loop_closure.to = w;
+      EXPECT_TRUE(graph.AddEdge(loop_closure).ok());
     }
   }
-  Adjacency skewed;
-  skewed.offsets.push_back(0);
-  for (auto& list : lists) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    skewed.targets.insert(skewed.targets.end(), list.begin(), list.end());
-    skewed.offsets.push_back(static_cast<std::uint32_t>(skewed.targets.size()));
-  }
-  return skewed;
+  return BuildAdjacency(graph);
 }
 
 // The heaviest part's work over the mean: the quantity the work tolerance bounds.
