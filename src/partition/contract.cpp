@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <bdpgo/partition/metrics.hpp>
+#include <bdpgo/partition/work.hpp>
 
 #include "partition/backend.hpp"
 
@@ -21,17 +23,12 @@ bool WorkIsBalanced(std::span<const PartId> labels,
                     std::size_t num_parts,
                     double tolerance,
                     std::span<const std::uint32_t> work) {
-  std::vector<double> part_work(num_parts, 0.0);
-  double total = 0.0;
-  std::uint32_t heaviest = 0;
-  for (std::size_t v = 0; v < labels.size(); ++v) {
-    part_work[labels[v]] += work[v];
-    total += work[v];
-    heaviest = std::max(heaviest, work[v]);
-  }
+  const std::vector<double> parts = PartWork(work, labels, num_parts);
+  const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
+  const double heaviest_pose = *std::max_element(work.begin(), work.end());
   const double mean = total / static_cast<double>(num_parts);
-  const double limit = std::max((1.0 + tolerance) * mean, mean + heaviest);
-  return *std::max_element(part_work.begin(), part_work.end()) <= limit;
+  const double limit = std::max((1.0 + tolerance) * mean, mean + heaviest_pose);
+  return *std::max_element(parts.begin(), parts.end()) <= limit;
 }
 
 }  // namespace

@@ -117,19 +117,13 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
       {.parts = part_work_, .vertex = static_cast<double>(VertexWork(neighbours_[v].size()))});
 }
 
-void IncrementalPartitioner::RecountPartWork() {
-  std::fill(part_work_.begin(), part_work_.end(), 0.0);
-  for (VertexIndex v = 0; v < neighbours_.size(); ++v)
-    part_work_[partition_.part(v)] += VertexWork(neighbours_[v].size());
-}
-
 void IncrementalPartitioner::Repartition() {
   const Stopwatch watch;
   const Adjacency adjacency = CurrentAdjacency();
   const RepartitionResult result =
       repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
   partition_ = Partition(options_.num_parts, result.labels);
-  RecountPartWork();
+  part_work_ = PartWork(WorkWeights(adjacency), partition_.labels(), options_.num_parts);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);
   statistics_.repartition_time_s += watch.ElapsedSeconds();
   statistics_.migrations += result.migrated;

@@ -8,11 +8,8 @@ namespace bdpgo::partition {
 namespace {
 
 double WorkImbalance(const Adjacency& adjacency, const Partition& partition) {
-  std::vector<double> work(partition.num_parts(), 0.0);
-  for (VertexIndex v = 0; v < partition.num_vertices(); ++v) {
-    if (partition.part(v) == kNoPart) continue;
-    work[partition.part(v)] += VertexWork(adjacency.offsets[v + 1] - adjacency.offsets[v]);
-  }
+  const std::vector<double> work =
+      PartWork(WorkWeights(adjacency), partition.labels(), partition.num_parts());
   double heaviest = 0.0;
   double lightest = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < work.size(); ++p) {

@@ -9,4 +9,15 @@ std::vector<std::uint32_t> WorkWeights(const Adjacency& graph) {
   return work;
 }
 
+std::vector<double> PartWork(std::span<const std::uint32_t> work,
+                             std::span<const PartId> labels,
+                             std::size_t num_parts) {
+  BDPGO_ASSERT(work.size() == labels.size(), "one work weight per label");
+  std::vector<double> parts(num_parts, 0.0);
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    if (labels[v] != kNoPart) parts[labels[v]] += work[v];
+  }
+  return parts;
+}
+
 }  // namespace bdpgo::partition

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -54,13 +55,8 @@ Adjacency SkewedGridAdjacency() {
 double HeaviestWorkOverMean(const Adjacency& graph,
                             const std::vector<PartId>& labels,
                             std::size_t k) {
-  const std::vector<std::uint32_t> work = WorkWeights(graph);
-  std::vector<double> parts(k, 0.0);
-  double total = 0.0;
-  for (std::size_t v = 0; v < labels.size(); ++v) {
-    parts[labels[v]] += work[v];
-    total += work[v];
-  }
+  const std::vector<double> parts = PartWork(WorkWeights(graph), labels, k);
+  const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
   return *std::max_element(parts.begin(), parts.end()) / (total / static_cast<double>(k));
 }
 

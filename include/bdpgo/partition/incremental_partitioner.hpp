@@ -80,8 +80,6 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
-  // The work of the poses in each part, from their degrees.
-  void RecountPartWork();
 
   IncrementalOptions options_;
   Partition partition_;

@@ -7,9 +7,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/partition/partition.hpp>
 
 namespace bdpgo::partition {
 
@@ -23,5 +25,11 @@ constexpr std::uint32_t VertexWork(std::size_t degree) {
 
 // VertexWork of every vertex of the graph.
 std::vector<std::uint32_t> WorkWeights(const Adjacency& graph);
+
+// Each part's work: `work` (one WorkWeights entry per vertex) summed by label; unlabelled
+// vertices (kNoPart) count in no part.
+std::vector<double> PartWork(std::span<const std::uint32_t> work,
+                             std::span<const PartId> labels,
+                             std::size_t num_parts);
 
 }  // namespace bdpgo::partition
