@@ -74,7 +74,12 @@ class AsappRun {
   void Collect(std::vector<detail::Variable<D>>* values, DistributedStatistics* statistics) const {
     for (const auto& robot : robots_) robot.WriteOwn(*values);
     statistics->robots = robots_.size();
-    for (const auto& robot : robots_) statistics->robot_ids.push_back(robot.robot());
+    for (const auto& robot : robots_) {
+      const RobotProblem& problem = problems_[robot.robot()];
+      statistics->robot_ids.push_back(robot.robot());
+      statistics->robot_poses.push_back(problem.own.size());
+      statistics->robot_edge_ends.push_back(OwnEdgeEnds(problem));
+    }
     statistics->robot_time_s = busy_s_;
     statistics->step_time_s = step_time_s_;
     statistics->robot_iterations = iterations_;

@@ -83,8 +83,12 @@ class DgsRun {
         anchors_(GaugeAnchors(graph)),
         options_(options),
         num_robots_(problems.size()),
-        timer_(problems.size()) {
+        timer_(problems.size()),
+        robot_poses_(problems.size(), 0),
+        robot_edge_ends_(problems.size(), 0) {
     for (const RobotProblem& p : problems) {
+      robot_poses_[p.robot] = p.own.size();
+      robot_edge_ends_[p.robot] = OwnEdgeEnds(p);
       if (options.robot_blocks) {
         if (!p.own.empty()) blocks_.push_back(p);
       } else {
@@ -127,6 +131,8 @@ class DgsRun {
       if (!has_poses[r]) continue;
       statistics->robot_ids.push_back(r);
       statistics->robot_time_s.push_back(timer_.robot_time_s()[r]);
+      statistics->robot_poses.push_back(robot_poses_[r]);
+      statistics->robot_edge_ends.push_back(robot_edge_ends_[r]);
       statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->rotation_iterations +
@@ -252,6 +258,8 @@ class DgsRun {
   std::vector<detail::DgsRobot<D>> robots_;  // one per block
   std::vector<std::uint32_t> turns_;         // blocks, in turn order
   RoundTimer timer_;
+  std::vector<std::size_t> robot_poses_;      // by robot id
+  std::vector<std::size_t> robot_edge_ends_;  // by robot id
   std::vector<Pose<D>> poses_;  // the estimate: stage 2's linearization point, then the result
   std::vector<detail::RotationBlock<D>> rotations_;  // stage 1 copies, transposed
   std::vector<Tangent<D>> increments_;               // stage 2 copies

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/QR>
 #include <gtest/gtest.h>
@@ -137,6 +138,11 @@ TEST(AsappTest, BalancedRobotsTakeAsManyStepsAndUnbalancedOnesDoNot) {
   const AsappResult<3> unbalanced = testing::ValueOrDie(SolveAsapp(graph, skewed, 4, options));
   EXPECT_GT(balanced.summary.distributed.IterationImbalance(), 0.8);
   EXPECT_LT(unbalanced.summary.distributed.IterationImbalance(), 0.2);
+  // The load each robot carried: its poses, and every edge counted at both ends.
+  const DistributedStatistics& s = unbalanced.summary.distributed;
+  EXPECT_EQ(s.robot_poses, (std::vector<std::size_t>{graph.num_vertices() - 12, 4, 4, 4}));
+  EXPECT_EQ(std::accumulate(s.robot_edge_ends.begin(), s.robot_edge_ends.end(), std::size_t{0}),
+            2 * graph.num_edges());
   EXPECT_NEAR(balanced.summary.time_s, 0.05, 0.01);
   EXPECT_GT(balanced.summary.distributed.comm_bytes, 0u);
   EXPECT_EQ(balanced.summary.distributed.comm_bytes % 32, 0u);

@@ -197,6 +197,18 @@ TEST(DgsTest, ReportsTheDistributedStatistics) {
   EXPECT_LT(r.summary.final.chi2, r.summary.initial.chi2);
 }
 
+TEST(DgsTest, ReportsEachRobotsPosesAndEdgeEnds) {
+  // Chain 0–1–…–5, robot 0 owning 0..3 and robot 1 owning 4, 5: three internal edges and the
+  // separator 3–4 give robot 0 seven edge ends, robot 1 one internal edge and the separator three.
+  const PoseGraph<3> graph = Chain(6);
+  const std::vector<RobotId> owner = {0, 0, 0, 0, 1, 1};
+  const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, owner, 2));
+  const DistributedStatistics& s = r.summary.distributed;
+  EXPECT_EQ(s.robot_ids, (std::vector<RobotId>{0, 1}));
+  EXPECT_EQ(s.robot_poses, (std::vector<std::size_t>{4, 2}));
+  EXPECT_EQ(s.robot_edge_ends, (std::vector<std::size_t>{7, 3}));
+}
+
 TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
   // A chain 0-1-2-3, robots {0,1} and {2,3}: one separator, each robot borrows one pose. Without
   // flagged initialization both robots read their borrowed pose in every sweep, and once more to

@@ -22,6 +22,11 @@ struct RobotProblem {
   std::size_t additional_edges = 0;   // internal edges of kind kAdditional
 };
 
+// The edge ends at the problem's own poses: two per internal edge, one per separator.
+[[nodiscard]] inline std::size_t OwnEdgeEnds(const RobotProblem& problem) {
+  return 2 * problem.internal.size() + problem.separators.size();
+}
+
 // One problem per robot 0..num_robots−1 (robots owning nothing get an empty one). `owner` holds
 // the robot of every vertex. Fails, naming the vertex, if `owner` does not match the graph or
 // names a robot ≥ num_robots.

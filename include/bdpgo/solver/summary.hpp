@@ -35,6 +35,10 @@ struct DistributedStatistics {
   std::vector<RobotId> robot_ids;     // the robots with poses, which the per-robot vectors follow
   std::vector<double> robot_time_s;   // per robot, summed over the run
   std::vector<int> robot_iterations;  // per robot: local steps taken
+  // Per robot, its part's load: the poses it owns and their edge ends (two per internal edge,
+  // one per separator), what its step and factorization times follow.
+  std::vector<std::size_t> robot_poses;
+  std::vector<std::size_t> robot_edge_ends;
   // Per robot (as robot_time_s), the time of each of its steps: DGS rounds (each stage's set-up,
   // the sweeps, the exchange and the retraction), ASAPP gradient steps.
   std::vector<std::vector<double>> step_time_s;
