@@ -24,7 +24,7 @@ bdpgo_add_module(solver
           solver/chordal_initialization.cpp solver/dgs.cpp solver/dgs_local.cpp solver/dgs_robot.cpp
           solver/fill_reducing_ordering.cpp solver/local_cholesky.cpp solver/pose_problem.cpp solver/riemannian.cpp
           solver/robot_problem.cpp solver/round_timer.cpp solver/summary.cpp
-          solver/trajectory_error.cpp solver/turn_order.cpp
+          solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)
 target_link_libraries(bdpgo_solver PRIVATE METIS::METIS SuiteSparse::CHOLMOD)
 

@@ -24,7 +24,6 @@ bdpgo_add_test(partition_test
 bdpgo_add_test(solver_test
   SOURCES solver/central_test.cpp solver/asapp_test.cpp solver/chordal_initialization_test.cpp solver/dgs_test.cpp
           solver/fill_reducing_ordering_test.cpp solver/local_linear_algebra_test.cpp
-          solver/turn_order_test.cpp
           solver/reference_optima_test.cpp
           solver/trajectory_error_test.cpp
   DEPS bdpgo::solver bdpgo::partition METIS::METIS SuiteSparse::CHOLMOD)

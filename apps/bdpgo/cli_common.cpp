@@ -45,17 +45,4 @@ std::filesystem::path GroundTruthPathFor(const std::filesystem::path& output) {
   return truth;
 }
 
-void AddTurnOrderOption(CLI::App* command, bool* heavy_blocks_last) {
-  command
-      ->add_option_function<std::string>(
-          "--turn-order",
-          [heavy_blocks_last](const std::string& order) {
-            *heavy_blocks_last = order == "heavy-last";
-          },
-          "DGS: heavy-last puts the heaviest blocks that border no other such block last (they "
-          "factor once per stage); from-anchor is distributed-mapper's order alone")
-      ->check(CLI::IsMember({"heavy-last", "from-anchor"}))
-      ->default_str(*heavy_blocks_last ? "heavy-last" : "from-anchor");
-}
-
 }  // namespace bdpgo::cli

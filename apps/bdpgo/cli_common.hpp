@@ -28,9 +28,6 @@ void AddCommonOptions(CLI::App* command, CommonOptions* options);
 // Prints "bdpgo: error: …" on stderr and returns the exit code for `status`.
 int ReportError(const Status& status);
 
-// --turn-order heavy-last|from-anchor, into DgsOptions::heavy_blocks_last.
-void AddTurnOrderOption(CLI::App* command, bool* heavy_blocks_last);
-
 // Loads a dataset (g2o file or multi-robot folder), printing the reader's warnings on stderr.
 Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::ReadOptions& options);
 

@@ -366,7 +366,6 @@ void AddBenchSolver(CLI::App* bench,
       ->capture_default_str();
   if (solver == "dgs") {
     command->add_flag("!--no-full-graph", options->full_graph, "Skip the full-graph comparison");
-    AddTurnOrderOption(command, &options->distributed.dgs.heavy_blocks_last);
   } else {
     command
         ->add_option("--time-budget",

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -11,7 +12,6 @@
 #include <bdpgo/solver/round_timer.hpp>
 
 #include "solver/dgs_robot.hpp"
-#include "solver/turn_order.hpp"
 
 namespace bdpgo::solver {
 namespace {
@@ -23,6 +23,53 @@ constexpr EnumNames<DgsUpdate, 2> kUpdateNames = {{
 
 // 32 bytes per pose value sent (an int32 id and 7 float32), as in the paper's scripts.
 constexpr std::size_t kBytesPerPose = 32;
+
+// The blocks in the order they take turns (solvers.md §2.2, orderRobots, here over the blocks):
+// from the block of the first anchor, repeatedly every block with poses bordering the ordered
+// ones, the most bordering first; a block no ordered block reaches starts again from its own
+// anchor, or else the lowest id.
+std::vector<std::uint32_t> TurnOrder(const std::vector<RobotProblem>& problems,
+                                     std::span<const std::uint32_t> owner,
+                                     const std::vector<bool>& anchors) {
+  const std::size_t n = problems.size();
+  std::vector<bool> has_anchor(n, false);
+  for (VertexIndex v = 0; v < anchors.size(); ++v) {
+    if (anchors[v]) has_anchor[owner[v]] = true;
+  }
+  std::vector<bool> ordered(n, false);
+  std::vector<std::uint32_t> order;
+  const auto append = [&](std::uint32_t r) {
+    ordered[r] = true;
+    order.push_back(r);
+  };
+  const auto remaining = [&](std::uint32_t r) { return !ordered[r] && !problems[r].own.empty(); };
+  while (true) {
+    std::vector<std::pair<std::size_t, std::uint32_t>> bordering;  // (count, block)
+    for (std::uint32_t r = 0; r < n; ++r) {
+      if (!remaining(r)) continue;
+      std::size_t count = 0;
+      for (VertexIndex v : problems[r].borrowed) count += ordered[owner[v]] ? 1 : 0;
+      if (count > 0) bordering.emplace_back(count, r);
+    }
+    if (!bordering.empty()) {
+      std::sort(bordering.begin(), bordering.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second < b.second;
+      });
+      for (const auto& [count, r] : bordering) append(r);
+      continue;
+    }
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t start = kNone;
+    for (std::uint32_t r = 0; r < n && start == kNone; ++r) {
+      if (remaining(r) && has_anchor[r]) start = r;
+    }
+    for (std::uint32_t r = 0; r < n && start == kNone; ++r) {
+      if (remaining(r)) start = r;
+    }
+    if (start == kNone) return order;
+    append(start);
+  }
+}
 
 // One DGS solve: the robots, the copies they share, and the clock of the rounds.
 template <int D>
@@ -64,13 +111,7 @@ class DgsRun {
       timer_.Record(blocks_[b].robot, watch.ElapsedSeconds());
     }
     timer_.EndRound();
-    std::vector<bool> last(blocks_.size(), false);
-    if (options.heavy_blocks_last) {
-      std::vector<double> factor_flops;
-      for (const auto& robot : robots_) factor_flops.push_back(robot.FactorFlops());
-      last = detail::BlocksLast(blocks_, block_of_, anchors_, factor_flops);
-    }
-    turns_ = detail::TurnOrder(blocks_, block_of_, anchors_, last);
+    turns_ = TurnOrder(blocks_, block_of_, anchors_);
     poses_.reserve(graph.num_vertices());
     for (VertexIndex v = 0; v < graph.num_vertices(); ++v) poses_.push_back(graph.vertex(v).pose);
   }

@@ -45,9 +45,6 @@ class DgsRobot {
   [[nodiscard]] RobotId robot() const { return problem_.robot; }
   [[nodiscard]] std::uint32_t block() const { return block_; }
   [[nodiscard]] bool HasUnknowns() const { return num_unknowns_ > 0; }
-  // The flops of factoring the local matrix, counted with one entry per pose: proportional to
-  // either stage's factorization cost.
-  [[nodiscard]] double FactorFlops() const { return block_factor_flops_; }
   // Borrowed poses behind the active separators: what one step reads from the other robots.
   [[nodiscard]] std::size_t ActiveBorrowed(const std::vector<bool>& updated) const;
 

@@ -155,30 +155,25 @@ TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
   EXPECT_EQ(central.summary.iterations, 4);  // one robot: exact in each stage's first sweep
   for (DgsUpdate update : {DgsUpdate::kGaussSeidel, DgsUpdate::kJacobi}) {
     for (double relaxation : {1.0, 1.4}) {
-      for (bool heavy_last : {true, false}) {
-        if (update == DgsUpdate::kJacobi && relaxation != 1.0) continue;  // JOR diverges here
-        DgsOptions options = Tight();
-        options.update = update;
-        options.relaxation = relaxation;
-        options.heavy_blocks_last = heavy_last;
-        const DgsResult<3> distributed =
-            testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options));
-        double largest = 0.0;
-        double scale = 0.0;
-        for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
-          largest = std::max(
-              largest,
-              (distributed.poses[v].translation() - central.poses[v].translation()).norm());
-          largest = std::max(
-              largest, (distributed.poses[v].rotation() - central.poses[v].rotation()).norm());
-          scale = std::max(scale, central.poses[v].translation().norm());
-        }
-        EXPECT_LT(largest / scale, 1e-6)
-            << ToString(update) << ", relaxation " << relaxation << ", heavy last " << heavy_last;
-        EXPECT_NEAR(distributed.summary.final.dgs,
-                    central.summary.final.dgs,
-                    1e-6 * central.summary.final.dgs);
+      if (update == DgsUpdate::kJacobi && relaxation != 1.0) continue;  // JOR diverges here
+      DgsOptions options = Tight();
+      options.update = update;
+      options.relaxation = relaxation;
+      const DgsResult<3> distributed =
+          testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options));
+      double largest = 0.0;
+      double scale = 0.0;
+      for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
+        largest = std::max(
+            largest, (distributed.poses[v].translation() - central.poses[v].translation()).norm());
+        largest = std::max(largest,
+                           (distributed.poses[v].rotation() - central.poses[v].rotation()).norm());
+        scale = std::max(scale, central.poses[v].translation().norm());
       }
+      EXPECT_LT(largest / scale, 1e-6) << ToString(update) << ", relaxation " << relaxation;
+      EXPECT_NEAR(distributed.summary.final.dgs,
+                  central.summary.final.dgs,
+                  1e-6 * central.summary.final.dgs);
     }
   }
 }

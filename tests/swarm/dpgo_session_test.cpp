@@ -48,7 +48,6 @@ TEST(DpgoSessionTest, NetworkedDgsReachesTheInProcessCost) {
       testing::RunSession(graph, owner, 4, SessionSolver::kDgs, Information());
   solver::DgsOptions in_process;
   in_process.weighting = ChordalWeighting::kSeSync;
-  in_process.heavy_blocks_last = false;  // the session's turns grow from the anchor only
   const auto reference = testing::ValueOrDie(solver::SolveDgs(graph, owner, 4, in_process));
   const double initial = Cost(graph, graph.Poses());
   const double expected = Cost(graph, reference.poses);

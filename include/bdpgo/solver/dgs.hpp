@@ -45,10 +45,6 @@ struct DgsOptions {
   // component tied to nothing in a first sweep (a singular system, reported as an error) and
   // converge slowly where a component hangs on a robot later in the order.
   bool robot_blocks = false;
-  // The heaviest blocks (by factorization cost) that border no other such block and hold no
-  // anchor take their turn after all the others: seeing every separator from their first turn,
-  // they factor once per stage instead of twice. false: the order grown from the anchor only.
-  bool heavy_blocks_last = true;
   // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
   ChordalWeighting weighting = ChordalWeighting::kUnit;
   [[nodiscard]] Status Validate() const;
