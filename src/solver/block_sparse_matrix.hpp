@@ -34,6 +34,17 @@ class BlockSparseMatrix {
   // Sets every value to that of `other`, a matrix with the same pattern.
   void CopyValuesFrom(const BlockSparseMatrix& other);
 
+  // The block pattern of the lower triangle: block column j stores the block rows
+  // rows_of_column()[column_offsets()[j] .. column_offsets()[j + 1]), ascending, the diagonal
+  // first.
+  [[nodiscard]] int num_blocks() const { return static_cast<int>(column_offsets_.size()) - 1; }
+  [[nodiscard]] const std::vector<int>& column_offsets() const { return column_offsets_; }
+  [[nodiscard]] const std::vector<int>& rows_of_column() const { return rows_of_column_; }
+  // The values of stored block p (an index into rows_of_column()) of block column j; a diagonal
+  // block comes whole, its upper triangle mirrored from the lower. B must be block().
+  template <int B>
+  [[nodiscard]] Eigen::Matrix<double, B, B> StoredBlock(int j, int p) const;
+
  private:
   // The index in the value array of the entry (block row i, column k of block column j).
   [[nodiscard]] int ColumnStart(int j, int k) const {
@@ -61,6 +72,24 @@ void BlockSparseMatrix::Add(int i, int j, const Dense& block_values) {
   } else {
     AddStored(j, i, [&](int r, int k) { return m(k, r); });
   }
+}
+
+template <int B>
+Eigen::Matrix<double, B, B> BlockSparseMatrix::StoredBlock(int j, int p) const {
+  BDPGO_ASSERT(B == block_ && p >= column_offsets_[j] && p < column_offsets_[j + 1],
+               "a stored block of the column, at the matrix's block size");
+  const double* values = matrix_.valuePtr();
+  Eigen::Matrix<double, B, B> m;
+  const int position = p - column_offsets_[j];
+  for (int k = 0; k < B; ++k) {
+    const double* column = values + ColumnStart(j, k);
+    if (position == 0) {
+      for (int r = k; r < B; ++r) m(r, k) = m(k, r) = column[r - k];
+    } else {
+      for (int r = 0; r < B; ++r) m(r, k) = column[(B - k) + B * (position - 1) + r];
+    }
+  }
+  return m;
 }
 
 template <typename Entry>

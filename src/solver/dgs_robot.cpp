@@ -165,14 +165,13 @@ Status DgsRobot<D>::Factor(const std::vector<bool>& active) {
   }
   // Every active set has the same pattern: the ordering and symbolic analysis are done once per
   // stage.
-  const SparseMatrix& h = local_matrix_->matrix();
   if (!factorization_) {
     const double block = local_matrix_->block();
     factorization_ = std::make_unique<LocalCholesky>(
         CholeskyMethodFor(block_factor_flops_ * block * block * block));
-    factorization_->Analyze(h);
+    factorization_->Analyze(*local_matrix_);
   }
-  if (!factorization_->Factorize(h)) {
+  if (!factorization_->Factorize(*local_matrix_)) {
     factorization_.reset();
     return Status::FailedPrecondition(
         fmt::format("robot {}: the local system could not be factored", problem_.robot));

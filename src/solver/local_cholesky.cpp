@@ -3,44 +3,43 @@
 namespace bdpgo::solver::detail {
 
 CholeskyMethod CholeskyMethodFor(double flops) {
-  // Measured on the full graphs of Grid and Cubicle (10 robots, Proposed): supernodal from 1e7
-  // flops took Grid's DGS from 245 to 147 ms and Cubicle's from 78 to 75 ms; from 1e6, Cubicle's
-  // small stage-1 factors made it 83 ms.
-  constexpr double kSupernodalFromFlops = 1e7;
-  return flops >= kSupernodalFromFlops ? CholeskyMethod::kSupernodal : CholeskyMethod::kSimplicial;
+  // Measured on DGS's factorizations of the paper's Grid (block flops × block³ as estimated by
+  // FactorizationFlops): the block factorization took 22–34 ms at 2–3·10⁸ where CHOLMOD took
+  // 36–41, the two were even at 1.6–2·10⁹, and CHOLMOD's BLAS-3 fronts won from there (7.5·10⁹:
+  // 630–770 against 650–860 ms; 4.2·10¹⁰, one robot: 4.5 against 5.9 s).
+  constexpr double kSupernodalFromFlops = 2e9;
+  return flops >= kSupernodalFromFlops ? CholeskyMethod::kSupernodal : CholeskyMethod::kBlock;
 }
 
-LocalCholesky::LocalCholesky(CholeskyMethod method) {
-  if (method == CholeskyMethod::kSimplicial) {
-    simplicial_ = std::make_unique<Simplicial>();
-    return;
+LocalCholesky::LocalCholesky(CholeskyMethod method) : method_(method) {
+  if (method == CholeskyMethod::kSupernodal) {
+    supernodal_ = std::make_unique<Supernodal>();
+    // The unknowns are in a fill-reducing order already.
+    supernodal_->cholmod().nmethods = 1;
+    supernodal_->cholmod().method[0].ordering = CHOLMOD_NATURAL;
+    supernodal_->cholmod().print = 0;  // failures are reported by Factorize, not on stderr
   }
-  supernodal_ = std::make_unique<Supernodal>();
-  // The unknowns are in a fill-reducing order already.
-  supernodal_->cholmod().nmethods = 1;
-  supernodal_->cholmod().method[0].ordering = CHOLMOD_NATURAL;
-  supernodal_->cholmod().print = 0;  // failures are reported by Factorize, not on stderr
 }
 
-void LocalCholesky::Analyze(const SparseMatrix& h) {
-  if (simplicial_) {
-    simplicial_->analyzePattern(h);
+void LocalCholesky::Analyze(const BlockSparseMatrix& h) {
+  if (method_ == CholeskyMethod::kSupernodal) {
+    supernodal_->analyzePattern(h.matrix());
   } else {
-    supernodal_->analyzePattern(h);
+    block_ = BlockCholesky::Analyze(h);
   }
 }
 
-bool LocalCholesky::Factorize(const SparseMatrix& h) {
-  if (simplicial_) {
-    simplicial_->factorize(h);
-    return simplicial_->info() == Eigen::Success;
+bool LocalCholesky::Factorize(const BlockSparseMatrix& h) {
+  if (method_ == CholeskyMethod::kBlock) {
+    BDPGO_ASSERT(block_ != nullptr, "Analyze before Factorize");
+    return block_->Factorize(h);
   }
-  supernodal_->factorize(h);
+  supernodal_->factorize(h.matrix());
   return supernodal_->info() == Eigen::Success;
 }
 
 Eigen::MatrixXd LocalCholesky::Solve(const Eigen::MatrixXd& rhs) const {
-  if (simplicial_) return simplicial_->solve(rhs);
+  if (method_ == CholeskyMethod::kBlock) return block_->Solve(rhs);
   return supernodal_->solve(rhs);
 }
 

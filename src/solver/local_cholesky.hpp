@@ -1,44 +1,46 @@
 // Private to solver: the sparse Cholesky factorization of a robot's local matrix, whose unknowns
-// are numbered in a fill-reducing order already. Small or thin factors go to Eigen's simplicial
-// LDLᵀ; factors with dense fronts (the parts of 3D graphs with volume) to CHOLMOD's supernodal
-// LLᵀ, whose dense BLAS kernels are faster there and slower on small fronts (docs/solvers.md).
+// are numbered in a fill-reducing order already: the factorization over the matrix's pose blocks
+// (block_cholesky.hpp), or CHOLMOD's supernodal LLᵀ for the largest factors, where its dense
+// BLAS-3 fronts pay off (docs/solvers.md has the measurements).
 #pragma once
 
 #include <memory>
 
 #include <Eigen/CholmodSupport>
-#include <Eigen/SparseCholesky>
 
 #include <bdpgo/core/status.hpp>
 
+#include "solver/block_cholesky.hpp"
+#include "solver/block_sparse_matrix.hpp"
+
 namespace bdpgo::solver::detail {
 
-enum class CholeskyMethod { kSimplicial, kSupernodal };
+enum class CholeskyMethod { kBlock, kSupernodal };
 
 // The method for a factorization of about `flops` floating-point operations.
 CholeskyMethod CholeskyMethodFor(double flops);
 
 class LocalCholesky {
  public:
-  using SparseMatrix = Eigen::SparseMatrix<double>;
-
   explicit LocalCholesky(CholeskyMethod method);
   LocalCholesky(const LocalCholesky&) = delete;
   LocalCholesky& operator=(const LocalCholesky&) = delete;
 
-  // The symbolic analysis of the lower triangle of `h`, kept for every matrix of its pattern.
-  void Analyze(const SparseMatrix& h);
+  // The symbolic analysis of `h`'s pattern, kept for every matrix of that pattern.
+  void Analyze(const BlockSparseMatrix& h);
   // Fails if `h` (the analyzed pattern) is not positive definite.
-  [[nodiscard]] bool Factorize(const SparseMatrix& h);
+  [[nodiscard]] bool Factorize(const BlockSparseMatrix& h);
   [[nodiscard]] Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const;
 
  private:
-  using Simplicial = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+  using SparseMatrix = Eigen::SparseMatrix<double>;
   using Supernodal = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
 
-  // Eigen's factorizations do not move; one of the two is set.
-  std::unique_ptr<Simplicial> simplicial_;
+  CholeskyMethod method_;
+  // Set by the method: CHOLMOD's factorization (which does not move), or the block one once
+  // analyzed.
   std::unique_ptr<Supernodal> supernodal_;
+  std::unique_ptr<BlockCholesky> block_;
 };
 
 }  // namespace bdpgo::solver::detail

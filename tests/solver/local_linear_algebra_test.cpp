@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include "solver/block_cholesky.hpp"
 #include "solver/block_sparse_matrix.hpp"
 #include "solver/local_cholesky.hpp"
 
@@ -19,13 +20,13 @@ Eigen::MatrixXd RandomBlock(int size, std::mt19937* rng) {
   return m;
 }
 
-// A chain of 6×6 blocks with a few long-range couplings, assembled both in the block matrix and
-// densely; diagonally dominant, so positive definite.
+// A chain of `block`×`block` blocks with a few long-range couplings (which make fill), assembled
+// both in the block matrix and densely; diagonally dominant, so positive definite.
 struct TestSystem {
-  static constexpr int kBlock = 6;
   static constexpr int kBlocks = 40;
-  BlockSparseMatrix sparse{kBlock, kBlocks, Couplings()};
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(kBlock * kBlocks, kBlock* kBlocks);
+  int block;
+  BlockSparseMatrix sparse;
+  Eigen::MatrixXd dense;
 
   static std::vector<std::pair<int, int>> Couplings() {
     std::vector<std::pair<int, int>> pairs;
@@ -36,20 +37,23 @@ struct TestSystem {
     return pairs;
   }
 
-  explicit TestSystem(unsigned seed) {
+  explicit TestSystem(unsigned seed, int block_size = 6)
+      : block(block_size),
+        sparse(block_size, kBlocks, Couplings()),
+        dense(Eigen::MatrixXd::Zero(block_size * kBlocks, block_size * kBlocks)) {
     std::mt19937 rng(seed);
     for (auto [i, j] : Couplings()) {
-      const Eigen::MatrixXd m = RandomBlock(kBlock, &rng);
+      const Eigen::MatrixXd m = RandomBlock(block, &rng);
       sparse.Add(i, j, m);
-      dense.block(kBlock * i, kBlock * j, kBlock, kBlock) += m;
-      dense.block(kBlock * j, kBlock * i, kBlock, kBlock) += m.transpose();
+      dense.block(block * i, block * j, block, block) += m;
+      dense.block(block * j, block * i, block, block) += m.transpose();
     }
     for (int i = 0; i < kBlocks; ++i) {
-      const Eigen::MatrixXd a = RandomBlock(kBlock, &rng);
+      const Eigen::MatrixXd a = RandomBlock(block, &rng);
       const Eigen::MatrixXd diagonal =
-          a * a.transpose() + 20.0 * Eigen::MatrixXd::Identity(kBlock, kBlock);
+          a * a.transpose() + 4.0 * block * Eigen::MatrixXd::Identity(block, block);
       sparse.Add(i, i, diagonal);
-      dense.block(kBlock * i, kBlock * i, kBlock, kBlock) += diagonal;
+      dense.block(block * i, block * i, block, block) += diagonal;
     }
   }
 };
@@ -74,33 +78,70 @@ TEST(BlockSparseMatrixTest, CopiesValuesBetweenMatricesOfOnePattern) {
   EXPECT_EQ(Eigen::MatrixXd(b.sparse.matrix()), Eigen::MatrixXd(a.sparse.matrix()));
 }
 
-TEST(LocalCholeskyTest, BothMethodsSolveTheSystem) {
+TEST(LocalCholeskyTest, EveryMethodSolvesTheSystem) {
   const TestSystem system(3);
   std::mt19937 rng(4);
-  const Eigen::MatrixXd rhs = RandomBlock(TestSystem::kBlock * TestSystem::kBlocks, &rng);
+  const Eigen::MatrixXd rhs = RandomBlock(system.block * TestSystem::kBlocks, &rng);
   const Eigen::MatrixXd expected = system.dense.ldlt().solve(rhs);
-  for (CholeskyMethod method : {CholeskyMethod::kSimplicial, CholeskyMethod::kSupernodal}) {
+  for (CholeskyMethod method : {CholeskyMethod::kBlock, CholeskyMethod::kSupernodal}) {
     LocalCholesky cholesky(method);
-    cholesky.Analyze(system.sparse.matrix());
-    ASSERT_TRUE(cholesky.Factorize(system.sparse.matrix()));
+    cholesky.Analyze(system.sparse);
+    ASSERT_TRUE(cholesky.Factorize(system.sparse));
     EXPECT_LT((cholesky.Solve(rhs) - expected).norm(), 1e-10 * expected.norm());
   }
+}
+
+TEST(BlockSparseMatrixTest, ReadsBackEachStoredBlock) {
+  const TestSystem system(5, 3);
+  const std::vector<int>& offsets = system.sparse.column_offsets();
+  const std::vector<int>& rows = system.sparse.rows_of_column();
+  for (int j = 0; j < system.sparse.num_blocks(); ++j) {
+    for (int p = offsets[j]; p < offsets[j + 1]; ++p) {
+      const Eigen::Matrix3d expected = system.dense.block<3, 3>(3 * rows[p], 3 * j);
+      EXPECT_EQ(system.sparse.StoredBlock<3>(j, p), expected) << rows[p] << ", " << j;
+    }
+  }
+}
+
+TEST(BlockCholeskyTest, SolvesEveryBlockSizeWithFill) {
+  // Three right-hand sides, as the rotation stage has; the couplings 3–30 and 0–39 fill the
+  // chain's factor.
+  for (int block : {2, 3, 6}) {
+    const TestSystem system(6, block);
+    std::mt19937 rng(7);
+    const Eigen::MatrixXd rhs = RandomBlock(block * TestSystem::kBlocks, &rng).leftCols(3);
+    const auto factor = BlockCholesky::Analyze(system.sparse);
+    ASSERT_TRUE(factor->Factorize(system.sparse));
+    const Eigen::MatrixXd expected = system.dense.llt().solve(rhs);
+    EXPECT_LT((factor->Solve(rhs) - expected).norm(), 1e-10 * expected.norm()) << block;
+  }
+}
+
+TEST(BlockCholeskyTest, RefactorsNewValuesOfThePattern) {
+  const TestSystem first(8, 3);
+  const TestSystem second(9, 3);
+  const auto factor = BlockCholesky::Analyze(first.sparse);
+  ASSERT_TRUE(factor->Factorize(first.sparse));
+  ASSERT_TRUE(factor->Factorize(second.sparse));
+  const Eigen::VectorXd rhs = Eigen::VectorXd::Ones(3 * TestSystem::kBlocks);
+  const Eigen::VectorXd expected = second.dense.llt().solve(rhs);
+  EXPECT_LT((factor->Solve(rhs) - expected).norm(), 1e-10 * expected.norm());
 }
 
 TEST(LocalCholeskyTest, ReportsASingularMatrix) {
   // A pose tied to nothing: its diagonal block is zero.
   BlockSparseMatrix singular(3, 2, {{1, 0}});
   singular.Add(0, 0, Eigen::Matrix3d::Identity());
-  for (CholeskyMethod method : {CholeskyMethod::kSimplicial, CholeskyMethod::kSupernodal}) {
+  for (CholeskyMethod method : {CholeskyMethod::kBlock, CholeskyMethod::kSupernodal}) {
     LocalCholesky cholesky(method);
-    cholesky.Analyze(singular.matrix());
-    EXPECT_FALSE(cholesky.Factorize(singular.matrix())) << static_cast<int>(method);
+    cholesky.Analyze(singular);
+    EXPECT_FALSE(cholesky.Factorize(singular)) << static_cast<int>(method);
   }
 }
 
 TEST(LocalCholeskyTest, SupernodalOnlyForLargeFactorizations) {
-  EXPECT_EQ(CholeskyMethodFor(1e5), CholeskyMethod::kSimplicial);
-  EXPECT_EQ(CholeskyMethodFor(1e9), CholeskyMethod::kSupernodal);
+  EXPECT_EQ(CholeskyMethodFor(1e5), CholeskyMethod::kBlock);
+  EXPECT_EQ(CholeskyMethodFor(1e11), CholeskyMethod::kSupernodal);
 }
 
 }  // namespace

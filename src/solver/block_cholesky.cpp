@@ -1,0 +1,150 @@
+#include "solver/block_cholesky.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+namespace bdpgo::solver::detail {
+namespace {
+
+// For each block row i, the block columns k < i where the lower triangle of `a` stores (i, k).
+std::vector<std::vector<int>> LowerRows(const BlockSparseMatrix& a) {
+  const std::vector<int>& offsets = a.column_offsets();
+  const std::vector<int>& rows = a.rows_of_column();
+  std::vector<std::vector<int>> columns_of_row(static_cast<std::size_t>(a.num_blocks()));
+  for (int k = 0; k < a.num_blocks(); ++k) {
+    for (int p = offsets[k] + 1; p < offsets[k + 1]; ++p) columns_of_row[rows[p]].push_back(k);
+  }
+  return columns_of_row;
+}
+
+template <int B>
+class BlockCholeskyOf final : public BlockCholesky {
+ public:
+  using Block = Eigen::Matrix<double, B, B>;
+
+  // The rows of each column of L by the elimination tree's row subtrees.
+  explicit BlockCholeskyOf(const BlockSparseMatrix& a);
+  bool Factorize(const BlockSparseMatrix& a) override;
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const override;
+
+ private:
+  // Block column j's blocks are those of rows_[offsets_[j] .. offsets_[j + 1]), ascending, the
+  // diagonal first.
+  std::vector<int> offsets_;
+  std::vector<int> rows_;
+  std::vector<int> slot_of_stored_;  // where in L each stored block of the matrix goes
+  std::vector<Block> factor_;        // one block per entry of rows_
+};
+
+template <int B>
+BlockCholeskyOf<B>::BlockCholeskyOf(const BlockSparseMatrix& a) {
+  BDPGO_ASSERT(a.block() == B, "a matrix of the factorization's block size");
+  const int n = a.num_blocks();
+  // Row i of L holds every column on the elimination-tree paths from the entries of row i of A
+  // up to i; taking the rows in order appends each column's rows ascending.
+  std::vector<std::vector<int>> rows_of(static_cast<std::size_t>(n));
+  std::vector<int> parent(static_cast<std::size_t>(n), -1);
+  std::vector<int> visited(static_cast<std::size_t>(n), -1);
+  const std::vector<std::vector<int>> columns_of_row = LowerRows(a);
+  for (int i = 0; i < n; ++i) {
+    rows_of[i].push_back(i);
+    visited[i] = i;
+    for (int k : columns_of_row[i]) {
+      for (int c = k; visited[c] != i; c = parent[c]) {
+        if (parent[c] == -1) parent[c] = i;
+        rows_of[c].push_back(i);
+        visited[c] = i;
+      }
+    }
+  }
+  offsets_.push_back(0);
+  for (const std::vector<int>& column : rows_of) {
+    rows_.insert(rows_.end(), column.begin(), column.end());
+    offsets_.push_back(static_cast<int>(rows_.size()));
+  }
+  for (int j = 0; j < n; ++j) {
+    const auto first = rows_.begin() + offsets_[j];
+    const auto last = rows_.begin() + offsets_[j + 1];
+    for (int p = a.column_offsets()[j]; p < a.column_offsets()[j + 1]; ++p) {
+      const auto it = std::lower_bound(first, last, a.rows_of_column()[p]);
+      slot_of_stored_.push_back(static_cast<int>(it - rows_.begin()));
+    }
+  }
+  factor_.resize(rows_.size());
+}
+
+template <int B>
+bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
+  for (Block& block : factor_) block.setZero();
+  std::size_t stored = 0;
+  const int n = static_cast<int>(offsets_.size()) - 1;
+  for (int j = 0; j < n; ++j) {
+    for (int p = a.column_offsets()[j]; p < a.column_offsets()[j + 1]; ++p)
+      factor_[slot_of_stored_[stored++]] = a.template StoredBlock<B>(j, p);
+  }
+  // Right-looking: column j is finished, then its outer product updates the columns it reaches.
+  for (int j = 0; j < n; ++j) {
+    const int diagonal = offsets_[j];
+    const Eigen::LLT<Block> llt(factor_[diagonal]);
+    if (llt.info() != Eigen::Success) return false;
+    factor_[diagonal] = llt.matrixL();
+    // L_ij = A_ij·L_jj⁻ᵀ, by a fixed-size product (a triangular solve per block goes through
+    // Eigen's general solver, several times slower at these sizes).
+    Block inverse_transpose = Block::Identity();
+    llt.matrixU().solveInPlace(inverse_transpose);
+    for (int p = diagonal + 1; p < offsets_[j + 1]; ++p) factor_[p] = factor_[p] * inverse_transpose;
+    for (int p = diagonal + 1; p < offsets_[j + 1]; ++p) {
+      // Column k = rows_[p] holds every row of column j below it (the fill): one merge walk.
+      const int k = rows_[p];
+      int t = offsets_[k];
+      for (int q = p; q < offsets_[j + 1]; ++q) {
+        while (rows_[t] != rows_[q]) ++t;
+        factor_[t].noalias() -= factor_[q] * factor_[p].transpose();
+      }
+    }
+  }
+  return true;
+}
+
+template <int B>
+Eigen::MatrixXd BlockCholeskyOf<B>::Solve(const Eigen::MatrixXd& rhs) const {
+  const int n = static_cast<int>(offsets_.size()) - 1;
+  BDPGO_ASSERT(rhs.rows() == static_cast<Eigen::Index>(B) * n, "one block of rows per unknown");
+  Eigen::MatrixXd x = rhs;
+  // Column by column, so that every operation is on fixed-size blocks.
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    auto column = x.col(c);
+    for (int j = 0; j < n; ++j) {  // L·y = rhs
+      auto xj = column.template segment<B>(B * j);
+      factor_[offsets_[j]].template triangularView<Eigen::Lower>().solveInPlace(xj);
+      for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
+        column.template segment<B>(B * rows_[p]).noalias() -= factor_[p] * xj;
+    }
+    for (int j = n - 1; j >= 0; --j) {  // Lᵀ·x = y
+      auto xj = column.template segment<B>(B * j);
+      for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
+        xj.noalias() -= factor_[p].transpose() * column.template segment<B>(B * rows_[p]);
+      factor_[offsets_[j]].template triangularView<Eigen::Lower>().transpose().solveInPlace(xj);
+    }
+  }
+  return x;
+}
+
+}  // namespace
+
+std::unique_ptr<BlockCholesky> BlockCholesky::Analyze(const BlockSparseMatrix& a) {
+  switch (a.block()) {
+    case 2:
+      return std::make_unique<BlockCholeskyOf<2>>(a);
+    case 3:
+      return std::make_unique<BlockCholeskyOf<3>>(a);
+    case 6:
+      return std::make_unique<BlockCholeskyOf<6>>(a);
+  }
+  BDPGO_ASSERT(false, "pose blocks are 2, 3 or 6 wide");
+  return nullptr;
+}
+
+}  // namespace bdpgo::solver::detail
