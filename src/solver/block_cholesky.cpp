@@ -94,7 +94,8 @@ bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
     // Eigen's general solver, several times slower at these sizes).
     Block inverse_transpose = Block::Identity();
     llt.matrixU().solveInPlace(inverse_transpose);
-    for (int p = diagonal + 1; p < offsets_[j + 1]; ++p) factor_[p] = factor_[p] * inverse_transpose;
+    for (int p = diagonal + 1; p < offsets_[j + 1]; ++p)
+      factor_[p] = factor_[p] * inverse_transpose;
     for (int p = diagonal + 1; p < offsets_[j + 1]; ++p) {
       // Column k = rows_[p] holds every row of column j below it (the fill): one merge walk.
       const int k = rows_[p];
