@@ -30,12 +30,18 @@ class BlockCholeskyOf final : public BlockCholesky {
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const override;
 
  private:
+  // Solves for the R columns of `rhs` from `first` into the same columns of `x`.
+  template <int R>
+  void SolveColumns(const Eigen::MatrixXd& rhs, Eigen::Index first, Eigen::MatrixXd* x) const;
+
   // Block column j's blocks are those of rows_[offsets_[j] .. offsets_[j + 1]), ascending, the
   // diagonal first.
   std::vector<int> offsets_;
   std::vector<int> rows_;
   std::vector<int> slot_of_stored_;  // where in L each stored block of the matrix goes
-  std::vector<Block> factor_;        // one block per entry of rows_
+  // One block per entry of rows_: L_ij below the diagonal, and L_jj⁻ᵀ in place of L_jj (the
+  // solves need only its inverse, which turns their triangular solves into products).
+  std::vector<Block> factor_;
 };
 
 template <int B>
@@ -89,11 +95,11 @@ bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
     const int diagonal = offsets_[j];
     const Eigen::LLT<Block> llt(factor_[diagonal]);
     if (llt.info() != Eigen::Success) return false;
-    factor_[diagonal] = llt.matrixL();
+    Block& inverse_transpose = factor_[diagonal];
+    inverse_transpose.setIdentity();
+    llt.matrixU().solveInPlace(inverse_transpose);
     // L_ij = A_ij·L_jj⁻ᵀ, by a fixed-size product (a triangular solve per block goes through
     // Eigen's general solver, several times slower at these sizes).
-    Block inverse_transpose = Block::Identity();
-    llt.matrixU().solveInPlace(inverse_transpose);
     for (int p = diagonal + 1; p < offsets_[j + 1]; ++p)
       factor_[p] = factor_[p] * inverse_transpose;
     for (int p = diagonal + 1; p < offsets_[j + 1]; ++p) {
@@ -111,26 +117,39 @@ bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
 
 template <int B>
 Eigen::MatrixXd BlockCholeskyOf<B>::Solve(const Eigen::MatrixXd& rhs) const {
-  const int n = static_cast<int>(offsets_.size()) - 1;
-  BDPGO_ASSERT(rhs.rows() == static_cast<Eigen::Index>(B) * n, "one block of rows per unknown");
-  Eigen::MatrixXd x = rhs;
-  // Column by column, so that every operation is on fixed-size blocks.
-  for (Eigen::Index c = 0; c < x.cols(); ++c) {
-    auto column = x.col(c);
-    for (int j = 0; j < n; ++j) {  // L·y = rhs
-      auto xj = column.template segment<B>(B * j);
-      factor_[offsets_[j]].template triangularView<Eigen::Lower>().solveInPlace(xj);
-      for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
-        column.template segment<B>(B * rows_[p]).noalias() -= factor_[p] * xj;
-    }
-    for (int j = n - 1; j >= 0; --j) {  // Lᵀ·x = y
-      auto xj = column.template segment<B>(B * j);
-      for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
-        xj.noalias() -= factor_[p].transpose() * column.template segment<B>(B * rows_[p]);
-      factor_[offsets_[j]].template triangularView<Eigen::Lower>().transpose().solveInPlace(xj);
-    }
+  BDPGO_ASSERT(rhs.rows() == static_cast<Eigen::Index>(B) * (std::ssize(offsets_) - 1),
+               "one block of rows per unknown");
+  Eigen::MatrixXd x(rhs.rows(), rhs.cols());
+  // The rotation stage has D right-hand sides, the pose stage one: fixed sizes for those.
+  if (rhs.cols() == 2) {
+    SolveColumns<2>(rhs, 0, &x);
+  } else if (rhs.cols() == 3) {
+    SolveColumns<3>(rhs, 0, &x);
+  } else {
+    for (Eigen::Index c = 0; c < rhs.cols(); ++c) SolveColumns<1>(rhs, c, &x);
   }
   return x;
+}
+
+template <int B>
+template <int R>
+void BlockCholeskyOf<B>::SolveColumns(const Eigen::MatrixXd& rhs,
+                                      Eigen::Index first,
+                                      Eigen::MatrixXd* x) const {
+  const int n = static_cast<int>(offsets_.size()) - 1;
+  std::vector<Eigen::Matrix<double, B, R>> y(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) y[j] = rhs.template block<B, R>(B * j, first);
+  for (int j = 0; j < n; ++j) {  // L·y = rhs
+    y[j] = factor_[offsets_[j]].transpose() * y[j];
+    for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
+      y[rows_[p]].noalias() -= factor_[p] * y[j];
+  }
+  for (int j = n - 1; j >= 0; --j) {  // Lᵀ·x = y
+    for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
+      y[j].noalias() -= factor_[p].transpose() * y[rows_[p]];
+    y[j] = factor_[offsets_[j]] * y[j];
+  }
+  for (int j = 0; j < n; ++j) x->template block<B, R>(B * j, first) = y[j];
 }
 
 }  // namespace
