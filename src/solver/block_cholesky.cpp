@@ -105,10 +105,11 @@ bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
     for (int p = diagonal + 1; p < offsets_[j + 1]; ++p) {
       // Column k = rows_[p] holds every row of column j below it (the fill): one merge walk.
       const int k = rows_[p];
+      const Block transposed = factor_[p].transpose();
       int t = offsets_[k];
       for (int q = p; q < offsets_[j + 1]; ++q) {
         while (rows_[t] != rows_[q]) ++t;
-        factor_[t].noalias() -= factor_[q] * factor_[p].transpose();
+        factor_[t].noalias() -= factor_[q] * transposed;
       }
     }
   }

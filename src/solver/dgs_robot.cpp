@@ -41,7 +41,24 @@ DgsRobot<D>::DgsRobot(const PoseGraph<D>& graph,
       block_of_(block_of),
       anchors_(anchors),
       weighting_(weighting) {
+  FindInternalComponents();
   NumberUnknownsInEliminationOrder();
+}
+
+template <int D>
+void DgsRobot<D>::FindInternalComponents() {
+  const std::size_t m = problem_.own.size();
+  DisjointSets sets(m);
+  for (EdgeIndex e : problem_.internal) {
+    internal_ends_.emplace_back(Position(graph_.edge(e).from), Position(graph_.edge(e).to));
+    sets.Join(internal_ends_.back().first, internal_ends_.back().second);
+  }
+  component_of_.resize(m);
+  component_anchored_.assign(m, false);
+  for (std::size_t k = 0; k < m; ++k) {
+    component_of_[k] = sets.Find(k);
+    if (anchors_[problem_.own[k]]) component_anchored_[component_of_[k]] = true;
+  }
 }
 
 template <int D>
@@ -56,9 +73,9 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
     position_of_local.push_back(k);
   }
   std::vector<std::vector<VertexIndex>> neighbours(position_of_local.size());
-  for (EdgeIndex e : problem_.internal) {
-    const int a = local[Position(graph_.edge(e).from)];
-    const int b = local[Position(graph_.edge(e).to)];
+  for (const auto& [from, to] : internal_ends_) {
+    const int a = local[from];
+    const int b = local[to];
     if (a < 0 || b < 0 || a == b) continue;
     neighbours[static_cast<std::size_t>(a)].push_back(static_cast<VertexIndex>(b));
     neighbours[static_cast<std::size_t>(b)].push_back(static_cast<VertexIndex>(a));
@@ -83,9 +100,9 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
   for (std::size_t k = 0; k < order.size(); ++k)
     slot_[position_of_local[order[k]]] = static_cast<int>(k);
   num_unknowns_ = static_cast<int>(order.size());
-  for (EdgeIndex e : problem_.internal) {
-    const int a = SlotOf(graph_.edge(e).from);
-    const int b = SlotOf(graph_.edge(e).to);
+  for (const auto& [from, to] : internal_ends_) {
+    const int a = slot_[from];
+    const int b = slot_[to];
     if (a >= 0 && b >= 0 && a != b) coupled_slots_.emplace_back(a, b);
   }
 }
@@ -101,13 +118,6 @@ template <int D>
 std::size_t DgsRobot<D>::Position(VertexIndex v) const {
   return static_cast<std::size_t>(std::lower_bound(problem_.own.begin(), problem_.own.end(), v) -
                                   problem_.own.begin());
-}
-
-template <int D>
-int DgsRobot<D>::SlotOf(VertexIndex v) const {
-  const auto it = std::lower_bound(problem_.own.begin(), problem_.own.end(), v);
-  if (it == problem_.own.end() || *it != v) return -1;
-  return slot_[static_cast<std::size_t>(it - problem_.own.begin())];
 }
 
 template <int D>
@@ -127,20 +137,14 @@ std::size_t DgsRobot<D>::ActiveBorrowed(const std::vector<bool>& updated) const 
 template <int D>
 Status DgsRobot<D>::CheckAnchored(const std::vector<bool>& active) const {
   const std::size_t m = problem_.own.size();
-  DisjointSets sets(m);
-  for (EdgeIndex e : problem_.internal)
-    sets.Join(Position(graph_.edge(e).from), Position(graph_.edge(e).to));
-  std::vector<bool> tied(m, false);
-  for (std::size_t k = 0; k < m; ++k) {
-    if (slot_[k] < 0) tied[sets.Find(k)] = true;
-  }
+  std::vector<bool> tied = component_anchored_;
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
-    if (active[s] && couplings_[s].slot >= 0) tied[sets.Find(Position(couplings_[s].own))] = true;
+    if (active[s] && couplings_[s].slot >= 0) tied[component_of_[couplings_[s].position]] = true;
   }
   std::size_t loose = 0;
   VertexIndex example = kInvalidVertex;
   for (std::size_t k = 0; k < m; ++k) {
-    if (tied[sets.Find(k)]) continue;
+    if (tied[component_of_[k]]) continue;
     ++loose;
     if (example == kInvalidVertex) example = problem_.own[k];
   }
@@ -220,12 +224,12 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
   const RotationBlock<D> identity = RotationBlock<D>::Identity();
   ResetMatrices(D);
   internal_rhs_ = Eigen::MatrixXd::Zero(D * num_unknowns_, D);
-  for (EdgeIndex e : problem_.internal) {
-    const Edge<D>& edge = graph_.edge(e);
+  for (std::size_t k = 0; k < problem_.internal.size(); ++k) {
+    const Edge<D>& edge = graph_.edge(problem_.internal[k]);
     const double kappa = EdgeWeight(edge, weighting_).kappa;
     const RotationBlock<D>& rm = edge.measurement.rotation();
-    const int si = SlotOf(edge.from);
-    const int sj = SlotOf(edge.to);
+    const int si = slot_[internal_ends_[k].first];
+    const int sj = slot_[internal_ends_[k].second];
     // Residual X_j − R̃ᵀ X_i.
     if (si >= 0) internal_matrix_->Add(si, si, kappa * identity);
     if (sj >= 0) internal_matrix_->Add(sj, sj, kappa * identity);
@@ -247,7 +251,8 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
     c.edge = e;
     c.own = own_from ? edge.from : edge.to;
     c.borrowed = own_from ? edge.to : edge.from;
-    c.slot = SlotOf(c.own);
+    c.position = Position(c.own);
+    c.slot = slot_[c.position];
     c.neighbour = block_of_[c.borrowed];
     c.diagonal = kappa * identity;
     const RotationBlock<D>& rm = edge.measurement.rotation();
@@ -308,11 +313,11 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
   internal_rhs_ = Eigen::MatrixXd::Zero(kT * num_unknowns_, 1);
   ChordalJacobian<D> ji;
   ChordalJacobian<D> jj;
-  for (EdgeIndex e : problem_.internal) {
-    const Edge<D>& edge = graph_.edge(e);
+  for (std::size_t k = 0; k < problem_.internal.size(); ++k) {
+    const Edge<D>& edge = graph_.edge(problem_.internal[k]);
     const ChordalResidualVector<D> r = Linearize(edge, linearization, &ji, &jj);
-    const int si = SlotOf(edge.from);
-    const int sj = SlotOf(edge.to);
+    const int si = slot_[internal_ends_[k].first];
+    const int sj = slot_[internal_ends_[k].second];
     if (si >= 0) {
       internal_matrix_->Add(si, si, ji.transpose() * ji);
       internal_rhs_.middleRows<kT>(kT * si) -= ji.transpose() * r;

@@ -85,6 +85,7 @@ class DgsRobot {
     VertexIndex own = kInvalidVertex;
     VertexIndex borrowed = kInvalidVertex;
     std::uint32_t neighbour = 0;  // block of `borrowed`
+    std::size_t position = 0;     // of `own` in problem_.own
     int slot = -1;                // of `own`; −1 for an anchor: the separator changes nothing
     Eigen::MatrixXd diagonal;     // its term of the local matrix, at `slot` (when active)
     Eigen::MatrixXd coupling;
@@ -115,12 +116,12 @@ class DgsRobot {
                                      std::span<const Pose<D>> linearization,
                                      ChordalJacobian<D>* jacobian_from,
                                      ChordalJacobian<D>* jacobian_to) const;
+  // The own positions of each internal edge's ends, and the components they make.
+  void FindInternalComponents();
   // Numbers the free own poses (slot_) in a fill-reducing elimination order.
   void NumberUnknownsInEliminationOrder();
   // The position of an own vertex in problem_.own.
   [[nodiscard]] std::size_t Position(VertexIndex v) const;
-  // The unknown index of an own vertex; −1 for anchors and other robots' vertices.
-  [[nodiscard]] int SlotOf(VertexIndex v) const;
 
   const PoseGraph<D>& graph_;
   const RobotProblem& problem_;
@@ -128,7 +129,10 @@ class DgsRobot {
   std::span<const std::uint32_t> block_of_;
   const std::vector<bool>& anchors_;
   ChordalWeighting weighting_;
-  std::vector<int> slot_;  // by own position; −1 for anchors
+  std::vector<std::pair<std::size_t, std::size_t>> internal_ends_;  // by problem_.internal
+  std::vector<std::size_t> component_of_;  // by own position: its component by internal edges
+  std::vector<bool> component_anchored_;   // by component: holds an anchor
+  std::vector<int> slot_;                  // by own position; −1 for anchors
   int num_unknowns_ = 0;
   std::vector<std::pair<int, int>> coupled_slots_;  // the internal edges between unknowns
   double block_factor_flops_ = 0.0;                 // of the factor with one entry per pose block
