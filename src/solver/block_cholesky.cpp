@@ -5,6 +5,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "solver/elimination_tree.hpp"
+
 namespace bdpgo::solver::detail {
 namespace {
 
@@ -24,7 +26,7 @@ class BlockCholeskyOf final : public BlockCholesky {
  public:
   using Block = Eigen::Matrix<double, B, B>;
 
-  // The rows of each column of L by the elimination tree's row subtrees.
+  // The rows of each column of L (elimination_tree.hpp).
   explicit BlockCholeskyOf(const BlockSparseMatrix& a);
   bool Factorize(const BlockSparseMatrix& a) override;
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const override;
@@ -48,23 +50,9 @@ template <int B>
 BlockCholeskyOf<B>::BlockCholeskyOf(const BlockSparseMatrix& a) {
   BDPGO_ASSERT(a.block() == B, "a matrix of the factorization's block size");
   const int n = a.num_blocks();
-  // Row i of L holds every column on the elimination-tree paths from the entries of row i of A
-  // up to i; taking the rows in order appends each column's rows ascending.
   std::vector<std::vector<int>> rows_of(static_cast<std::size_t>(n));
-  std::vector<int> parent(static_cast<std::size_t>(n), -1);
-  std::vector<int> visited(static_cast<std::size_t>(n), -1);
-  const std::vector<std::vector<int>> columns_of_row = LowerRows(a);
-  for (int i = 0; i < n; ++i) {
-    rows_of[i].push_back(i);
-    visited[i] = i;
-    for (int k : columns_of_row[i]) {
-      for (int c = k; visited[c] != i; c = parent[c]) {
-        if (parent[c] == -1) parent[c] = i;
-        rows_of[c].push_back(i);
-        visited[c] = i;
-      }
-    }
-  }
+  for (int j = 0; j < n; ++j) rows_of[j].push_back(j);
+  ForEachFactorEntry(LowerRows(a), [&](int column, int row) { rows_of[column].push_back(row); });
   offsets_.push_back(0);
   for (const std::vector<int>& column : rows_of) {
     rows_.insert(rows_.end(), column.begin(), column.end());

@@ -7,6 +7,8 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 
+#include "solver/elimination_tree.hpp"
+
 namespace bdpgo::solver::detail {
 namespace {
 
@@ -72,27 +74,18 @@ EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
 
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
   const std::size_t n = NumVertices(adjacency);
-  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> position(n);
-  for (std::size_t k = 0; k < n; ++k) position[order[k]] = k;
-  // The column counts of the symbolic factor by the elimination tree (the row subtrees of LDL's
-  // symbolic phase): row i of L holds every column on the tree paths from A's entries of row i
-  // up to i. O(non-zeros of L), no numeric work.
-  std::vector<std::size_t> parent(n, kNone);
-  std::vector<std::size_t> visited(n, kNone);
-  std::vector<double> count(n, 1.0);  // the diagonal
+  std::vector<int> position(n);
+  for (std::size_t k = 0; k < n; ++k) position[order[k]] = static_cast<int>(k);
+  std::vector<std::vector<int>> lower_columns(n);
   for (std::size_t i = 0; i < n; ++i) {
-    visited[i] = i;
     const VertexIndex v = order[i];
     for (std::uint32_t e = adjacency.offsets[v]; e < adjacency.offsets[v + 1]; ++e) {
-      for (std::size_t k = position[adjacency.targets[e]]; k < i && visited[k] != i;
-           k = parent[k]) {
-        if (parent[k] == kNone) parent[k] = i;
-        count[k] += 1.0;
-        visited[k] = i;
-      }
+      const int k = position[adjacency.targets[e]];
+      if (k < static_cast<int>(i)) lower_columns[i].push_back(k);
     }
   }
+  std::vector<double> count(n, 1.0);  // the diagonal
+  ForEachFactorEntry(lower_columns, [&](int column, int) { count[column] += 1.0; });
   double flops = 0.0;
   for (double c : count) flops += c * c;
   return flops;
