@@ -11,7 +11,7 @@ CholeskyMethod CholeskyMethodFor(double flops) {
   return flops >= kSupernodalFromFlops ? CholeskyMethod::kSupernodal : CholeskyMethod::kBlock;
 }
 
-LocalCholesky::LocalCholesky(CholeskyMethod method) : method_(method) {
+LocalCholesky::LocalCholesky(CholeskyMethod method) {
   if (method == CholeskyMethod::kSupernodal) {
     supernodal_ = std::make_unique<Supernodal>();
     // The unknowns are in a fill-reducing order already.
@@ -22,7 +22,7 @@ LocalCholesky::LocalCholesky(CholeskyMethod method) : method_(method) {
 }
 
 void LocalCholesky::Analyze(const BlockSparseMatrix& h) {
-  if (method_ == CholeskyMethod::kSupernodal) {
+  if (supernodal_) {
     supernodal_->analyzePattern(h.matrix());
   } else {
     block_ = BlockCholesky::Analyze(h);
@@ -30,7 +30,7 @@ void LocalCholesky::Analyze(const BlockSparseMatrix& h) {
 }
 
 bool LocalCholesky::Factorize(const BlockSparseMatrix& h) {
-  if (method_ == CholeskyMethod::kBlock) {
+  if (!supernodal_) {
     BDPGO_ASSERT(block_ != nullptr, "Analyze before Factorize");
     return block_->Factorize(h);
   }
@@ -39,7 +39,7 @@ bool LocalCholesky::Factorize(const BlockSparseMatrix& h) {
 }
 
 Eigen::MatrixXd LocalCholesky::Solve(const Eigen::MatrixXd& rhs) const {
-  if (method_ == CholeskyMethod::kBlock) return block_->Solve(rhs);
+  if (!supernodal_) return block_->Solve(rhs);
   return supernodal_->solve(rhs);
 }
 

@@ -36,9 +36,8 @@ class LocalCholesky {
   using SparseMatrix = Eigen::SparseMatrix<double>;
   using Supernodal = Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>;
 
-  CholeskyMethod method_;
-  // Set by the method: CHOLMOD's factorization (which does not move), or the block one once
-  // analyzed.
+  // CHOLMOD's factorization (which does not move) when that is the method; otherwise the block
+  // one, once analyzed.
   std::unique_ptr<Supernodal> supernodal_;
   std::unique_ptr<BlockCholesky> block_;
 };
