@@ -89,11 +89,8 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
     adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
   }
   // A fill-reducing order of the pose blocks (6–9 times smaller than the scalar matrix, so cheap
-  // to compute); the unknowns are numbered in it and factored without reordering. Nested
-  // dissection is scored against AMD only where the block is large enough to gain from it.
-  constexpr std::size_t kNestedDissectionFrom = 300;
-  const ScoredOrder scored =
-      ScoreEliminationOrders(adjacency, position_of_local.size() >= kNestedDissectionFrom);
+  // to compute); the unknowns are numbered in it and factored without reordering.
+  const ScoredOrder scored = ScoreEliminationOrders(adjacency);
   block_factor_flops_ = scored.flops;
   const EliminationOrder& order = scored.order;
   slot_.assign(m, -1);

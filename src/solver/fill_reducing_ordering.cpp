@@ -91,17 +91,25 @@ double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& or
   return flops;
 }
 
-ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency, bool try_nested_dissection) {
-  ScoredOrder amd{ApproximateMinimumDegreeOrder(adjacency), 0.0, false};
+bool NestedDissectionMayWin(std::size_t vertices, double amd_flops) {
+  constexpr std::size_t kMinVertices = 300;
+  constexpr double kMinFlopsPerVertex = 300.0;
+  return vertices >= kMinVertices &&
+         amd_flops >= kMinFlopsPerVertex * static_cast<double>(vertices);
+}
+
+ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency) {
+  ScoredOrder amd{ApproximateMinimumDegreeOrder(adjacency), 0.0, false, false};
   amd.flops = FactorizationFlops(adjacency, amd.order);
-  if (!try_nested_dissection) return amd;
-  ScoredOrder nested{NestedDissectionOrder(adjacency), 0.0, true};
+  if (!NestedDissectionMayWin(amd.order.size(), amd.flops)) return amd;
+  amd.nested_dissection_scored = true;
+  ScoredOrder nested{NestedDissectionOrder(adjacency), 0.0, true, true};
   nested.flops = FactorizationFlops(adjacency, nested.order);
   return nested.flops < 0.8 * amd.flops ? nested : amd;
 }
 
 std::optional<EliminationOrder> ChooseEliminationOrder(const Adjacency& adjacency) {
-  ScoredOrder scored = ScoreEliminationOrders(adjacency, true);
+  ScoredOrder scored = ScoreEliminationOrders(adjacency);
   if (!scored.nested_dissection) return std::nullopt;
   return std::move(scored.order);
 }

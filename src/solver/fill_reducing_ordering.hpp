@@ -28,11 +28,20 @@ struct ScoredOrder {
   EliminationOrder order;
   double flops = 0.0;  // FactorizationFlops of the order
   bool nested_dissection = false;
+  bool nested_dissection_scored = false;  // whether nested dissection was computed and scored
 };
 
-// Nested dissection when its factorization needs under 80% of AMD's flops (tried only if
-// `try_nested_dissection`), else AMD; each order's flops are counted once.
-ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency, bool try_nested_dissection);
+// AMD, or nested dissection when its factorization needs under 80% of AMD's flops. Nested
+// dissection is computed only where it can win (NestedDissectionMayWin); each order's flops are
+// counted once.
+ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency);
+
+// Whether nested dissection is worth computing beside an AMD order of `vertices` vertices with
+// `amd_flops` flops: the graph has at least 300 vertices and AMD's factor at least 300 flops per
+// vertex. In every solve of the six datasets' protocol runs where nested dissection won, AMD had
+// 343 flops per vertex or more; below that, computing it cost up to 10 % of a DGS solve for
+// nothing (solvers.md).
+bool NestedDissectionMayWin(std::size_t vertices, double amd_flops);
 
 // Nested dissection when ScoreEliminationOrders picks it; nullopt otherwise (leave the choice to
 // Ceres).

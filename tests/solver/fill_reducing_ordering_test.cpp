@@ -74,13 +74,32 @@ TEST(FillReducingOrderingTest, TheScoredOrderCarriesItsOwnFlops) {
   options.side = 12;
   const Adjacency adjacency =
       BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
-  const ScoredOrder nested = ScoreEliminationOrders(adjacency, true);
+  const ScoredOrder nested = ScoreEliminationOrders(adjacency);
+  EXPECT_TRUE(nested.nested_dissection_scored);
   EXPECT_TRUE(nested.nested_dissection);
   EXPECT_DOUBLE_EQ(nested.flops, FactorizationFlops(adjacency, nested.order));
-  const ScoredOrder amd = ScoreEliminationOrders(adjacency, false);
-  EXPECT_FALSE(amd.nested_dissection);
-  EXPECT_EQ(amd.order, ApproximateMinimumDegreeOrder(adjacency));
-  EXPECT_DOUBLE_EQ(amd.flops, FactorizationFlops(adjacency, amd.order));
+}
+
+// A long trajectory with few loop closures has a sparse AMD factor: nested dissection is not
+// even computed, and the order is AMD's with its flops.
+TEST(FillReducingOrderingTest, NestedDissectionIsNotComputedForASparseFactor) {
+  io::ManhattanOptions options;
+  options.poses = 600;
+  options.loop_closure_probability = 0.01;
+  const Adjacency adjacency =
+      BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+  const ScoredOrder scored = ScoreEliminationOrders(adjacency);
+  EXPECT_FALSE(scored.nested_dissection_scored);
+  EXPECT_FALSE(scored.nested_dissection);
+  EXPECT_EQ(scored.order, ApproximateMinimumDegreeOrder(adjacency));
+  EXPECT_DOUBLE_EQ(scored.flops, FactorizationFlops(adjacency, scored.order));
+  EXPECT_LT(scored.flops, 300.0 * 600);
+}
+
+TEST(FillReducingOrderingTest, NestedDissectionNeedsSizeAndADenseAmdFactor) {
+  EXPECT_TRUE(NestedDissectionMayWin(300, 300.0 * 300));
+  EXPECT_FALSE(NestedDissectionMayWin(299, 1e9));            // too small to gain
+  EXPECT_FALSE(NestedDissectionMayWin(1000, 299.0 * 1000));  // AMD's factor is sparse
 }
 
 TEST(FillReducingOrderingTest, EmptyGraph) {
