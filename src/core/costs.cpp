@@ -98,6 +98,61 @@ ChordalResidualVector<D> ChordalResidual(const Pose<D>& pose_i,
   return r;
 }
 
+template <int D>
+ChordalNormalTerms<D> ChordalNormalEquations(const Pose<D>& pose_i,
+                                             const Pose<D>& pose_j,
+                                             const Pose<D>& measurement,
+                                             const ChordalWeight& weight) {
+  // J_i = [0, √κ·A; −√τ·I, −√τ·C] and J_j = [0, −√κ·B; √τ·I, 0] (rotation rows over translation
+  // rows, [δt, δθ] columns), with column k of A, B, C being vec(R_i G_k R̃), vec(R_j G_k) and
+  // R_i G_k t̃.
+  constexpr int kRot = kRotationDim<D>;
+  using RotationRows = Eigen::Matrix<double, D * D, kRot>;
+  const RotationMatrix<D>& ri = pose_i.rotation();
+  const RotationMatrix<D>& rj = pose_j.rotation();
+  const RotationMatrix<D>& rm = measurement.rotation();
+  RotationRows a;
+  RotationRows b;
+  Eigen::Matrix<double, D, kRot> c;
+  for (int k = 0; k < kRot; ++k) {
+    const RotationMatrix<D> ri_g = ri * Generator<D>(k);
+    const RotationMatrix<D> ri_g_rm = ri_g * rm;
+    const RotationMatrix<D> rj_g = rj * Generator<D>(k);
+    a.col(k) = Eigen::Map<const Eigen::Matrix<double, D * D, 1>>(ri_g_rm.data());
+    b.col(k) = Eigen::Map<const Eigen::Matrix<double, D * D, 1>>(rj_g.data());
+    c.col(k) = ri_g * measurement.translation();
+  }
+  const double kappa = weight.kappa;
+  const double tau = weight.tau;
+  const RotationMatrix<D> rot_error = ri * rm - rj;
+  const Eigen::Matrix<double, D * D, 1> r_rot =
+      Eigen::Map<const Eigen::Matrix<double, D * D, 1>>(rot_error.data());
+  const Vector<D> r_t =
+      pose_j.translation() - pose_i.translation() - ri * measurement.translation();
+  const RotationMatrix<D> identity = RotationMatrix<D>::Identity();
+
+  // The residual's √κ and √τ are folded in: every term is κ or τ times a product.
+  ChordalNormalTerms<D> terms;
+  terms.hessian_ii.template topLeftCorner<D, D>() = tau * identity;
+  terms.hessian_ii.template topRightCorner<D, kRot>() = tau * c;
+  terms.hessian_ii.template bottomLeftCorner<kRot, D>() = tau * c.transpose();
+  terms.hessian_ii.template bottomRightCorner<kRot, kRot>() =
+      kappa * a.transpose() * a + tau * c.transpose() * c;
+  terms.hessian_jj.setZero();
+  terms.hessian_jj.template topLeftCorner<D, D>() = tau * identity;
+  terms.hessian_jj.template bottomRightCorner<kRot, kRot>() = kappa * b.transpose() * b;
+  terms.hessian_ij.setZero();
+  terms.hessian_ij.template topLeftCorner<D, D>() = -tau * identity;
+  terms.hessian_ij.template bottomLeftCorner<kRot, D>() = -tau * c.transpose();
+  terms.hessian_ij.template bottomRightCorner<kRot, kRot>() = -kappa * a.transpose() * b;
+  terms.gradient_i.template head<D>() = -tau * r_t;
+  terms.gradient_i.template tail<kRot>() =
+      kappa * a.transpose() * r_rot - tau * c.transpose() * r_t;
+  terms.gradient_j.template head<D>() = tau * r_t;
+  terms.gradient_j.template tail<kRot>() = -kappa * b.transpose() * r_rot;
+  return terms;
+}
+
 template <>
 Tangent<2> Chi2Error<2>(const Pose<2>& pose_i, const Pose<2>& pose_j, const Pose<2>& measurement) {
   const Pose<2> delta = measurement.Inverse() * pose_i.Between(pose_j);
@@ -151,6 +206,8 @@ double Chi2Cost(const PoseGraph<D>& graph, std::span<const Pose<D>> poses) {
                                                        const ChordalWeight&,                       \
                                                        ChordalJacobian<D>*,                        \
                                                        ChordalJacobian<D>*);                       \
+  template ChordalNormalTerms<D> ChordalNormalEquations<D>(                                        \
+      const Pose<D>&, const Pose<D>&, const Pose<D>&, const ChordalWeight&);                       \
   template double ChordalCost<D>(const PoseGraph<D>&, std::span<const Pose<D>>, ChordalWeighting); \
   template double Chi2Cost<D>(const PoseGraph<D>&, std::span<const Pose<D>>);
 

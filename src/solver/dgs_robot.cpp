@@ -291,16 +291,12 @@ void DgsRobot<D>::ProjectRotations(std::span<Pose<D>> poses) const {
 // --- Stage 2 -------------------------------------------------------------------------------------
 
 template <int D>
-ChordalResidualVector<D> DgsRobot<D>::Linearize(const Edge<D>& edge,
-                                                std::span<const Pose<D>> linearization,
-                                                ChordalJacobian<D>* jacobian_from,
-                                                ChordalJacobian<D>* jacobian_to) const {
-  return ChordalResidual<D>(linearization[edge.from],
-                            linearization[edge.to],
-                            edge.measurement,
-                            EdgeWeight(edge, weighting_),
-                            jacobian_from,
-                            jacobian_to);
+ChordalNormalTerms<D> DgsRobot<D>::Linearize(const Edge<D>& edge,
+                                             std::span<const Pose<D>> linearization) const {
+  return ChordalNormalEquations<D>(linearization[edge.from],
+                                   linearization[edge.to],
+                                   edge.measurement,
+                                   EdgeWeight(edge, weighting_));
 }
 
 template <int D>
@@ -308,32 +304,32 @@ void DgsRobot<D>::BeginPoseStage(std::span<const Pose<D>> linearization) {
   constexpr int kT = kTangentDim<D>;
   ResetMatrices(kT);
   internal_rhs_ = Eigen::MatrixXd::Zero(kT * num_unknowns_, 1);
-  ChordalJacobian<D> ji;
-  ChordalJacobian<D> jj;
   for (std::size_t k = 0; k < problem_.internal.size(); ++k) {
-    const Edge<D>& edge = graph_.edge(problem_.internal[k]);
-    const ChordalResidualVector<D> r = Linearize(edge, linearization, &ji, &jj);
+    const ChordalNormalTerms<D> terms = Linearize(graph_.edge(problem_.internal[k]), linearization);
     const int si = slot_[internal_ends_[k].first];
     const int sj = slot_[internal_ends_[k].second];
     if (si >= 0) {
-      internal_matrix_->Add(si, si, ji.transpose() * ji);
-      internal_rhs_.middleRows<kT>(kT * si) -= ji.transpose() * r;
+      internal_matrix_->Add(si, si, terms.hessian_ii);
+      internal_rhs_.middleRows<kT>(kT * si) -= terms.gradient_i;
     }
     if (sj >= 0) {
-      internal_matrix_->Add(sj, sj, jj.transpose() * jj);
-      internal_rhs_.middleRows<kT>(kT * sj) -= jj.transpose() * r;
+      internal_matrix_->Add(sj, sj, terms.hessian_jj);
+      internal_rhs_.middleRows<kT>(kT * sj) -= terms.gradient_j;
     }
-    if (si >= 0 && sj >= 0 && si != sj) internal_matrix_->Add(si, sj, ji.transpose() * jj);
+    if (si >= 0 && sj >= 0 && si != sj) internal_matrix_->Add(si, sj, terms.hessian_ij);
   }
   for (Coupling& c : couplings_) {
     const Edge<D>& edge = graph_.edge(c.edge);
-    const ChordalResidualVector<D> r = Linearize(edge, linearization, &ji, &jj);
-    const bool own_from = edge.from == c.own;
-    const ChordalJacobian<D>& j_own = own_from ? ji : jj;
-    const ChordalJacobian<D>& j_borrowed = own_from ? jj : ji;
-    c.diagonal = j_own.transpose() * j_own;
-    c.coupling = j_own.transpose() * j_borrowed;
-    c.constant = j_own.transpose() * r;
+    const ChordalNormalTerms<D> terms = Linearize(edge, linearization);
+    if (edge.from == c.own) {
+      c.diagonal = terms.hessian_ii;
+      c.coupling = terms.hessian_ij;
+      c.constant = terms.gradient_i;
+    } else {
+      c.diagonal = terms.hessian_jj;
+      c.coupling = terms.hessian_ij.transpose();
+      c.constant = terms.gradient_j;
+    }
   }
   x_ = Eigen::MatrixXd::Zero(kT * num_unknowns_, 1);
   factorization_.reset();

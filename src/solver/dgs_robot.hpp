@@ -111,11 +111,9 @@ class DgsRobot {
   // Writes the own unknowns (blocks of `Rows` rows) into the shared copies.
   template <int Rows, typename Block>
   void Publish(std::span<Block> shared) const;
-  // The edge's weighted chordal residual at the linearization point, with its Jacobians.
-  ChordalResidualVector<D> Linearize(const Edge<D>& edge,
-                                     std::span<const Pose<D>> linearization,
-                                     ChordalJacobian<D>* jacobian_from,
-                                     ChordalJacobian<D>* jacobian_to) const;
+  // The edge's terms of the normal equations at the linearization point, with its weights.
+  ChordalNormalTerms<D> Linearize(const Edge<D>& edge,
+                                  std::span<const Pose<D>> linearization) const;
   // The own positions of each internal edge's ends, and the components they make.
   void FindInternalComponents();
   // Numbers the free own poses (slot_) in a fill-reducing elimination order.

@@ -120,6 +120,27 @@ TYPED_TEST(ChordalResidualTest, JacobiansMatchNumericalDifferentiation) {
   }
 }
 
+TYPED_TEST(ChordalResidualTest, NormalEquationsAreTheJacobiansProducts) {
+  constexpr int D = TypeParam::value;
+  Rng rng(13);
+  const ChordalWeight weight{2.5, 0.7};
+  for (int trial = 0; trial < 10; ++trial) {
+    const Pose<D> pi = RandomPose<D>(&rng);
+    const Pose<D> pj = RandomPose<D>(&rng);
+    const Pose<D> m = RandomPose<D>(&rng);
+    ChordalJacobian<D> ji;
+    ChordalJacobian<D> jj;
+    const ChordalResidualVector<D> r = ChordalResidual<D>(pi, pj, m, weight, &ji, &jj);
+    const ChordalNormalTerms<D> terms = ChordalNormalEquations<D>(pi, pj, m, weight);
+    constexpr double kTolerance = 1e-12;
+    EXPECT_LT((terms.hessian_ii - ji.transpose() * ji).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.hessian_jj - jj.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.hessian_ij - ji.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.gradient_i - ji.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.gradient_j - jj.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+  }
+}
+
 TYPED_TEST(ChordalResidualTest, SquaredNormIsTheWeightedEdgeCost) {
   constexpr int D = TypeParam::value;
   Rng rng(12);

@@ -52,6 +52,24 @@ ChordalResidualVector<D> ChordalResidual(const Pose<D>& pose_i,
                                          ChordalJacobian<D>* jacobian_i = nullptr,
                                          ChordalJacobian<D>* jacobian_j = nullptr);
 
+// One edge's terms of the Gauss–Newton normal equations of the chordal cost, with r, J_i, J_j as
+// ChordalResidual gives them: H_ii = J_iᵀJ_i, H_jj = J_jᵀJ_j, H_ij = J_iᵀJ_j, g_i = J_iᵀr,
+// g_j = J_jᵀr. Computed from the Jacobians' block structure (identity and zero blocks, rotation
+// rows that do not depend on the translations) instead of dense 12×6 products.
+template <int D>
+struct ChordalNormalTerms {
+  Eigen::Matrix<double, kTangentDim<D>, kTangentDim<D>> hessian_ii;
+  Eigen::Matrix<double, kTangentDim<D>, kTangentDim<D>> hessian_jj;
+  Eigen::Matrix<double, kTangentDim<D>, kTangentDim<D>> hessian_ij;
+  Tangent<D> gradient_i;
+  Tangent<D> gradient_j;
+};
+template <int D>
+ChordalNormalTerms<D> ChordalNormalEquations(const Pose<D>& pose_i,
+                                             const Pose<D>& pose_j,
+                                             const Pose<D>& measurement,
+                                             const ChordalWeight& weight);
+
 // The perturbation of ChordalResidual's Jacobians applied to a pose: R·Exp(δθ), t + δt, with
 // δ = [δt; δθ].
 template <int D>
