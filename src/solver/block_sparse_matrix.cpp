@@ -25,26 +25,28 @@ BlockSparseMatrix::BlockSparseMatrix(int block,
   }
   const int size = block * num_blocks;
   matrix_.resize(size, size);
-  if (size == 0) return;  // a robot with anchors only; Eigen cannot reserve an empty matrix
-  Eigen::VectorXi entries(size);
+  // The compressed arrays are written directly, in column order and ascending rows, as the value
+  // layout of Add assumes (an insert per entry searched and shifted its column every time).
+  int entries = 0;
   for (int j = 0; j < num_blocks; ++j) {
     const int stored_blocks = column_offsets_[j + 1] - column_offsets_[j];
-    for (int k = 0; k < block; ++k)
-      entries[j * block + k] = (block - k) + block * (stored_blocks - 1);
+    entries += block * (block + 1) / 2 + block * block * (stored_blocks - 1);
   }
-  matrix_.reserve(entries);
-  // In column order and ascending rows, as the value layout of Add assumes.
+  matrix_.resizeNonZeros(entries);
+  int* outer = matrix_.outerIndexPtr();
+  int* inner = matrix_.innerIndexPtr();
+  int next = 0;
   for (int j = 0; j < num_blocks; ++j) {
     for (int k = 0; k < block; ++k) {
-      const int column = j * block + k;
-      for (int r = k; r < block; ++r) matrix_.insert(j * block + r, column) = 0.0;
+      outer[j * block + k] = next;
+      for (int r = k; r < block; ++r) inner[next++] = j * block + r;
       for (int p = column_offsets_[j] + 1; p < column_offsets_[j + 1]; ++p) {
-        for (int r = 0; r < block; ++r)
-          matrix_.insert(rows_of_column_[p] * block + r, column) = 0.0;
+        for (int r = 0; r < block; ++r) inner[next++] = rows_of_column_[p] * block + r;
       }
     }
   }
-  matrix_.makeCompressed();
+  outer[size] = next;
+  std::fill_n(matrix_.valuePtr(), entries, 0.0);
 }
 
 int BlockSparseMatrix::PositionInColumn(int i, int j) const {
