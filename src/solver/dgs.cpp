@@ -98,23 +98,23 @@ class DgsRun {
       if (!p.own.empty()) ++robots_with_poses_;
       additional_edges_ += p.additional_edges;
     }
-    block_of_.resize(graph.num_vertices());
-    for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
-      for (VertexIndex v : blocks_[b].own) block_of_[v] = b;
-    }
+    index_ = detail::IndexBlocks(graph.num_vertices(), blocks_);
     // A robot's setup (its fill-reducing order) is work of the solve too: the first round.
     robots_.reserve(blocks_.size());
     timer_.BeginRound();
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
       const ThreadCpuStopwatch watch;
-      robots_.emplace_back(graph, blocks_[b], b, block_of_, anchors_, options.weighting);
+      robots_.emplace_back(graph, blocks_[b], b, index_, anchors_, options.weighting);
       timer_.Record(blocks_[b].robot, watch.ElapsedSeconds());
     }
     timer_.EndRound();
-    turns_ = TurnOrder(blocks_, block_of_, anchors_);
+    turns_ = TurnOrder(blocks_, index_.block_of, anchors_);
     poses_.reserve(graph.num_vertices());
     for (VertexIndex v = 0; v < graph.num_vertices(); ++v) poses_.push_back(graph.vertex(v).pose);
   }
+  // The robots keep references to the run's members.
+  DgsRun(const DgsRun&) = delete;
+  DgsRun& operator=(const DgsRun&) = delete;
 
   Status Run(DistributedStatistics* statistics, bool* converged) {
     bool rotations_converged = false;
@@ -254,7 +254,7 @@ class DgsRun {
   std::size_t robots_with_poses_ = 0;
   std::size_t additional_edges_ = 0;
   std::vector<RobotProblem> blocks_;  // the components of the robots' parts
-  std::vector<std::uint32_t> block_of_;
+  detail::BlockIndex index_;
   std::vector<detail::DgsRobot<D>> robots_;  // one per block
   std::vector<std::uint32_t> turns_;         // blocks, in turn order
   RoundTimer timer_;

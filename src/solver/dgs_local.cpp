@@ -16,7 +16,7 @@ struct DgsLocal<D>::State {
   std::vector<bool> anchors;
   std::vector<RobotProblem> blocks;      // every robot's blocks, so block ids agree everywhere
   std::vector<RobotId> robot_of_block;   // by block
-  std::vector<std::uint32_t> block_of;   // by vertex
+  detail::BlockIndex index;              // every vertex's block and position in it
   std::vector<detail::DgsRobot<D>> own;  // this robot's blocks, in block order
   std::vector<bool> fresh;               // by block: stepped in this stage (as far as known)
   std::vector<RobotId> neighbours;
@@ -78,13 +78,10 @@ Result<DgsLocal<D>> DgsLocal<D>::Create(const PoseGraph<D>& graph,
       state->blocks.push_back(std::move(block));
     }
   }
-  state->block_of.resize(graph.num_vertices());
-  for (std::uint32_t b = 0; b < state->blocks.size(); ++b) {
-    for (VertexIndex v : state->blocks[b].own) state->block_of[v] = b;
-  }
+  state->index = detail::IndexBlocks(graph.num_vertices(), state->blocks);
   for (std::uint32_t b = 0; b < state->blocks.size(); ++b) {
     if (state->robot_of_block[b] != robot) continue;
-    state->own.emplace_back(graph, state->blocks[b], b, state->block_of, state->anchors, weighting);
+    state->own.emplace_back(graph, state->blocks[b], b, state->index, state->anchors, weighting);
   }
   state->fresh.assign(state->blocks.size(), false);
   const RobotProblem& mine = (*problems)[robot];
@@ -158,14 +155,14 @@ const RotationCopy<D>& DgsLocal<D>::rotation(VertexIndex v) const {
 template <int D>
 void DgsLocal<D>::SetBorrowedRotation(VertexIndex v, const RotationCopy<D>& value) {
   state_->rotations.at(v) = value;
-  state_->fresh[state_->block_of[v]] = true;
+  state_->fresh[state_->index.block_of[v]] = true;
 }
 
 template <int D>
 std::vector<VertexIndex> DgsLocal<D>::FreshBoundary() const {
   std::vector<VertexIndex> fresh;
   for (VertexIndex v : state_->boundary) {
-    if (state_->fresh[state_->block_of[v]]) fresh.push_back(v);
+    if (state_->fresh[state_->index.block_of[v]]) fresh.push_back(v);
   }
   return fresh;
 }
@@ -210,7 +207,7 @@ const Tangent<D>& DgsLocal<D>::increment(VertexIndex v) const {
 template <int D>
 void DgsLocal<D>::SetBorrowedIncrement(VertexIndex v, const Tangent<D>& value) {
   state_->increments.at(v) = value;
-  state_->fresh[state_->block_of[v]] = true;
+  state_->fresh[state_->index.block_of[v]] = true;
 }
 
 template <int D>

@@ -28,17 +28,30 @@ class DisjointSets {
 
 }  // namespace
 
+BlockIndex IndexBlocks(std::size_t num_vertices, std::span<const RobotProblem> blocks) {
+  BlockIndex index;
+  index.block_of.resize(num_vertices);
+  index.position.resize(num_vertices);
+  for (std::uint32_t b = 0; b < blocks.size(); ++b) {
+    for (std::uint32_t k = 0; k < blocks[b].own.size(); ++k) {
+      index.block_of[blocks[b].own[k]] = b;
+      index.position[blocks[b].own[k]] = k;
+    }
+  }
+  return index;
+}
+
 template <int D>
 DgsRobot<D>::DgsRobot(const PoseGraph<D>& graph,
                       const RobotProblem& problem,
                       std::uint32_t block,
-                      std::span<const std::uint32_t> block_of,
+                      const BlockIndex& index,
                       const std::vector<bool>& anchors,
                       ChordalWeighting weighting)
     : graph_(graph),
       problem_(problem),
       block_(block),
-      block_of_(block_of),
+      index_(index),
       anchors_(anchors),
       weighting_(weighting) {
   FindInternalComponents();
@@ -112,12 +125,6 @@ void DgsRobot<D>::ResetMatrices(int block) {
 }
 
 template <int D>
-std::size_t DgsRobot<D>::Position(VertexIndex v) const {
-  return static_cast<std::size_t>(std::lower_bound(problem_.own.begin(), problem_.own.end(), v) -
-                                  problem_.own.begin());
-}
-
-template <int D>
 std::vector<bool> DgsRobot<D>::ActiveMask(const std::vector<bool>& updated) const {
   std::vector<bool> active(couplings_.size());
   for (std::size_t s = 0; s < couplings_.size(); ++s) active[s] = updated[couplings_[s].neighbour];
@@ -127,7 +134,7 @@ std::vector<bool> DgsRobot<D>::ActiveMask(const std::vector<bool>& updated) cons
 template <int D>
 std::size_t DgsRobot<D>::ActiveBorrowed(const std::vector<bool>& updated) const {
   std::size_t count = 0;
-  for (VertexIndex v : problem_.borrowed) count += updated[block_of_[v]] ? 1 : 0;
+  for (VertexIndex v : problem_.borrowed) count += updated[index_.block_of[v]] ? 1 : 0;
   return count;
 }
 
@@ -189,21 +196,21 @@ Result<double> DgsRobot<D>::Step(const std::vector<bool>& updated,
   if (num_unknowns_ == 0) return 0.0;
   const std::vector<bool> active = ActiveMask(updated);
   BDPGO_RETURN_IF_ERROR(Factor(active));
-  Eigen::MatrixXd rhs = internal_rhs_;
+  rhs_ = internal_rhs_;  // same size every sweep of a stage: no allocation
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
     const Coupling& c = couplings_[s];
-    if (active[s] && c.slot >= 0) rhs.middleRows<Rows>(Rows * c.slot) += contribution(c);
+    if (active[s] && c.slot >= 0) rhs_.middleRows<Rows>(Rows * c.slot) += contribution(c);
   }
-  return SolveAndRelax(rhs, relaxation);
+  return SolveAndRelax(rhs_, relaxation);
 }
 
 template <int D>
 double DgsRobot<D>::SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation) {
-  const Eigen::MatrixXd solved = factorization_->Solve(rhs);
-  const Eigen::MatrixXd next = (1.0 - relaxation) * x_ + relaxation * solved;
-  const double change = (next - x_).norm();
-  x_ = next;
-  return change;
+  // x ← (1 − γ)·x + γ·x_new moves x by γ·(x_new − x).
+  Eigen::MatrixXd step = factorization_->Solve(rhs);
+  step -= x_;
+  x_.noalias() += relaxation * step;
+  return relaxation * step.norm();
 }
 
 template <int D>
@@ -243,14 +250,14 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
   for (EdgeIndex e : problem_.separators) {
     const Edge<D>& edge = graph_.edge(e);
     const double kappa = EdgeWeight(edge, weighting_).kappa;
-    const bool own_from = block_of_[edge.from] == block_;
+    const bool own_from = index_.block_of[edge.from] == block_;
     Coupling c;
     c.edge = e;
     c.own = own_from ? edge.from : edge.to;
     c.borrowed = own_from ? edge.to : edge.from;
     c.position = Position(c.own);
     c.slot = slot_[c.position];
-    c.neighbour = block_of_[c.borrowed];
+    c.neighbour = index_.block_of[c.borrowed];
     c.diagonal = kappa * identity;
     const RotationBlock<D>& rm = edge.measurement.rotation();
     c.coupling = own_from ? RotationBlock<D>(kappa * rm) : RotationBlock<D>(kappa * rm.transpose());

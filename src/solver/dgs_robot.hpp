@@ -30,15 +30,23 @@ namespace bdpgo::solver::detail {
 template <int D>
 using RotationBlock = Eigen::Matrix<double, D, D>;
 
+// Where every vertex of the graph sits among the blocks: its block, and its position in that
+// block's `own` list.
+struct BlockIndex {
+  std::vector<std::uint32_t> block_of;
+  std::vector<std::uint32_t> position;
+};
+BlockIndex IndexBlocks(std::size_t num_vertices, std::span<const RobotProblem> blocks);
+
 template <int D>
 class DgsRobot {
  public:
-  // `problem` is block `block` of robot problem.robot; `block_of` gives every vertex's block.
-  // `graph`, `problem`, `block_of` and `anchors` must outlive the robot.
+  // `problem` is block `block` of robot problem.robot; `index` locates every vertex (IndexBlocks
+  // over all blocks). `graph`, `problem`, `index` and `anchors` must outlive the robot.
   DgsRobot(const PoseGraph<D>& graph,
            const RobotProblem& problem,
            std::uint32_t block,
-           std::span<const std::uint32_t> block_of,
+           const BlockIndex& index,
            const std::vector<bool>& anchors,
            ChordalWeighting weighting);
 
@@ -119,12 +127,12 @@ class DgsRobot {
   // Numbers the free own poses (slot_) in a fill-reducing elimination order.
   void NumberUnknownsInEliminationOrder();
   // The position of an own vertex in problem_.own.
-  [[nodiscard]] std::size_t Position(VertexIndex v) const;
+  [[nodiscard]] std::size_t Position(VertexIndex v) const { return index_.position[v]; }
 
   const PoseGraph<D>& graph_;
   const RobotProblem& problem_;
   std::uint32_t block_;
-  std::span<const std::uint32_t> block_of_;
+  const BlockIndex& index_;
   const std::vector<bool>& anchors_;
   ChordalWeighting weighting_;
   std::vector<std::pair<std::size_t, std::size_t>> internal_ends_;  // by problem_.internal
@@ -143,7 +151,8 @@ class DgsRobot {
   std::vector<Coupling> couplings_;
   std::unique_ptr<LocalCholesky> factorization_;
   std::vector<bool> factored_mask_;
-  Eigen::MatrixXd x_;  // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
+  Eigen::MatrixXd x_;    // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
+  Eigen::MatrixXd rhs_;  // a sweep's right-hand side, kept for its storage
 };
 
 }  // namespace bdpgo::solver::detail
