@@ -26,7 +26,7 @@ bdpgo_add_module(solver
           solver/robot_problem.cpp solver/round_timer.cpp solver/summary.cpp
           solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)
-target_link_libraries(bdpgo_solver PRIVATE METIS::METIS SuiteSparse::CHOLMOD)
+target_link_libraries(bdpgo_solver PRIVATE METIS::METIS SuiteSparse::AMD SuiteSparse::CHOLMOD)
 
 bdpgo_add_module(swarm
   SOURCES swarm/agent.cpp swarm/dpgo_session.cpp swarm/keyframe_store.cpp swarm/membership.cpp

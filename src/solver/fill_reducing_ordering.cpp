@@ -1,37 +1,17 @@
 #include "solver/fill_reducing_ordering.hpp"
 
+#include <amd.h>
 #include <metis.h>
 #include <numeric>
 #include <utility>
-
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCore>
 
 #include "solver/elimination_tree.hpp"
 
 namespace bdpgo::solver::detail {
 namespace {
 
-using SparseMatrix = Eigen::SparseMatrix<double>;
-
 std::size_t NumVertices(const Adjacency& adjacency) {
   return adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
-}
-
-// A symmetric positive definite matrix with the graph's pattern: the Laplacian plus identity.
-SparseMatrix PatternMatrix(const Adjacency& adjacency) {
-  const std::size_t n = NumVertices(adjacency);
-  std::vector<Eigen::Triplet<double>> triplets;
-  for (std::size_t v = 0; v < n; ++v) {
-    const double degree = adjacency.offsets[v + 1] - adjacency.offsets[v];
-    triplets.emplace_back(v, v, degree + 1.0);
-    for (std::uint32_t k = adjacency.offsets[v]; k < adjacency.offsets[v + 1]; ++k) {
-      triplets.emplace_back(v, adjacency.targets[k], -1.0);
-    }
-  }
-  SparseMatrix m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  m.setFromTriplets(triplets.begin(), triplets.end());
-  return m;
 }
 
 }  // namespace
@@ -65,11 +45,25 @@ EliminationOrder NestedDissectionOrder(const Adjacency& adjacency) {
 }
 
 EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
-  const SparseMatrix m = PatternMatrix(adjacency);
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
-  Eigen::AMDOrdering<int>()(m, permutation);
-  return EliminationOrder(permutation.indices().data(),
-                          permutation.indices().data() + permutation.size());
+  // SuiteSparse's AMD straight on the graph's compressed pattern (symmetric already), instead of
+  // a matrix built from triplets for Eigen's port of it: the order is the robots' set-up work.
+  const std::size_t n = NumVertices(adjacency);
+  EliminationOrder order(n);
+  std::iota(order.begin(), order.end(), VertexIndex{0});
+  if (n < 2) return order;
+  const std::vector<int> offsets(adjacency.offsets.begin(), adjacency.offsets.end());
+  const std::vector<int> targets(adjacency.targets.begin(), adjacency.targets.end());
+  std::vector<int> permutation(n);
+  double control[AMD_CONTROL];
+  amd_defaults(control);
+  double info[AMD_INFO];
+  const int status = amd_order(
+      static_cast<int>(n), offsets.data(), targets.data(), permutation.data(), control, info);
+  // AMD fails only when it cannot allocate; the identity is then a valid, if slower, order.
+  if (status == AMD_OK || status == AMD_OK_BUT_JUMBLED) {
+    for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<VertexIndex>(permutation[k]);
+  }
+  return order;
 }
 
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
