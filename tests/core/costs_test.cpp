@@ -92,38 +92,10 @@ Pose<D> ChordalPerturb(const Pose<D>& pose, const Tangent<D>& delta) {
                  pose.translation() + delta.template head<D>());
 }
 
-TYPED_TEST(ChordalResidualTest, JacobiansMatchNumericalDifferentiation) {
-  constexpr int D = TypeParam::value;
-  Rng rng(11);
-  const ChordalWeight weight{2.5, 0.7};
-  for (int trial = 0; trial < 10; ++trial) {
-    const Pose<D> pi = RandomPose<D>(&rng);
-    const Pose<D> pj = RandomPose<D>(&rng);
-    const Pose<D> m = RandomPose<D>(&rng);
-    ChordalJacobian<D> ji;
-    ChordalJacobian<D> jj;
-    ChordalResidual<D>(pi, pj, m, weight, &ji, &jj);
-    constexpr double h = 1e-6;
-    for (int k = 0; k < kTangentDim<D>; ++k) {
-      const Tangent<D> step = h * Tangent<D>::Unit(k);
-      const ChordalResidualVector<D> di =
-          (ChordalResidual<D>(ChordalPerturb(pi, step), pj, m, weight) -
-           ChordalResidual<D>(ChordalPerturb(pi, Tangent<D>(-step)), pj, m, weight)) /
-          (2 * h);
-      const ChordalResidualVector<D> dj =
-          (ChordalResidual<D>(pi, ChordalPerturb(pj, step), m, weight) -
-           ChordalResidual<D>(pi, ChordalPerturb(pj, Tangent<D>(-step)), m, weight)) /
-          (2 * h);
-      EXPECT_LT((ji.col(k) - di).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose i, column " << k;
-      EXPECT_LT((jj.col(k) - dj).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose j, column " << k;
-    }
-  }
-}
-
-TYPED_TEST(ChordalResidualTest, NormalEquationsAreTheJacobiansProducts) {
-  constexpr int D = TypeParam::value;
-  Rng rng(13);
-  const ChordalWeight weight{2.5, 0.7};
+// Calls check(pose_i, pose_j, measurement, residual, J_i, J_j) for ten random edges.
+template <int D, typename Check>
+void ForRandomEdges(std::uint64_t seed, const ChordalWeight& weight, Check check) {
+  Rng rng(seed);
   for (int trial = 0; trial < 10; ++trial) {
     const Pose<D> pi = RandomPose<D>(&rng);
     const Pose<D> pj = RandomPose<D>(&rng);
@@ -131,14 +103,59 @@ TYPED_TEST(ChordalResidualTest, NormalEquationsAreTheJacobiansProducts) {
     ChordalJacobian<D> ji;
     ChordalJacobian<D> jj;
     const ChordalResidualVector<D> r = ChordalResidual<D>(pi, pj, m, weight, &ji, &jj);
-    const ChordalNormalTerms<D> terms = ChordalNormalEquations<D>(pi, pj, m, weight);
-    constexpr double kTolerance = 1e-12;
-    EXPECT_LT((terms.hessian_ii - ji.transpose() * ji).cwiseAbs().maxCoeff(), kTolerance);
-    EXPECT_LT((terms.hessian_jj - jj.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
-    EXPECT_LT((terms.hessian_ij - ji.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
-    EXPECT_LT((terms.gradient_i - ji.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
-    EXPECT_LT((terms.gradient_j - jj.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+    check(pi, pj, m, r, ji, jj);
   }
+}
+
+TYPED_TEST(ChordalResidualTest, JacobiansMatchNumericalDifferentiation) {
+  constexpr int D = TypeParam::value;
+  const ChordalWeight weight{2.5, 0.7};
+  ForRandomEdges<D>(
+      11,
+      weight,
+      [&](const Pose<D>& pi,
+          const Pose<D>& pj,
+          const Pose<D>& m,
+          const ChordalResidualVector<D>&,
+          const ChordalJacobian<D>& ji,
+          const ChordalJacobian<D>& jj) {
+        constexpr double h = 1e-6;
+        for (int k = 0; k < kTangentDim<D>; ++k) {
+          const Tangent<D> step = h * Tangent<D>::Unit(k);
+          const ChordalResidualVector<D> di =
+              (ChordalResidual<D>(ChordalPerturb(pi, step), pj, m, weight) -
+               ChordalResidual<D>(ChordalPerturb(pi, Tangent<D>(-step)), pj, m, weight)) /
+              (2 * h);
+          const ChordalResidualVector<D> dj =
+              (ChordalResidual<D>(pi, ChordalPerturb(pj, step), m, weight) -
+               ChordalResidual<D>(pi, ChordalPerturb(pj, Tangent<D>(-step)), m, weight)) /
+              (2 * h);
+          EXPECT_LT((ji.col(k) - di).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose i, column " << k;
+          EXPECT_LT((jj.col(k) - dj).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose j, column " << k;
+        }
+      });
+}
+
+TYPED_TEST(ChordalResidualTest, NormalEquationsAreTheJacobiansProducts) {
+  constexpr int D = TypeParam::value;
+  const ChordalWeight weight{2.5, 0.7};
+  ForRandomEdges<D>(
+      13,
+      weight,
+      [&](const Pose<D>& pi,
+          const Pose<D>& pj,
+          const Pose<D>& m,
+          const ChordalResidualVector<D>& r,
+          const ChordalJacobian<D>& ji,
+          const ChordalJacobian<D>& jj) {
+        const ChordalNormalTerms<D> terms = ChordalNormalEquations<D>(pi, pj, m, weight);
+        constexpr double kTolerance = 1e-12;
+        EXPECT_LT((terms.hessian_ii - ji.transpose() * ji).cwiseAbs().maxCoeff(), kTolerance);
+        EXPECT_LT((terms.hessian_jj - jj.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
+        EXPECT_LT((terms.hessian_ij - ji.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
+        EXPECT_LT((terms.gradient_i - ji.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+        EXPECT_LT((terms.gradient_j - jj.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+      });
 }
 
 TYPED_TEST(ChordalResidualTest, SquaredNormIsTheWeightedEdgeCost) {

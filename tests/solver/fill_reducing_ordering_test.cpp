@@ -12,6 +12,14 @@
 namespace bdpgo::solver::detail {
 namespace {
 
+// The vertex graph of a Manhattan-like trajectory of `poses` poses.
+Adjacency TrajectoryAdjacency(std::size_t poses, double loop_closure_probability) {
+  io::ManhattanOptions options;
+  options.poses = poses;
+  options.loop_closure_probability = loop_closure_probability;
+  return BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+}
+
 bool IsPermutation(EliminationOrder order, std::size_t n) {
   std::sort(order.begin(), order.end());
   for (std::size_t k = 0; k < n; ++k) {
@@ -41,11 +49,7 @@ TEST(FillReducingOrderingTest, NestedDissectionIsChosenForALattice) {
 }
 
 TEST(FillReducingOrderingTest, AChainIsLeftToCeres) {
-  io::ManhattanOptions options;
-  options.poses = 300;
-  options.loop_closure_probability = 0.0;  // odometry only: a path
-  const Adjacency adjacency =
-      BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+  const Adjacency adjacency = TrajectoryAdjacency(300, 0.0);  // odometry only: a path
   // Any order of a path without reversals factors with no fill: n columns of at most 2 entries.
   EXPECT_LE(FactorizationFlops(adjacency, ApproximateMinimumDegreeOrder(adjacency)), 4.0 * 300);
   EXPECT_FALSE(ChooseEliminationOrder(adjacency).has_value());
@@ -83,11 +87,7 @@ TEST(FillReducingOrderingTest, TheScoredOrderCarriesItsOwnFlops) {
 // A long trajectory with few loop closures has a sparse AMD factor: nested dissection is not
 // even computed, and the order is AMD's with its flops.
 TEST(FillReducingOrderingTest, NestedDissectionIsNotComputedForASparseFactor) {
-  io::ManhattanOptions options;
-  options.poses = 600;
-  options.loop_closure_probability = 0.01;
-  const Adjacency adjacency =
-      BuildAdjacency(testing::ValueOrDie(io::GenerateManhattan(options)).noisy);
+  const Adjacency adjacency = TrajectoryAdjacency(600, 0.01);
   const ScoredOrder scored = ScoreEliminationOrders(adjacency);
   EXPECT_FALSE(scored.nested_dissection_scored);
   EXPECT_FALSE(scored.nested_dissection);
