@@ -26,21 +26,28 @@ AsappRobot<D>::AsappRobot(const PoseGraph<D>& graph,
                           std::span<const RobotId> owner,
                           ChordalWeighting weighting,
                           std::span<const Pose<D>> initial)
-    : graph_(graph), problem_(problem), weights_(graph.num_edges()), terms_(problem.own.size()) {
+    : problem_(problem) {
   for (VertexIndex v : problem.own) own_.push_back(FromPose(initial[v]));
   for (VertexIndex v : problem.borrowed) borrowed_.push_back(FromPose(initial[v]));
+  gradient_.resize(own_.size());
+  std::vector<std::vector<Term>> terms_of(problem.own.size());
   const auto add_terms = [&](EdgeIndex e) {
     const Edge<D>& edge = graph.edge(e);
-    weights_[e] = EdgeWeight(edge, weighting);
+    const Term term{
+        edge.measurement.rotation(), edge.measurement.translation(), EdgeWeight(edge, weighting)};
     const int from = PositionIn(problem.own, edge.from);
     const int to = PositionIn(problem.own, edge.to);
     if (from >= 0) {
-      terms_[static_cast<std::size_t>(from)].push_back(
-          {e, true, to, to >= 0 ? -1 : BorrowedPosition(edge.to)});
+      Term& t = terms_of[static_cast<std::size_t>(from)].emplace_back(term);
+      t.own_is_from = true;
+      t.other_own = to;
+      t.other_borrowed = to >= 0 ? -1 : BorrowedPosition(edge.to);
     }
     if (to >= 0) {
-      terms_[static_cast<std::size_t>(to)].push_back(
-          {e, false, from, from >= 0 ? -1 : BorrowedPosition(edge.from)});
+      Term& t = terms_of[static_cast<std::size_t>(to)].emplace_back(term);
+      t.own_is_from = false;
+      t.other_own = from;
+      t.other_borrowed = from >= 0 ? -1 : BorrowedPosition(edge.from);
     }
   };
   for (EdgeIndex e : problem.internal) add_terms(e);
@@ -52,6 +59,11 @@ AsappRobot<D>::AsappRobot(const PoseGraph<D>& graph,
     const VertexIndex mine = own_from ? edge.from : edge.to;
     const VertexIndex theirs = own_from ? edge.to : edge.from;
     recipients[owner[theirs]].push_back(PositionIn(problem.own, mine));
+  }
+  term_offsets_.push_back(0);
+  for (const std::vector<Term>& list : terms_of) {
+    terms_.insert(terms_.end(), list.begin(), list.end());
+    term_offsets_.push_back(terms_.size());
   }
   for (auto& [robot, positions] : recipients) {
     std::sort(positions.begin(), positions.end());
@@ -75,17 +87,16 @@ template <int D>
 std::size_t AsappRobot<D>::Step(double step_size) {
   // The Euclidean gradient of f at the current values, for every own pose first: the step is
   // simultaneous over the robot's block.
-  std::vector<Variable<D>> gradient(own_.size());
   std::size_t evaluated = 0;
   for (std::size_t k = 0; k < own_.size(); ++k) {
     RotationMatrix<D> gy = RotationMatrix<D>::Zero();
     Vector<D> gp = Vector<D>::Zero();
     const Variable<D>& mine = own_[k];
-    for (const Term& term : terms_[k]) {
-      const Edge<D>& edge = graph_.edge(term.edge);
-      const ChordalWeight& w = weights_[term.edge];
-      const RotationMatrix<D>& rm = edge.measurement.rotation();
-      const Vector<D>& tm = edge.measurement.translation();
+    for (std::size_t t = term_offsets_[k]; t < term_offsets_[k + 1]; ++t) {
+      const Term& term = terms_[t];
+      const ChordalWeight& w = term.weight;
+      const RotationMatrix<D>& rm = term.rotation;
+      const Vector<D>& tm = term.translation;
       const Variable<D>& other = ValueOf(term);
       if (term.own_is_from) {  // this pose is i
         const RotationMatrix<D> er = other.y - mine.y * rm;
@@ -100,12 +111,12 @@ std::size_t AsappRobot<D>::Step(double step_size) {
       }
       ++evaluated;
     }
-    gradient[k] = {gy, gp};
+    gradient_[k] = {gy, gp};
   }
   for (std::size_t k = 0; k < own_.size(); ++k) {
-    const RotationMatrix<D> riemannian = ProjectToTangent<D>(own_[k].y, gradient[k].y);
+    const RotationMatrix<D> riemannian = ProjectToTangent<D>(own_[k].y, gradient_[k].y);
     own_[k].y = QfRetraction<D>(own_[k].y, -step_size * riemannian);
-    own_[k].p -= step_size * gradient[k].p;
+    own_[k].p -= step_size * gradient_[k].p;
   }
   return evaluated;
 }

@@ -22,7 +22,7 @@ using PoseMessage = std::vector<std::pair<VertexIndex, Variable<D>>>;
 template <int D>
 class AsappRobot {
  public:
-  // Starts from `initial` (own and borrowed poses alike). The references must outlive the robot.
+  // Starts from `initial` (own and borrowed poses alike). `problem` must outlive the robot.
   AsappRobot(const PoseGraph<D>& graph,
              const RobotProblem& problem,
              std::span<const RobotId> owner,
@@ -41,9 +41,13 @@ class AsappRobot {
   void WriteOwn(std::span<Variable<D>> values) const;
 
  private:
-  // One edge seen from an own pose: where the other end's value lives.
+  // One edge seen from an own pose: its measurement and weights, copied so that a step reads the
+  // robot's own contiguous memory only (the graph's edges are large and scattered over it), and
+  // where the other end's value lives.
   struct Term {
-    EdgeIndex edge = 0;
+    RotationMatrix<D> rotation;  // of the measurement
+    Vector<D> translation;       // of the measurement
+    ChordalWeight weight;
     bool own_is_from = true;
     int other_own = -1;       // own position, or
     int other_borrowed = -1;  // position in the copies
@@ -52,12 +56,13 @@ class AsappRobot {
   [[nodiscard]] const Variable<D>& ValueOf(const Term& term) const;
   [[nodiscard]] int BorrowedPosition(VertexIndex v) const;
 
-  const PoseGraph<D>& graph_;
   const RobotProblem& problem_;
-  std::vector<ChordalWeight> weights_;    // by edge index of the graph (own edges only filled)
-  std::vector<std::vector<Term>> terms_;  // by own position
+  // The terms of own pose k are terms_[term_offsets_[k] .. term_offsets_[k + 1]).
+  std::vector<Term> terms_;
+  std::vector<std::size_t> term_offsets_;
   std::vector<Variable<D>> own_;
   std::vector<Variable<D>> borrowed_;  // copies, by position in problem_.borrowed
+  std::vector<Variable<D>> gradient_;  // a step's scratch, by own position
   // Recipients: for each neighbour robot, the own positions it borrows.
   std::vector<std::pair<RobotId, std::vector<int>>> recipients_;
 };
