@@ -92,70 +92,63 @@ Pose<D> ChordalPerturb(const Pose<D>& pose, const Tangent<D>& delta) {
                  pose.translation() + delta.template head<D>());
 }
 
-// Calls check(pose_i, pose_j, measurement, residual, J_i, J_j) for ten random edges.
+// A random edge with its residual and Jacobians (ChordalResidual).
+template <int D>
+struct RandomEdge {
+  Pose<D> pi, pj, m;
+  ChordalResidualVector<D> r;
+  ChordalJacobian<D> ji, jj;
+};
+
+// Calls check(edge) for ten random edges.
 template <int D, typename Check>
 void ForRandomEdges(std::uint64_t seed, const ChordalWeight& weight, Check check) {
   Rng rng(seed);
   for (int trial = 0; trial < 10; ++trial) {
-    const Pose<D> pi = RandomPose<D>(&rng);
-    const Pose<D> pj = RandomPose<D>(&rng);
-    const Pose<D> m = RandomPose<D>(&rng);
-    ChordalJacobian<D> ji;
-    ChordalJacobian<D> jj;
-    const ChordalResidualVector<D> r = ChordalResidual<D>(pi, pj, m, weight, &ji, &jj);
-    check(pi, pj, m, r, ji, jj);
+    RandomEdge<D> e;
+    e.pi = RandomPose<D>(&rng);
+    e.pj = RandomPose<D>(&rng);
+    e.m = RandomPose<D>(&rng);
+    e.r = ChordalResidual<D>(e.pi, e.pj, e.m, weight, &e.ji, &e.jj);
+    check(e);
   }
 }
 
 TYPED_TEST(ChordalResidualTest, JacobiansMatchNumericalDifferentiation) {
   constexpr int D = TypeParam::value;
   const ChordalWeight weight{2.5, 0.7};
-  ForRandomEdges<D>(
-      11,
-      weight,
-      [&](const Pose<D>& pi,
-          const Pose<D>& pj,
-          const Pose<D>& m,
-          const ChordalResidualVector<D>&,
-          const ChordalJacobian<D>& ji,
-          const ChordalJacobian<D>& jj) {
-        constexpr double h = 1e-6;
-        for (int k = 0; k < kTangentDim<D>; ++k) {
-          const Tangent<D> step = h * Tangent<D>::Unit(k);
-          const ChordalResidualVector<D> di =
-              (ChordalResidual<D>(ChordalPerturb(pi, step), pj, m, weight) -
-               ChordalResidual<D>(ChordalPerturb(pi, Tangent<D>(-step)), pj, m, weight)) /
-              (2 * h);
-          const ChordalResidualVector<D> dj =
-              (ChordalResidual<D>(pi, ChordalPerturb(pj, step), m, weight) -
-               ChordalResidual<D>(pi, ChordalPerturb(pj, Tangent<D>(-step)), m, weight)) /
-              (2 * h);
-          EXPECT_LT((ji.col(k) - di).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose i, column " << k;
-          EXPECT_LT((jj.col(k) - dj).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose j, column " << k;
-        }
-      });
+  ForRandomEdges<D>(11, weight, [&](const RandomEdge<D>& e) {
+    const auto& [pi, pj, m, r, ji, jj] = e;
+    constexpr double h = 1e-6;
+    for (int k = 0; k < kTangentDim<D>; ++k) {
+      const Tangent<D> step = h * Tangent<D>::Unit(k);
+      const ChordalResidualVector<D> di =
+          (ChordalResidual<D>(ChordalPerturb(pi, step), pj, m, weight) -
+           ChordalResidual<D>(ChordalPerturb(pi, Tangent<D>(-step)), pj, m, weight)) /
+          (2 * h);
+      const ChordalResidualVector<D> dj =
+          (ChordalResidual<D>(pi, ChordalPerturb(pj, step), m, weight) -
+           ChordalResidual<D>(pi, ChordalPerturb(pj, Tangent<D>(-step)), m, weight)) /
+          (2 * h);
+      EXPECT_LT((ji.col(k) - di).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose i, column " << k;
+      EXPECT_LT((jj.col(k) - dj).cwiseAbs().maxCoeff(), 1e-6) << "d/d pose j, column " << k;
+    }
+  });
 }
 
 TYPED_TEST(ChordalResidualTest, NormalEquationsAreTheJacobiansProducts) {
   constexpr int D = TypeParam::value;
   const ChordalWeight weight{2.5, 0.7};
-  ForRandomEdges<D>(
-      13,
-      weight,
-      [&](const Pose<D>& pi,
-          const Pose<D>& pj,
-          const Pose<D>& m,
-          const ChordalResidualVector<D>& r,
-          const ChordalJacobian<D>& ji,
-          const ChordalJacobian<D>& jj) {
-        const ChordalNormalTerms<D> terms = ChordalNormalEquations<D>(pi, pj, m, weight);
-        constexpr double kTolerance = 1e-12;
-        EXPECT_LT((terms.hessian_ii - ji.transpose() * ji).cwiseAbs().maxCoeff(), kTolerance);
-        EXPECT_LT((terms.hessian_jj - jj.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
-        EXPECT_LT((terms.hessian_ij - ji.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
-        EXPECT_LT((terms.gradient_i - ji.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
-        EXPECT_LT((terms.gradient_j - jj.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
-      });
+  ForRandomEdges<D>(13, weight, [&](const RandomEdge<D>& e) {
+    const auto& [pi, pj, m, r, ji, jj] = e;
+    const ChordalNormalTerms<D> terms = ChordalNormalEquations<D>(pi, pj, m, weight);
+    constexpr double kTolerance = 1e-12;
+    EXPECT_LT((terms.hessian_ii - ji.transpose() * ji).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.hessian_jj - jj.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.hessian_ij - ji.transpose() * jj).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.gradient_i - ji.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+    EXPECT_LT((terms.gradient_j - jj.transpose() * r).cwiseAbs().maxCoeff(), kTolerance);
+  });
 }
 
 TYPED_TEST(ChordalResidualTest, SquaredNormIsTheWeightedEdgeCost) {
