@@ -1,8 +1,9 @@
 bdpgo_add_module(core
-  SOURCES core/assert.cpp core/clock.cpp core/costs.cpp core/event_queue.cpp core/pose.cpp
-          core/pose_graph.cpp
+  SOURCES core/assert.cpp core/clock.cpp core/costs.cpp core/elimination.cpp core/event_queue.cpp
+          core/pose.cpp core/pose_graph.cpp
           core/rng.cpp core/status.cpp core/types.cpp
   DEPS Eigen3::Eigen fmt::fmt)
+target_link_libraries(bdpgo_core PRIVATE SuiteSparse::AMD)
 
 bdpgo_add_module(io
   SOURCES io/dataset.cpp io/g2o_reader.cpp io/g2o_writer.cpp io/initial_values.cpp
@@ -12,7 +13,8 @@ bdpgo_add_module(io
   DEPS bdpgo::core spdlog::spdlog)
 
 bdpgo_add_module(partition
-  SOURCES partition/connectivity_fixer.cpp partition/contract.cpp partition/fennel.cpp
+  SOURCES partition/connectivity_fixer.cpp partition/contract.cpp partition/factor_work.cpp
+          partition/fennel.cpp
           partition/incremental_partitioner.cpp partition/metis_backend.cpp
           partition/metrics.cpp partition/partition.cpp partition/repartitioner.cpp
           partition/scotch_backend.cpp partition/ura_pick_backend.cpp partition/work.cpp
@@ -26,7 +28,7 @@ bdpgo_add_module(solver
           solver/robot_problem.cpp solver/round_timer.cpp solver/summary.cpp
           solver/trajectory_error.cpp
   DEPS bdpgo::core Ceres::ceres)
-target_link_libraries(bdpgo_solver PRIVATE METIS::METIS SuiteSparse::AMD SuiteSparse::CHOLMOD)
+target_link_libraries(bdpgo_solver PRIVATE METIS::METIS SuiteSparse::CHOLMOD)
 
 bdpgo_add_module(swarm
   SOURCES swarm/agent.cpp swarm/dpgo_session.cpp swarm/keyframe_store.cpp swarm/membership.cpp

@@ -10,7 +10,7 @@ target_compile_definitions(bdpgo_testing PUBLIC
 bdpgo_configure_target(bdpgo_testing)
 
 bdpgo_add_test(core_test
-  SOURCES core/costs_test.cpp core/pose_graph_test.cpp core/pose_test.cpp core/rng_test.cpp
+  SOURCES core/costs_test.cpp core/elimination_test.cpp core/pose_graph_test.cpp core/pose_test.cpp core/rng_test.cpp
           core/status_test.cpp
   DEPS bdpgo::core)
 bdpgo_add_test(io_test
@@ -18,7 +18,8 @@ bdpgo_add_test(io_test
           io/multi_robot_test.cpp io/shared_datasets_test.cpp
   DEPS bdpgo::io)
 bdpgo_add_test(partition_test
-  SOURCES partition/connectivity_fixer_test.cpp partition/fennel_test.cpp partition/metrics_test.cpp
+  SOURCES partition/connectivity_fixer_test.cpp partition/factor_work_test.cpp
+          partition/fennel_test.cpp partition/metrics_test.cpp
           partition/incremental_partitioner_test.cpp partition/repartitioner_test.cpp
   DEPS bdpgo::partition)
 bdpgo_add_test(solver_test

@@ -71,6 +71,13 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                        "FENNEL also fills a part up when its work would pass this multiple of the "
                        "mean (0: off)")
           ->capture_default_str(),
+      command
+          ->add_option("--factor-tolerance",
+                       o.factor_balance.tolerance,
+                       "After each repartition, move poses until every part's predicted DGS work "
+                       "(its AMD factor's flops + 33 per work unit) is within this fraction of "
+                       "the mean (0: off)")
+          ->capture_default_str(),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);
   command->add_option("--migration-cost", o.repartition.migration_cost, "em, in cut edges per move")

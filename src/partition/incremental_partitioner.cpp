@@ -51,6 +51,7 @@ Status IncrementalOptions::Validate() const {
         fmt::format("growth_trigger = {:g} must be in [0, 10]", growth_trigger));
   }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
+  BDPGO_RETURN_IF_ERROR(factor_balance.Validate());
   return repartition.Validate();
 }
 
@@ -120,13 +121,17 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
 void IncrementalPartitioner::Repartition() {
   const Stopwatch watch;
   const Adjacency adjacency = CurrentAdjacency();
-  const RepartitionResult result =
+  RepartitionResult result =
       repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
-  partition_ = Partition(options_.num_parts, result.labels);
+  if (options_.factor_balance.tolerance > 0.0) {
+    BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance);
+  }
+  const Partition before = std::move(partition_);
+  partition_ = Partition(options_.num_parts, std::move(result.labels));
   part_work_ = PartWork(WorkWeights(adjacency), partition_.labels(), options_.num_parts);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);
   statistics_.repartition_time_s += watch.ElapsedSeconds();
-  statistics_.migrations += result.migrated;
+  statistics_.migrations += partition_.CountMigrations(before);
   ++statistics_.repartitions;
   since_repartition_ = 0;
   repartitioned_ = true;

@@ -5,7 +5,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "solver/elimination_tree.hpp"
+#include <bdpgo/core/elimination.hpp>
 
 namespace bdpgo::solver::detail {
 namespace {

@@ -10,19 +10,11 @@
 #include <optional>
 #include <vector>
 
-#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/core/elimination.hpp>
 
 namespace bdpgo::solver::detail {
 
-// A permutation of the vertices: order[k] is the vertex eliminated k-th.
-using EliminationOrder = std::vector<VertexIndex>;
-
 EliminationOrder NestedDissectionOrder(const Adjacency& adjacency);
-EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency);
-
-// Σ_j c_j², with c_j the non-zeros of column j of the Cholesky factor of the vertex graph's
-// pattern eliminated in `order`: proportional to the flops of the block factorization.
-double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order);
 
 struct ScoredOrder {
   EliminationOrder order;

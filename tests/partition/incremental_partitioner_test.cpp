@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bdpgo/io/generators.hpp>
+#include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
 #include <bdpgo/partition/metrics.hpp>
 
@@ -128,6 +129,33 @@ TEST(IncrementalPartitionerTest, WorkOptionsBalanceTheSolversWork) {
   EXPECT_LT(fennel_work, fennel_count - 0.02) << fennel_work << " " << fennel_count;
 }
 
+double FactorWorkImbalance(const IncrementalPartitioner& p) {
+  const std::vector<double> work =
+      PartFactorWork(p.CurrentAdjacency(), p.partition().labels(), p.partition().num_parts());
+  double total = 0.0;
+  for (double w : work) total += w;
+  return *std::max_element(work.begin(), work.end()) * static_cast<double>(work.size()) / total;
+}
+
+TEST(IncrementalPartitionerTest, FactorBalanceEvensThePredictedDgsWork) {
+  // The grid stream with a dense core: keyframes 300–599 also close loops 2, 5 and 9 back.
+  Stream stream = GridStream();
+  for (VertexIndex v = 300; v < 600; ++v) {
+    for (VertexIndex back : {2, 5, 9}) stream.neighbours[v].push_back(v - back);
+  }
+  IncrementalOptions by_count;
+  by_count.growth_trigger = 0.0;  // the last repartition at the last keyframe
+  IncrementalOptions by_factor = by_count;
+  by_factor.factor_balance.tolerance = 0.03;
+  const IncrementalPartitioner count = StreamThrough(stream, by_count);
+  const IncrementalPartitioner factor = StreamThrough(stream, by_factor);
+  EXPECT_GT(FactorWorkImbalance(count), FactorWorkImbalance(factor) + 0.03)
+      << FactorWorkImbalance(factor) << " " << FactorWorkImbalance(count);
+  EXPECT_EQ(factor.statistics().repartitions, count.statistics().repartitions);
+  EXPECT_LE(ComputeMetrics(factor.CurrentAdjacency(), factor.partition()).imbalance,
+            by_factor.factor_balance.max_size_imbalance + 0.01);
+}
+
 TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {
   const Stream stream = GridStream();
   IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);
@@ -211,6 +239,9 @@ TEST(IncrementalPartitionerTest, OptionsAreValidated) {
   EXPECT_FALSE(options.Validate().ok());
   options = {};
   options.growth_trigger = -1.0;
+  EXPECT_FALSE(options.Validate().ok());
+  options = {};
+  options.factor_balance.tolerance = 2.0;
   EXPECT_FALSE(options.Validate().ok());
   for (const std::string& name : PartitionMethodNames()) {
     PartitionMethod method;

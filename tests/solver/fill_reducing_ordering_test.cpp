@@ -55,24 +55,6 @@ TEST(FillReducingOrderingTest, AChainIsLeftToCeres) {
   EXPECT_FALSE(ChooseEliminationOrder(adjacency).has_value());
 }
 
-// A star of n vertices: eliminating the hub first fills the leaves' whole clique (columns of
-// n, n−1, …, 1 entries); eliminating it last fills nothing (n − 1 columns of 2, then 1).
-TEST(FillReducingOrderingTest, FlopsCountTheFillOfTheOrder) {
-  constexpr std::uint32_t kLeaves = 5;
-  Adjacency star;
-  star.offsets.push_back(0);
-  for (std::uint32_t leaf = 1; leaf <= kLeaves; ++leaf) star.targets.push_back(leaf);
-  star.offsets.push_back(kLeaves);
-  for (std::uint32_t leaf = 1; leaf <= kLeaves; ++leaf) {
-    star.targets.push_back(0);
-    star.offsets.push_back(static_cast<std::uint32_t>(star.targets.size()));
-  }
-  const EliminationOrder hub_first = {0, 1, 2, 3, 4, 5};
-  const EliminationOrder hub_last = {1, 2, 3, 4, 5, 0};
-  EXPECT_DOUBLE_EQ(FactorizationFlops(star, hub_first), 36 + 25 + 16 + 9 + 4 + 1);
-  EXPECT_DOUBLE_EQ(FactorizationFlops(star, hub_last), 5 * 4 + 1);
-}
-
 TEST(FillReducingOrderingTest, TheScoredOrderCarriesItsOwnFlops) {
   io::Grid3dOptions options;
   options.side = 12;
@@ -105,7 +87,7 @@ TEST(FillReducingOrderingTest, NestedDissectionNeedsSizeAndADenseAmdFactor) {
 TEST(FillReducingOrderingTest, EmptyGraph) {
   const Adjacency empty = BuildAdjacency(PoseGraph<2>());
   EXPECT_TRUE(NestedDissectionOrder(empty).empty());
-  EXPECT_DOUBLE_EQ(FactorizationFlops(empty, {}), 0.0);
+  EXPECT_FALSE(ScoreEliminationOrders(empty).nested_dissection);
 }
 
 }  // namespace

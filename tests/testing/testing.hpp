@@ -5,6 +5,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +25,10 @@ std::optional<std::filesystem::path> SharedDatasetsDir();
   const auto dir_variable##_optional = ::bdpgo::testing::SharedDatasetsDir();        \
   if (!dir_variable##_optional) GTEST_SKIP() << "../shared/datasets is not present"; \
   const std::filesystem::path dir_variable = *dir_variable##_optional
+
+// A symmetric adjacency over `n` vertices from undirected edges (each listed once).
+Adjacency AdjacencyFromEdges(std::size_t n,
+                             const std::vector<std::pair<VertexIndex, VertexIndex>>& edges);
 
 // A pose with every coordinate drawn at random (rotation uniform, translation in [−5, 5]).
 template <int D>

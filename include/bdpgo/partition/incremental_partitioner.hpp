@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/partition/fennel.hpp>
 #include <bdpgo/partition/partition.hpp>
 #include <bdpgo/partition/repartitioner.hpp>
@@ -45,6 +46,9 @@ struct IncrementalOptions {
   // slower repartition (docs/partition.md).
   FennelOptions fennel = {.nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   RepartitionOptions repartition = {.backend = RepartitionBackend::kUraPick};  // metis: ignored
+  // After each repartition, even the parts' predicted DGS work (factor_work.hpp); off unless its
+  // tolerance is set.
+  FactorBalanceOptions factor_balance;
 
   // The paper's rule: a repartition every dn = 100 keyframes only, FENNEL's load limit
   // ⌈1.1·n_v/k⌉ from the expected count, Scotch graphRepart.

@@ -1,0 +1,47 @@
+// The symbolic side of sparse Cholesky on a pose graph's vertex graph (the block structure of its
+// normal equations): a fill-reducing elimination order, the pattern of the factor it gives, and
+// that factor's flops. The solvers order and lay out their factorizations with it; the
+// partitioner predicts from it how much factorization work a part gives its robot.
+#pragma once
+
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
+
+namespace bdpgo {
+
+// A permutation of the vertices: order[k] is the vertex eliminated k-th.
+using EliminationOrder = std::vector<VertexIndex>;
+
+// SuiteSparse's approximate minimum degree order of the graph (the identity if AMD cannot
+// allocate, a valid if slower order).
+EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency);
+
+// Σ_j c_j², with c_j the non-zeros of column j of the Cholesky factor of the vertex graph's
+// pattern eliminated in `order`: proportional to the flops of a block factorization.
+double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order);
+
+// The pattern of a Cholesky factor from that of its matrix, by the elimination tree's row
+// subtrees (the symbolic step of an up-looking factorization): row i of L holds every column on
+// the tree paths from the entries of row i of A up to i. O(non-zeros of L), no numeric work.
+// `lower_columns[i]` lists the columns k < i where row i of the (symmetric) matrix has an entry,
+// in the elimination order. Calls visit(column, row) once for every entry of L below its
+// diagonal, row by row in ascending order, so each column's rows come ascending.
+template <typename Visit>
+void ForEachFactorEntry(const std::vector<std::vector<int>>& lower_columns, Visit visit) {
+  const int n = static_cast<int>(lower_columns.size());
+  std::vector<int> parent(lower_columns.size(), -1);
+  std::vector<int> visited(lower_columns.size(), -1);
+  for (int i = 0; i < n; ++i) {
+    visited[i] = i;
+    for (int k : lower_columns[i]) {
+      for (int c = k; visited[c] != i; c = parent[c]) {
+        if (parent[c] == -1) parent[c] = i;
+        visit(c, i);
+        visited[c] = i;
+      }
+    }
+  }
+}
+
+}  // namespace bdpgo

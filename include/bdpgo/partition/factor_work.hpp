@@ -1,0 +1,56 @@
+// The work a part gives DGS's robot, predicted from the part's structure, and a refinement that
+// evens it out.
+//
+// A DGS robot factors its part's matrix (twice per stage, mostly: once for the neighbours that
+// have updated, once for all) and back-substitutes with that factor every sweep, so its time
+// follows its factor's fill, which balancing pose counts or edge ends does not control: on
+// Cubicle's full graph ten parts within 6 % in poses and edge ends had AMD factors of 99k to
+// 273k block flops, and robot times of 13 to 32 ms. The prediction is the flops of the AMD
+// factor of the part's internal graph plus kFactorWorkPerVertexWork for each unit of VertexWork
+// (the linearization and the sweeps' per-edge terms); the constant was fitted on the measured
+// robot times of full-graph DGS solves of Cubicle, Grid and Torus (docs/partition.md).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/core/status.hpp>
+#include <bdpgo/partition/partition.hpp>
+
+namespace bdpgo::partition {
+
+inline constexpr double kFactorWorkPerVertexWork = 33.0;
+
+// Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part.
+std::vector<double> PartFactorWork(const Adjacency& graph,
+                                   std::span<const PartId> labels,
+                                   std::size_t num_parts);
+
+struct FactorBalanceOptions {
+  // Move vertices until the heaviest part's predicted work is within (1 + tolerance) × the mean.
+  // 0 turns the refinement off. In [0, 1].
+  double tolerance = 0.0;
+  // No part grows past this multiple of n/k poses (the lighter parts take the moved poses).
+  // In [1, 2].
+  double max_size_imbalance = 1.15;
+  std::size_t max_rounds = 64;  // trials of a batch move, ≥ 1
+  [[nodiscard]] Status Validate() const;
+};
+
+struct FactorBalanceResult {
+  std::size_t moved = 0;   // vertices that changed part
+  std::size_t rounds = 0;  // batch moves tried
+  double before = 0.0;     // heaviest part's predicted work / the mean
+  double after = 0.0;
+};
+
+// Moves batches of boundary vertices from the heaviest part to a lighter neighbouring part while
+// that lowers the heavier of the two, never splitting a part into more components than it had
+// and never growing one past the size cap. Deterministic. Options must be valid.
+FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
+                                      std::vector<PartId>* labels,
+                                      std::size_t num_parts,
+                                      const FactorBalanceOptions& options);
+
+}  // namespace bdpgo::partition

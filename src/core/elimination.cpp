@@ -1,0 +1,55 @@
+#include <amd.h>
+#include <numeric>
+
+#include <bdpgo/core/elimination.hpp>
+
+namespace bdpgo {
+namespace {
+
+std::size_t NumVertices(const Adjacency& adjacency) {
+  return adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
+}
+
+}  // namespace
+
+EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
+  // SuiteSparse's AMD straight on the graph's compressed pattern (symmetric already), instead of
+  // a matrix built from triplets for Eigen's port of it: the order is the robots' set-up work.
+  const std::size_t n = NumVertices(adjacency);
+  EliminationOrder order(n);
+  std::iota(order.begin(), order.end(), VertexIndex{0});
+  if (n < 2) return order;
+  const std::vector<int> offsets(adjacency.offsets.begin(), adjacency.offsets.end());
+  const std::vector<int> targets(adjacency.targets.begin(), adjacency.targets.end());
+  std::vector<int> permutation(n);
+  double control[AMD_CONTROL];
+  amd_defaults(control);
+  double info[AMD_INFO];
+  const int status = amd_order(
+      static_cast<int>(n), offsets.data(), targets.data(), permutation.data(), control, info);
+  if (status == AMD_OK || status == AMD_OK_BUT_JUMBLED) {
+    for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<VertexIndex>(permutation[k]);
+  }
+  return order;
+}
+
+double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
+  const std::size_t n = NumVertices(adjacency);
+  std::vector<int> position(n);
+  for (std::size_t k = 0; k < n; ++k) position[order[k]] = static_cast<int>(k);
+  std::vector<std::vector<int>> lower_columns(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const VertexIndex v = order[i];
+    for (std::uint32_t e = adjacency.offsets[v]; e < adjacency.offsets[v + 1]; ++e) {
+      const int k = position[adjacency.targets[e]];
+      if (k < static_cast<int>(i)) lower_columns[i].push_back(k);
+    }
+  }
+  std::vector<double> count(n, 1.0);  // the diagonal
+  ForEachFactorEntry(lower_columns, [&](int column, int) { count[column] += 1.0; });
+  double flops = 0.0;
+  for (double c : count) flops += c * c;
+  return flops;
+}
+
+}  // namespace bdpgo

@@ -1,0 +1,277 @@
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include <bdpgo/core/elimination.hpp>
+#include <bdpgo/partition/factor_work.hpp>
+#include <bdpgo/partition/work.hpp>
+
+namespace bdpgo::partition {
+namespace {
+
+constexpr std::uint32_t kOutside = std::numeric_limits<std::uint32_t>::max();
+
+std::size_t NumVertices(const Adjacency& graph) {
+  return graph.offsets.empty() ? 0 : graph.offsets.size() - 1;
+}
+
+// A part's predicted work, and how many components its internal graph has.
+struct PartShape {
+  double work = 0.0;
+  std::uint32_t components = 0;
+};
+
+// Builds the graphs that sets of vertices induce, with one scratch index over the whole graph.
+class InducedGraphs {
+ public:
+  explicit InducedGraphs(const Adjacency& graph)
+      : graph_(graph), local_(NumVertices(graph), kOutside) {}
+
+  PartShape Shape(std::span<const VertexIndex> members) {
+    double vertex_work = 0.0;
+    const Adjacency induced = Induce(members, &vertex_work);
+    const double flops = FactorizationFlops(induced, ApproximateMinimumDegreeOrder(induced));
+    return {flops + kFactorWorkPerVertexWork * vertex_work, ConnectedComponents(induced).count};
+  }
+
+  std::uint32_t Components(std::span<const VertexIndex> members) {
+    double vertex_work = 0.0;
+    return ConnectedComponents(Induce(members, &vertex_work)).count;
+  }
+
+ private:
+  // The graph `members` induce, numbered in their order; adds their VertexWork to *vertex_work.
+  Adjacency Induce(std::span<const VertexIndex> members, double* vertex_work) {
+    for (std::size_t k = 0; k < members.size(); ++k)
+      local_[members[k]] = static_cast<std::uint32_t>(k);
+    Adjacency induced;
+    induced.offsets.reserve(members.size() + 1);
+    induced.offsets.push_back(0);
+    for (VertexIndex v : members) {
+      const std::uint32_t first = graph_.offsets[v];
+      const std::uint32_t last = graph_.offsets[v + 1];
+      *vertex_work += VertexWork(last - first);
+      for (std::uint32_t e = first; e < last; ++e) {
+        const std::uint32_t w = local_[graph_.targets[e]];
+        if (w != kOutside) induced.targets.push_back(w);
+      }
+      induced.offsets.push_back(static_cast<std::uint32_t>(induced.targets.size()));
+    }
+    for (VertexIndex v : members) local_[v] = kOutside;
+    return induced;
+  }
+
+  const Adjacency& graph_;
+  std::vector<std::uint32_t> local_;
+};
+
+std::vector<std::vector<VertexIndex>> MembersOf(std::span<const PartId> labels,
+                                                std::size_t num_parts) {
+  std::vector<std::vector<VertexIndex>> members(num_parts);
+  for (VertexIndex v = 0; v < labels.size(); ++v) {
+    if (labels[v] < num_parts) members[labels[v]].push_back(v);
+  }
+  return members;
+}
+
+double HeaviestOverMean(const std::vector<double>& work) {
+  const double mean = std::accumulate(work.begin(), work.end(), 0.0) / work.size();
+  return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 1.0;
+}
+
+// The greedy refinement of BalanceFactorWork over one labelling.
+class FactorBalancer {
+ public:
+  FactorBalancer(const Adjacency& graph,
+                 std::vector<PartId>* labels,
+                 std::size_t num_parts,
+                 const FactorBalanceOptions& options)
+      : graph_(graph),
+        labels_(*labels),
+        options_(options),
+        induced_(graph),
+        members_(MembersOf(*labels, num_parts)),
+        work_(num_parts) {
+    for (std::size_t p = 0; p < num_parts; ++p) work_[p] = induced_.Shape(members_[p]).work;
+    const double per_part = static_cast<double>(NumVertices(graph)) / num_parts;
+    size_cap_ = std::max(static_cast<std::size_t>(std::ceil(per_part)),
+                         static_cast<std::size_t>(options.max_size_imbalance * per_part));
+  }
+
+  FactorBalanceResult Run() {
+    const std::vector<PartId> original = labels_;
+    FactorBalanceResult result;
+    result.before = HeaviestOverMean(work_);
+    while (rounds_ < options_.max_rounds && !Balanced() && MoveFromHeaviest()) {
+    }
+    result.rounds = rounds_;
+    result.after = HeaviestOverMean(work_);
+    for (VertexIndex v = 0; v < labels_.size(); ++v) result.moved += labels_[v] != original[v];
+    return result;
+  }
+
+ private:
+  [[nodiscard]] double Mean() const {
+    return std::accumulate(work_.begin(), work_.end(), 0.0) / work_.size();
+  }
+  [[nodiscard]] PartId Heaviest() const {
+    return static_cast<PartId>(std::max_element(work_.begin(), work_.end()) - work_.begin());
+  }
+  [[nodiscard]] bool Balanced() const { return work_[Heaviest()] <= (1.0 + options_.tolerance) * Mean(); }
+
+  // The lighter parts bordering `heavy`, lightest first.
+  [[nodiscard]] std::vector<PartId> LighterNeighbours(PartId heavy) const {
+    std::vector<bool> borders(work_.size(), false);
+    for (VertexIndex v : members_[heavy]) {
+      for (std::uint32_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+        const PartId p = labels_[graph_.targets[e]];
+        if (p < work_.size() && p != heavy) borders[p] = true;
+      }
+    }
+    std::vector<PartId> lighter;
+    for (PartId p = 0; p < work_.size(); ++p) {
+      if (borders[p] && work_[p] < work_[heavy]) lighter.push_back(p);
+    }
+    std::stable_sort(lighter.begin(), lighter.end(), [&](PartId a, PartId b) {
+      return work_[a] < work_[b];
+    });
+    return lighter;
+  }
+
+  // The vertices of `from` in the order a region grown from `to` into `from` reaches them: those
+  // bordering `to` first (the most neighbours in `to` and the fewest in `from` first, so the
+  // first moves cut the fewest edges), then breadth-first, so that every prefix of the order is
+  // a batch that stays attached to `to`.
+  [[nodiscard]] std::vector<VertexIndex> Candidates(PartId from, PartId to) const {
+    std::vector<std::pair<int, VertexIndex>> border;
+    for (VertexIndex v : members_[from]) {
+      int in_to = 0;
+      int in_from = 0;
+      for (std::uint32_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+        const PartId p = labels_[graph_.targets[e]];
+        in_to += p == to;
+        in_from += p == from;
+      }
+      if (in_to > 0) border.emplace_back(in_from - in_to, v);
+    }
+    std::sort(border.begin(), border.end());
+    std::vector<VertexIndex> order;
+    std::vector<bool> reached(labels_.size(), false);
+    for (const auto& [score, v] : border) {
+      order.push_back(v);
+      reached[v] = true;
+    }
+    for (std::size_t next = 0; next < order.size(); ++next) {
+      const VertexIndex v = order[next];
+      for (std::uint32_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+        const VertexIndex w = graph_.targets[e];
+        if (labels_[w] == from && !reached[w]) {
+          reached[w] = true;
+          order.push_back(w);
+        }
+      }
+    }
+    return order;
+  }
+
+  // One accepted batch move out of the heaviest part, or false if none lowers it.
+  bool MoveFromHeaviest() {
+    const PartId heavy = Heaviest();
+    const std::uint32_t components = induced_.Components(members_[heavy]);
+    const double per_vertex = work_[heavy] / static_cast<double>(members_[heavy].size());
+    for (PartId light : LighterNeighbours(heavy)) {
+      const std::vector<VertexIndex> candidates = Candidates(heavy, light);
+      // Aim at evening the pair, but not at taking the heavy part below the mean.
+      const double wanted = std::min(0.5 * (work_[heavy] - work_[light]), work_[heavy] - Mean());
+      std::size_t batch = static_cast<std::size_t>(std::ceil(wanted / per_vertex));
+      batch = std::min({batch,
+                        candidates.size(),
+                        members_[heavy].size() - 1,
+                        size_cap_ - std::min(size_cap_, members_[light].size())});
+      for (; batch >= 1 && rounds_ < options_.max_rounds; batch /= 2) {
+        ++rounds_;
+        if (TryMove(heavy, light, {candidates.data(), batch}, components)) return true;
+      }
+    }
+    return false;
+  }
+
+  bool TryMove(PartId heavy,
+               PartId light,
+               std::span<const VertexIndex> moved,
+               std::uint32_t components) {
+    std::vector<VertexIndex> sorted_moved(moved.begin(), moved.end());
+    std::sort(sorted_moved.begin(), sorted_moved.end());
+    std::vector<VertexIndex> kept;
+    std::ranges::set_difference(members_[heavy], sorted_moved, std::back_inserter(kept));
+    const PartShape heavy_after = induced_.Shape(kept);
+    if (heavy_after.components > components) return false;
+    std::vector<VertexIndex> grown;
+    std::ranges::merge(members_[light], sorted_moved, std::back_inserter(grown));
+    // The move must lower both the heaviest part (the critical path) and its ratio to the mean
+    // (the utilization): flops are not additive, so the total changes too.
+    std::vector<double> work_after = work_;
+    work_after[heavy] = heavy_after.work;
+    work_after[light] = induced_.Shape(grown).work;
+    if (std::max(work_after[heavy], work_after[light]) >= work_[heavy] ||
+        HeaviestOverMean(work_after) >= HeaviestOverMean(work_)) {
+      return false;
+    }
+    for (VertexIndex v : sorted_moved) labels_[v] = light;
+    members_[heavy] = std::move(kept);
+    members_[light] = std::move(grown);
+    work_ = std::move(work_after);
+    return true;
+  }
+
+  const Adjacency& graph_;
+  std::vector<PartId>& labels_;
+  FactorBalanceOptions options_;
+  InducedGraphs induced_;
+  std::vector<std::vector<VertexIndex>> members_;  // ascending, by part
+  std::vector<double> work_;                       // predicted, by part
+  std::size_t size_cap_ = 0;
+  std::size_t rounds_ = 0;
+};
+
+}  // namespace
+
+std::vector<double> PartFactorWork(const Adjacency& graph,
+                                   std::span<const PartId> labels,
+                                   std::size_t num_parts) {
+  BDPGO_ASSERT(labels.size() == NumVertices(graph), "one label per vertex");
+  InducedGraphs induced(graph);
+  std::vector<double> work;
+  for (const std::vector<VertexIndex>& members : MembersOf(labels, num_parts))
+    work.push_back(induced.Shape(members).work);
+  return work;
+}
+
+Status FactorBalanceOptions::Validate() const {
+  if (!(tolerance >= 0.0 && tolerance <= 1.0)) {
+    return Status::InvalidArgument(
+        fmt::format("factor balance tolerance = {:g} must be in [0, 1]", tolerance));
+  }
+  if (!(max_size_imbalance >= 1.0 && max_size_imbalance <= 2.0)) {
+    return Status::InvalidArgument(fmt::format(
+        "factor balance max_size_imbalance = {:g} must be in [1, 2]", max_size_imbalance));
+  }
+  if (max_rounds < 1) return Status::InvalidArgument("factor balance max_rounds must be >= 1");
+  return Status::Ok();
+}
+
+FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
+                                      std::vector<PartId>* labels,
+                                      std::size_t num_parts,
+                                      const FactorBalanceOptions& options) {
+  BDPGO_ASSERT(options.Validate().ok(), "validate FactorBalanceOptions first");
+  BDPGO_ASSERT(labels->size() == NumVertices(graph) && num_parts >= 1, "one label per vertex");
+  if (num_parts == 1 || labels->empty()) return {.before = 1.0, .after = 1.0};
+  return FactorBalancer(graph, labels, num_parts, options).Run();
+}
+
+}  // namespace bdpgo::partition

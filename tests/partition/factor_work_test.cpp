@@ -1,0 +1,155 @@
+#include <bdpgo/partition/factor_work.hpp>
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include <bdpgo/core/elimination.hpp>
+#include <bdpgo/partition/work.hpp>
+
+#include "testing/testing.hpp"
+
+namespace bdpgo::partition {
+namespace {
+
+using EdgeList = std::vector<std::pair<VertexIndex, VertexIndex>>;
+
+// A side³ lattice (vertices 0 .. side³ − 1, 6-connected) followed by a path of `path` vertices
+// hanging off its last vertex: two parts of one size, the lattice's factor far denser.
+Adjacency LatticeThenPath(VertexIndex side, VertexIndex path, EdgeList* edges) {
+  const auto at = [side](VertexIndex x, VertexIndex y, VertexIndex z) {
+    return (z * side + y) * side + x;
+  };
+  for (VertexIndex z = 0; z < side; ++z) {
+    for (VertexIndex y = 0; y < side; ++y) {
+      for (VertexIndex x = 0; x < side; ++x) {
+        if (x + 1 < side) edges->emplace_back(at(x, y, z), at(x + 1, y, z));
+        if (y + 1 < side) edges->emplace_back(at(x, y, z), at(x, y + 1, z));
+        if (z + 1 < side) edges->emplace_back(at(x, y, z), at(x, y, z + 1));
+      }
+    }
+  }
+  const VertexIndex lattice = side * side * side;
+  for (VertexIndex v = lattice - 1; v + 1 < lattice + path; ++v) edges->emplace_back(v, v + 1);
+  return testing::AdjacencyFromEdges(lattice + path, *edges);
+}
+
+// Components of each part's induced graph.
+std::vector<std::uint32_t> ComponentsByPart(std::size_t n,
+                                            const EdgeList& edges,
+                                            const std::vector<PartId>& labels,
+                                            std::size_t num_parts) {
+  std::vector<std::uint32_t> counts;
+  for (PartId p = 0; p < num_parts; ++p) {
+    EdgeList inside;
+    for (auto [a, b] : edges) {
+      if (labels[a] == p && labels[b] == p) inside.emplace_back(a, b);
+    }
+    const Components components = ConnectedComponents(testing::AdjacencyFromEdges(n, inside));
+    std::uint32_t count = 0;
+    std::vector<bool> seen(components.count, false);
+    for (VertexIndex v = 0; v < n; ++v) {
+      if (labels[v] == p && !seen[components.label[v]]) {
+        seen[components.label[v]] = true;
+        ++count;
+      }
+    }
+    counts.push_back(count);
+  }
+  return counts;
+}
+
+TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
+  // A triangle 0-1-2 (part 0) joined by one edge to the pair 3-4 (part 1).
+  const Adjacency graph =
+      testing::AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
+  const std::vector<PartId> labels = {0, 0, 0, 1, 1};
+  const std::vector<double> work = PartFactorWork(graph, labels, 2);
+  ASSERT_EQ(work.size(), 2U);
+  // The triangle's factor has columns of 3, 2, 1 entries in any order; the pair's 2, 1.
+  const double triangle_work = VertexWork(2) + VertexWork(2) + VertexWork(3);
+  EXPECT_DOUBLE_EQ(work[0], 9 + 4 + 1 + kFactorWorkPerVertexWork * triangle_work);
+  const double pair_work = VertexWork(2) + VertexWork(1);
+  EXPECT_DOUBLE_EQ(work[1], 4 + 1 + kFactorWorkPerVertexWork * pair_work);
+}
+
+TEST(FactorWorkTest, UnlabelledVerticesCountInNoPart) {
+  const Adjacency graph = testing::AdjacencyFromEdges(3, {{0, 1}, {1, 2}});
+  const std::vector<PartId> labels = {0, kNoPart, 0};
+  const std::vector<double> work = PartFactorWork(graph, labels, 1);
+  EXPECT_DOUBLE_EQ(work[0], 2 + 2 * kFactorWorkPerVertexWork * VertexWork(1));
+}
+
+TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
+  EdgeList edges;
+  const Adjacency graph = LatticeThenPath(8, 512, &edges);
+  const std::size_t n = 1024;
+  std::vector<PartId> labels(n, 1);
+  std::fill(labels.begin(), labels.begin() + 512, 0);
+  const std::vector<double> work_before = PartFactorWork(graph, labels, 2);
+  ASSERT_GT(work_before[0], 1.5 * work_before[1]);
+
+  std::vector<PartId> balanced = labels;
+  const FactorBalanceOptions options{.tolerance = 0.05};
+  const FactorBalanceResult result = BalanceFactorWork(graph, &balanced, 2, options);
+  const std::vector<double> work_after = PartFactorWork(graph, balanced, 2);
+  const double mean = 0.5 * (work_after[0] + work_after[1]);
+  EXPECT_NEAR(result.before, 2.0 * work_before[0] / (work_before[0] + work_before[1]), 1e-12);
+  EXPECT_NEAR(result.after, std::max(work_after[0], work_after[1]) / mean, 1e-12);
+  EXPECT_LT(result.after, 0.9 * result.before) 
+      << "work " << work_before[0] << ", " << work_before[1] << " -> " << work_after[0] << ", "
+      << work_after[1] << " after " << result.rounds << " rounds";
+  EXPECT_GT(result.moved, 0U);
+  // Only the lattice's part gave poses away, to within the size cap, keeping both connected.
+  std::size_t moved = 0;
+  for (VertexIndex v = 0; v < n; ++v) {
+    if (balanced[v] != labels[v]) {
+      EXPECT_EQ(labels[v], 0U) << "vertex " << v;
+      ++moved;
+    }
+  }
+  EXPECT_EQ(moved, result.moved);
+  EXPECT_LE(static_cast<double>(std::count(balanced.begin(), balanced.end(), PartId{1})),
+            options.max_size_imbalance * 512);
+  EXPECT_EQ(ComponentsByPart(n, edges, balanced, 2), (std::vector<std::uint32_t>{1, 1}));
+  // The same call gives the same labels.
+  std::vector<PartId> again = labels;
+  BalanceFactorWork(graph, &again, 2, options);
+  EXPECT_EQ(again, balanced);
+}
+
+TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
+  // Two equal paths joined in the middle: their work is equal already.
+  EdgeList edges;
+  for (VertexIndex v = 0; v + 1 < 200; ++v) edges.emplace_back(v, v + 1);
+  const Adjacency graph = testing::AdjacencyFromEdges(200, edges);
+  std::vector<PartId> labels(200, 0);
+  std::fill(labels.begin() + 100, labels.end(), 1);
+  const std::vector<PartId> before = labels;
+  const FactorBalanceResult result = BalanceFactorWork(graph, &labels, 2, {.tolerance = 0.05});
+  EXPECT_EQ(labels, before);
+  EXPECT_EQ(result.moved, 0U);
+  EXPECT_EQ(result.rounds, 0U);
+  EXPECT_LE(result.before, 1.05);
+}
+
+TEST(FactorWorkTest, TheRoundLimitStopsTheRefinement) {
+  EdgeList edges;
+  const Adjacency graph = LatticeThenPath(8, 512, &edges);
+  std::vector<PartId> labels(1024, 1);
+  std::fill(labels.begin(), labels.begin() + 512, 0);
+  const FactorBalanceResult result =
+      BalanceFactorWork(graph, &labels, 2, {.tolerance = 0.0001, .max_rounds = 1});
+  EXPECT_EQ(result.rounds, 1U);
+}
+
+TEST(FactorWorkTest, OptionsOutOfRangeAreRefused) {
+  EXPECT_TRUE(FactorBalanceOptions{}.Validate().ok());
+  EXPECT_FALSE(FactorBalanceOptions{.tolerance = -0.1}.Validate().ok());
+  EXPECT_FALSE(FactorBalanceOptions{.tolerance = 1.5}.Validate().ok());
+  EXPECT_FALSE(FactorBalanceOptions{.max_size_imbalance = 0.9}.Validate().ok());
+  EXPECT_FALSE(FactorBalanceOptions{.max_rounds = 0}.Validate().ok());
+}
+
+}  // namespace
+}  // namespace bdpgo::partition
