@@ -55,13 +55,15 @@ PaperStage BenchStage(const std::string& bench,
   return stage;
 }
 
-// The benchmark again, on partitions that also balance the solvers' work (partition.md).
-PaperStage WorkBalancedStage(const std::string& bench,
-                             const std::string& title,
-                             const PaperOptions& options) {
-  PaperStage stage = BenchStage(bench, title, options, true, bench + "_work");
-  for (const char* arg : {"--fennel-max-work", "1.05", "--work-tolerance", "0.02"})
-    stage.args.emplace_back(arg);
+// The benchmark again, on partitions balanced by more than the pose count (partition.md): the
+// stage `bench`_`suffix`, with the partitioner options `balance`.
+PaperStage BalancedStage(const std::string& bench,
+                         const std::string& suffix,
+                         const std::string& title,
+                         const std::vector<std::string>& balance,
+                         const PaperOptions& options) {
+  PaperStage stage = BenchStage(bench, title, options, true, bench + "_" + suffix);
+  stage.args.insert(stage.args.end(), balance.begin(), balance.end());
   return stage;
 }
 
@@ -128,13 +130,19 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
   const fs::path data(options.data_dir);
   const fs::path intel = data / "input_INTEL_g2o.g2o";
   const fs::path torus = data / "torus3D.g2o";
+  const std::vector<std::string> kWorkBalance = {
+      "--fennel-max-work", "1.05", "--work-tolerance", "0.02"};
+  const std::vector<std::string> kFactorBalance = {"--factor-tolerance", "0.03"};
   std::vector<PaperStage> stages = {
       BenchStage("central", "the central reference solver", options, true),
       BenchStage("partition", "Table I, partitioning", options, true),
       BenchStage("dgs", "Table II, DGS", options, true),
       BenchStage("asapp", "Table III, ASAPP", options, true),
-      WorkBalancedStage("dgs", "Table II on work-balanced partitions", options),
-      WorkBalancedStage("asapp", "Table III on work-balanced partitions", options),
+      BalancedStage("dgs", "work", "Table II on work-balanced partitions", kWorkBalance, options),
+      BalancedStage(
+          "dgs", "factor", "Table II on factor-balanced partitions", kFactorBalance, options),
+      BalancedStage(
+          "asapp", "work", "Table III on work-balanced partitions", kWorkBalance, options),
   };
   const bool has_intel = fs::exists(intel);
   if (has_intel) {

@@ -57,6 +57,12 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "Table II's protocol and DGS, on partitions that balance the solvers' work (3 + 2 per "
         "edge end of each pose) besides the pose count: `--fennel-max-work 1.05 --work-tolerance "
         "0.02` (`partition.md` has the trade-off: a larger cut and a slower repartition)."}},
+      {"dgs_factor",
+       {"DGS on factor-balanced partitions",
+        "Table II's protocol and DGS, on partitions whose repartitions also even the robots' "
+        "predicted DGS work (the flops of each part's AMD factor plus 19 per unit of work): "
+        "`--factor-tolerance 0.03` (`partition.md`: the parts' pose counts then differ by up "
+        "to 15 %, and the cut grows)."}},
       {"asapp",
        {"ASAPP (Table III)",
         "The same protocol, fewer solves per run, each a budget of simulated seconds (the paper: "

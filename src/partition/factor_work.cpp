@@ -121,7 +121,9 @@ class FactorBalancer {
   [[nodiscard]] PartId Heaviest() const {
     return static_cast<PartId>(std::max_element(work_.begin(), work_.end()) - work_.begin());
   }
-  [[nodiscard]] bool Balanced() const { return work_[Heaviest()] <= (1.0 + options_.tolerance) * Mean(); }
+  [[nodiscard]] bool Balanced() const {
+    return work_[Heaviest()] <= (1.0 + options_.tolerance) * Mean();
+  }
 
   // The lighter parts bordering `heavy`, lightest first.
   [[nodiscard]] std::vector<PartId> LighterNeighbours(PartId heavy) const {
@@ -136,9 +138,8 @@ class FactorBalancer {
     for (PartId p = 0; p < work_.size(); ++p) {
       if (borders[p] && work_[p] < work_[heavy]) lighter.push_back(p);
     }
-    std::stable_sort(lighter.begin(), lighter.end(), [&](PartId a, PartId b) {
-      return work_[a] < work_[b];
-    });
+    std::stable_sort(
+        lighter.begin(), lighter.end(), [&](PartId a, PartId b) { return work_[a] < work_[b]; });
     return lighter;
   }
 

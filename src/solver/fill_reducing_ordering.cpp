@@ -43,7 +43,7 @@ EliminationOrder NestedDissectionOrder(const Adjacency& adjacency) {
 
 bool NestedDissectionMayWin(std::size_t vertices, double amd_flops) {
   constexpr std::size_t kMinVertices = 300;
-  constexpr double kMinFlopsPerVertex = 300.0;
+  constexpr double kMinFlopsPerVertex = 500.0;
   return vertices >= kMinVertices &&
          amd_flops >= kMinFlopsPerVertex * static_cast<double>(vertices);
 }

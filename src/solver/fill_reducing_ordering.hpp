@@ -29,10 +29,11 @@ struct ScoredOrder {
 ScoredOrder ScoreEliminationOrders(const Adjacency& adjacency);
 
 // Whether nested dissection is worth computing beside an AMD order of `vertices` vertices with
-// `amd_flops` flops: the graph has at least 300 vertices and AMD's factor at least 300 flops per
-// vertex. In every solve of the six datasets' protocol runs where nested dissection won, AMD had
-// 343 flops per vertex or more; below that, computing it cost up to 10 % of a DGS solve for
-// nothing (solvers.md).
+// `amd_flops` flops: the graph has at least 300 vertices and AMD's factor at least 500 flops per
+// vertex. Over the protocol runs of the six datasets nested dissection won 3 times below that
+// (Cubicle, 343–500 flops per vertex, by little) and never on the factor-balanced partitions
+// (Grid: 123 parts of 300–500 scored, no win; its wins from 633); computing it cost up to 10 %
+// of a DGS solve for nothing, and only the robots over the gate paid it (solvers.md).
 bool NestedDissectionMayWin(std::size_t vertices, double amd_flops);
 
 // Nested dissection when ScoreEliminationOrders picks it; nullopt otherwise (leave the choice to

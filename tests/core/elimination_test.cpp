@@ -1,8 +1,8 @@
-#include <bdpgo/core/elimination.hpp>
-
 #include <algorithm>
 
 #include <gtest/gtest.h>
+
+#include <bdpgo/core/elimination.hpp>
 
 #include "testing/testing.hpp"
 
@@ -57,7 +57,8 @@ TEST(EliminationTest, FactorEntriesOfACycle) {
   // once, rows ascending.
   const std::vector<std::vector<int>> lower_columns = {{}, {0}, {1}, {0, 2}};
   std::vector<std::pair<int, int>> entries;
-  ForEachFactorEntry(lower_columns, [&](int column, int row) { entries.emplace_back(column, row); });
+  ForEachFactorEntry(lower_columns,
+                     [&](int column, int row) { entries.emplace_back(column, row); });
   const std::vector<std::pair<int, int>> expected = {{0, 1}, {1, 2}, {0, 3}, {1, 3}, {2, 3}};
   EXPECT_EQ(entries, expected);
 }

@@ -500,6 +500,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## DGS (Table II)",
                               "## ASAPP (Table III)",
                               "## DGS on work-balanced partitions",
+                              "## DGS on factor-balanced partitions",
                               "## ASAPP on work-balanced partitions",
                               "## The network-split experiment",
                               "## Pictures"})
@@ -519,7 +520,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
   const auto dgs_time = std::filesystem::last_write_time(out / "results/dgs.csv");
   const CliRun again = Run(command + " --grid-side 4");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(Occurrences(again.err, "done earlier"), 12u) << again.err;
+  EXPECT_EQ(Occurrences(again.err, "done earlier"), 13u) << again.err;
   EXPECT_EQ(std::filesystem::last_write_time(out / "results/dgs.csv"), dgs_time);
   // Another Grid: the six benchmarks with the Grid run again, the rest is kept.
   const CliRun changed = Run(command + " --grid-side 5");

@@ -1,10 +1,9 @@
-#include <bdpgo/partition/factor_work.hpp>
-
 #include <algorithm>
 
 #include <gtest/gtest.h>
 
 #include <bdpgo/core/elimination.hpp>
+#include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/partition/work.hpp>
 
 #include "testing/testing.hpp"
@@ -61,8 +60,7 @@ std::vector<std::uint32_t> ComponentsByPart(std::size_t n,
 
 TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
   // A triangle 0-1-2 (part 0) joined by one edge to the pair 3-4 (part 1).
-  const Adjacency graph =
-      testing::AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
+  const Adjacency graph = testing::AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
   const std::vector<PartId> labels = {0, 0, 0, 1, 1};
   const std::vector<double> work = PartFactorWork(graph, labels, 2);
   ASSERT_EQ(work.size(), 2U);
@@ -96,7 +94,7 @@ TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
   const double mean = 0.5 * (work_after[0] + work_after[1]);
   EXPECT_NEAR(result.before, 2.0 * work_before[0] / (work_before[0] + work_before[1]), 1e-12);
   EXPECT_NEAR(result.after, std::max(work_after[0], work_after[1]) / mean, 1e-12);
-  EXPECT_LT(result.after, 0.9 * result.before) 
+  EXPECT_LT(result.after, 0.9 * result.before)
       << "work " << work_before[0] << ", " << work_before[1] << " -> " << work_after[0] << ", "
       << work_after[1] << " after " << result.rounds << " rounds";
   EXPECT_GT(result.moved, 0U);

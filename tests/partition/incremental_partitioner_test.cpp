@@ -152,8 +152,10 @@ TEST(IncrementalPartitionerTest, FactorBalanceEvensThePredictedDgsWork) {
   EXPECT_GT(FactorWorkImbalance(count), FactorWorkImbalance(factor) + 0.03)
       << FactorWorkImbalance(factor) << " " << FactorWorkImbalance(count);
   EXPECT_EQ(factor.statistics().repartitions, count.statistics().repartitions);
-  EXPECT_LE(ComputeMetrics(factor.CurrentAdjacency(), factor.partition()).imbalance,
-            by_factor.factor_balance.max_size_imbalance + 0.01);
+  // No part grew past the size cap, 1.15 × n/k.
+  const std::span<const std::size_t> sizes = factor.partition().sizes();
+  EXPECT_LE(static_cast<double>(*std::max_element(sizes.begin(), sizes.end())),
+            by_factor.factor_balance.max_size_imbalance * 1000.0 / 4.0);
 }
 
 TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {

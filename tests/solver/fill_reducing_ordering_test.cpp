@@ -79,9 +79,9 @@ TEST(FillReducingOrderingTest, NestedDissectionIsNotComputedForASparseFactor) {
 }
 
 TEST(FillReducingOrderingTest, NestedDissectionNeedsSizeAndADenseAmdFactor) {
-  EXPECT_TRUE(NestedDissectionMayWin(300, 300.0 * 300));
+  EXPECT_TRUE(NestedDissectionMayWin(300, 500.0 * 300));
   EXPECT_FALSE(NestedDissectionMayWin(299, 1e9));            // too small to gain
-  EXPECT_FALSE(NestedDissectionMayWin(1000, 299.0 * 1000));  // AMD's factor is sparse
+  EXPECT_FALSE(NestedDissectionMayWin(1000, 499.0 * 1000));  // AMD's factor is sparse
 }
 
 TEST(FillReducingOrderingTest, EmptyGraph) {

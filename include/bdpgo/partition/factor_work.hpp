@@ -20,7 +20,7 @@
 
 namespace bdpgo::partition {
 
-inline constexpr double kFactorWorkPerVertexWork = 33.0;
+inline constexpr double kFactorWorkPerVertexWork = 19.0;
 
 // Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part.
 std::vector<double> PartFactorWork(const Adjacency& graph,
