@@ -110,6 +110,7 @@ class FactorBalancer {
     }
     result.rounds = rounds_;
     result.after = HeaviestOverMean(work_);
+    result.part_work = work_;
     for (VertexIndex v = 0; v < labels_.size(); ++v) result.moved += labels_[v] != original[v];
     return result;
   }
@@ -271,7 +272,9 @@ FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       const FactorBalanceOptions& options) {
   BDPGO_ASSERT(options.Validate().ok(), "validate FactorBalanceOptions first");
   BDPGO_ASSERT(labels->size() == NumVertices(graph) && num_parts >= 1, "one label per vertex");
-  if (num_parts == 1 || labels->empty()) return {.before = 1.0, .after = 1.0};
+  if (num_parts == 1 || labels->empty()) {
+    return {.before = 1.0, .after = 1.0, .part_work = PartFactorWork(graph, *labels, num_parts)};
+  }
   return FactorBalancer(graph, labels, num_parts, options).Run();
 }
 

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -111,9 +113,10 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
   std::vector<PartId> neighbour_parts;
   neighbour_parts.reserve(neighbours_[v].size());
   for (VertexIndex w : neighbours_[v]) neighbour_parts.push_back(partition_.part(w));
+  const std::vector<std::size_t> weighted = DensityWeightedSizes();
   return fennel_.Choose(
       neighbour_parts,
-      partition_.sizes(),
+      weighted.empty() ? partition_.sizes() : std::span<const std::size_t>(weighted),
       {},
       {.parts = part_work_, .vertex = static_cast<double>(VertexWork(neighbours_[v].size()))});
 }
@@ -124,7 +127,9 @@ void IncrementalPartitioner::Repartition() {
   RepartitionResult result =
       repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
   if (options_.factor_balance.tolerance > 0.0) {
-    BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance);
+    const FactorBalanceResult balance =
+        BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance);
+    UpdateWorkDensity(balance.part_work, result.labels);
   }
   const Partition before = std::move(partition_);
   partition_ = Partition(options_.num_parts, std::move(result.labels));
@@ -135,6 +140,31 @@ void IncrementalPartitioner::Repartition() {
   ++statistics_.repartitions;
   since_repartition_ = 0;
   repartitioned_ = true;
+}
+
+void IncrementalPartitioner::UpdateWorkDensity(std::span<const double> part_work,
+                                               std::span<const PartId> labels) {
+  std::vector<double> sizes(options_.num_parts, 0.0);
+  for (PartId p : labels) {
+    if (p < options_.num_parts) sizes[p] += 1.0;
+  }
+  const double total_work = std::accumulate(part_work.begin(), part_work.end(), 0.0);
+  const double total_size = std::accumulate(sizes.begin(), sizes.end(), 0.0);
+  work_density_.assign(options_.num_parts, 1.0);
+  if (total_work <= 0.0) return;
+  for (std::size_t p = 0; p < options_.num_parts; ++p) {
+    if (sizes[p] > 0.0) work_density_[p] = part_work[p] / sizes[p] * total_size / total_work;
+  }
+}
+
+std::vector<std::size_t> IncrementalPartitioner::DensityWeightedSizes() const {
+  if (work_density_.empty()) return {};
+  std::vector<std::size_t> sizes(options_.num_parts);
+  for (std::size_t p = 0; p < options_.num_parts; ++p) {
+    sizes[p] = static_cast<std::size_t>(std::lround(
+        static_cast<double>(partition_.size(static_cast<PartId>(p))) * work_density_[p]));
+  }
+  return sizes;
 }
 
 Adjacency IncrementalPartitioner::CurrentAdjacency() const {

@@ -98,6 +98,7 @@ TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
       << "work " << work_before[0] << ", " << work_before[1] << " -> " << work_after[0] << ", "
       << work_after[1] << " after " << result.rounds << " rounds";
   EXPECT_GT(result.moved, 0U);
+  EXPECT_EQ(result.part_work, work_after);
   // Only the lattice's part gave poses away, to within the size cap, keeping both connected.
   std::size_t moved = 0;
   for (VertexIndex v = 0; v < n; ++v) {

@@ -43,6 +43,7 @@ struct FactorBalanceResult {
   std::size_t rounds = 0;  // batch moves tried
   double before = 0.0;     // heaviest part's predicted work / the mean
   double after = 0.0;
+  std::vector<double> part_work;  // each part's predicted work at the end
 };
 
 // Moves batches of boundary vertices from the heaviest part to a lighter neighbouring part while

@@ -84,6 +84,9 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
+  void UpdateWorkDensity(std::span<const double> part_work, std::span<const PartId> labels);
+  // Each part's size times its work density; empty without the factor balance.
+  [[nodiscard]] std::vector<std::size_t> DensityWeightedSizes() const;
 
   IncrementalOptions options_;
   Partition partition_;
@@ -91,6 +94,11 @@ class IncrementalPartitioner {
   std::unique_ptr<Repartitioner> repartitioner_;
   std::vector<std::vector<VertexIndex>> neighbours_;  // sorted, distinct
   std::vector<double> part_work_;                     // WorkWeights summed by part
+  // With the factor balance: each part's predicted DGS work per pose at the last repartition,
+  // relative to the whole graph's. FENNEL sees a part's size times it, so that the poses it
+  // places between repartitions go where the factor balance left room, not to the parts it made
+  // smaller because their factors are dense.
+  std::vector<double> work_density_;
   std::size_t since_repartition_ = 0;
   bool repartitioned_ = false;
   IncrementalStatistics statistics_;
