@@ -61,8 +61,8 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
        {"DGS on factor-balanced partitions",
         "Table II's protocol and DGS, on partitions whose repartitions also even the robots' "
         "predicted DGS work (the flops of each part's AMD factor plus 19 per unit of work): "
-        "`--factor-tolerance 0.03` (`partition.md`: the parts' pose counts then differ by up "
-        "to 15 %, and the cut grows)."}},
+        "`--factor-tolerance 0.03` (`partition.md`: the parts' pose counts then differ on "
+        "purpose, and the cut grows)."}},
       {"asapp",
        {"ASAPP (Table III)",
         "The same protocol, fewer solves per run, each a budget of simulated seconds (the paper: "
