@@ -22,7 +22,7 @@ double MetisFromScratchMs(const Adjacency& graph, std::size_t num_parts) {
   partition::RepartitionOptions metis;
   metis.backend = partition::RepartitionBackend::kMetis;
   const auto repartitioner = partition::CreateRepartitioner(metis);
-  const std::vector<partition::PartId> no_labels(graph.offsets.size() - 1, partition::kNoPart);
+  const std::vector<partition::PartId> no_labels(graph.num_vertices(), partition::kNoPart);
   std::vector<double> ms;
   for (int i = 0; i < 5; ++i) {
     const Stopwatch watch;

@@ -4,18 +4,10 @@
 #include <bdpgo/core/elimination.hpp>
 
 namespace bdpgo {
-namespace {
-
-std::size_t NumVertices(const Adjacency& adjacency) {
-  return adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
-}
-
-}  // namespace
-
 EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
   // SuiteSparse's AMD straight on the graph's compressed pattern (symmetric already), instead of
   // a matrix built from triplets for Eigen's port of it: the order is the robots' set-up work.
-  const std::size_t n = NumVertices(adjacency);
+  const std::size_t n = adjacency.num_vertices();
   EliminationOrder order(n);
   std::iota(order.begin(), order.end(), VertexIndex{0});
   if (n < 2) return order;
@@ -34,7 +26,7 @@ EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
 }
 
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
-  const std::size_t n = NumVertices(adjacency);
+  const std::size_t n = adjacency.num_vertices();
   std::vector<int> position(n);
   for (std::size_t k = 0; k < n; ++k) position[order[k]] = static_cast<int>(k);
   std::vector<std::vector<int>> lower_columns(n);

@@ -115,7 +115,7 @@ Adjacency BuildAdjacency(const PoseGraph<D>& graph) {
 }
 
 Components ConnectedComponents(const Adjacency& adjacency) {
-  const std::size_t n = adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
+  const std::size_t n = adjacency.num_vertices();
   constexpr std::uint32_t kUnlabelled = std::numeric_limits<std::uint32_t>::max();
   Components components;
   components.label.assign(n, kUnlabelled);

@@ -15,10 +15,6 @@ namespace {
 
 constexpr std::uint32_t kOutside = std::numeric_limits<std::uint32_t>::max();
 
-std::size_t NumVertices(const Adjacency& graph) {
-  return graph.offsets.empty() ? 0 : graph.offsets.size() - 1;
-}
-
 // A part's predicted work, and how many components its internal graph has.
 struct PartShape {
   double work = 0.0;
@@ -29,7 +25,7 @@ struct PartShape {
 class InducedGraphs {
  public:
   explicit InducedGraphs(const Adjacency& graph)
-      : graph_(graph), local_(NumVertices(graph), kOutside) {}
+      : graph_(graph), local_(graph.num_vertices(), kOutside) {}
 
   PartShape Shape(std::span<const VertexIndex> members) {
     double vertex_work = 0.0;
@@ -97,7 +93,7 @@ class FactorBalancer {
         members_(MembersOf(*labels, num_parts)),
         work_(num_parts) {
     for (std::size_t p = 0; p < num_parts; ++p) work_[p] = induced_.Shape(members_[p]).work;
-    const double per_part = static_cast<double>(NumVertices(graph)) / num_parts;
+    const double per_part = static_cast<double>(graph.num_vertices()) / num_parts;
     size_cap_ = std::max(static_cast<std::size_t>(std::ceil(per_part)),
                          static_cast<std::size_t>(options.max_size_imbalance * per_part));
   }
@@ -245,7 +241,7 @@ class FactorBalancer {
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
                                    std::size_t num_parts) {
-  BDPGO_ASSERT(labels.size() == NumVertices(graph), "one label per vertex");
+  BDPGO_ASSERT(labels.size() == graph.num_vertices(), "one label per vertex");
   InducedGraphs induced(graph);
   std::vector<double> work;
   for (const std::vector<VertexIndex>& members : MembersOf(labels, num_parts))
@@ -271,7 +267,7 @@ FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::size_t num_parts,
                                       const FactorBalanceOptions& options) {
   BDPGO_ASSERT(options.Validate().ok(), "validate FactorBalanceOptions first");
-  BDPGO_ASSERT(labels->size() == NumVertices(graph) && num_parts >= 1, "one label per vertex");
+  BDPGO_ASSERT(labels->size() == graph.num_vertices() && num_parts >= 1, "one label per vertex");
   if (num_parts == 1 || labels->empty()) {
     return {.before = 1.0, .after = 1.0, .part_work = PartFactorWork(graph, *labels, num_parts)};
   }

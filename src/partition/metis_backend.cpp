@@ -55,7 +55,7 @@ class MetisBackend final : public Backend {
                                              std::span<const PartId> old_labels,
                                              std::size_t num_parts,
                                              std::span<const std::uint32_t> work) override {
-    idx_t n = static_cast<idx_t>(graph.offsets.size() - 1);
+    idx_t n = static_cast<idx_t>(graph.num_vertices());
     // With work, two constraints per vertex: its count (1) and its work.
     idx_t constraints = work.empty() ? 1 : 2;
     std::vector<idx_t> weights;

@@ -23,7 +23,7 @@ double WorkImbalance(const Adjacency& adjacency, const Partition& partition) {
 }  // namespace
 
 PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& partition) {
-  const std::size_t n = adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
+  const std::size_t n = adjacency.num_vertices();
   BDPGO_ASSERT(partition.num_vertices() == n, "one label per vertex");
   PartitionMetrics m;
   m.vertices = n;

@@ -67,7 +67,7 @@ class CheckedRepartitioner final : public Repartitioner {
                                 std::span<const PartId> old_labels,
                                 std::size_t num_parts) override {
     BDPGO_ASSERT(num_parts >= 1, "at least one part");
-    const std::size_t n = graph.offsets.empty() ? 0 : graph.offsets.size() - 1;
+    const std::size_t n = graph.num_vertices();
     BDPGO_ASSERT(old_labels.size() == n, "one old label per vertex");
     const std::vector<PartId> old = detail::SanitizeLabels(old_labels, num_parts);
     RepartitionResult result;

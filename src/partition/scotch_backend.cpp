@@ -98,7 +98,7 @@ class ScotchBackend final : public Backend {
                                              std::span<const PartId> old_labels,
                                              std::size_t num_parts,
                                              std::span<const std::uint32_t> work) override {
-    const auto n = static_cast<SCOTCH_Num>(graph.offsets.size() - 1);
+    const auto n = static_cast<SCOTCH_Num>(graph.num_vertices());
     std::vector<SCOTCH_Num> xadj(graph.offsets.begin(), graph.offsets.end());
     std::vector<SCOTCH_Num> adjacency(graph.targets.begin(), graph.targets.end());
     const bool has_old_parts =

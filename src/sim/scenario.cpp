@@ -21,7 +21,7 @@ constexpr EnumNames<OdometrySource, 2> kOdometrySourceNames = {{
 
 // Depth-first preorder from vertex 0, every component in turn, neighbours in a seeded random order.
 std::vector<VertexIndex> TraversalOrder(const Adjacency& adjacency, Rng* rng) {
-  const std::size_t n = adjacency.offsets.size() - 1;
+  const std::size_t n = adjacency.num_vertices();
   std::vector<bool> visited(n, false);
   std::vector<VertexIndex> order;
   order.reserve(n);

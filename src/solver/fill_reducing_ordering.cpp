@@ -5,16 +5,9 @@
 #include <utility>
 
 namespace bdpgo::solver::detail {
-namespace {
-
-std::size_t NumVertices(const Adjacency& adjacency) {
-  return adjacency.offsets.empty() ? 0 : adjacency.offsets.size() - 1;
-}
-
-}  // namespace
 
 EliminationOrder NestedDissectionOrder(const Adjacency& adjacency) {
-  const auto n = static_cast<idx_t>(NumVertices(adjacency));
+  const auto n = static_cast<idx_t>(adjacency.num_vertices());
   EliminationOrder order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), VertexIndex{0});
   if (n < 2) return order;

@@ -20,14 +20,12 @@ Adjacency GridAdjacency(int side) {
   return BuildAdjacency(testing::ValueOrDie(io::GenerateGrid3d(options)).noisy);
 }
 
-std::size_t NumVertices(const Adjacency& a) { return a.offsets.size() - 1; }
-
 // A stale input like the one BDPGO sees: a good partition of the first 90 %, the last 10 % dumped
 // into part 0.
 std::vector<PartId> StaleLabels(const Adjacency& graph, std::size_t k) {
   RepartitionOptions options;
   options.backend = RepartitionBackend::kMetis;
-  const std::size_t n = NumVertices(graph);
+  const std::size_t n = graph.num_vertices();
   std::vector<PartId> labels =
       CreateRepartitioner(options)->Repartition(graph, std::vector<PartId>(n, kNoPart), k).labels;
   for (std::size_t v = n - n / 10; v < n; ++v) labels[v] = 0;
@@ -107,7 +105,7 @@ TEST_P(RepartitionerTest, DisconnectedInputAndStaleLabelsAreHandled) {
   // Two grids side by side with no edge between them; old labels include parts ≥ k.
   const Adjacency one = GridAdjacency(5);
   Adjacency two = one;
-  const auto n = static_cast<std::uint32_t>(NumVertices(one));
+  const auto n = static_cast<std::uint32_t>(one.num_vertices());
   for (std::size_t k = 1; k < one.offsets.size(); ++k)
     two.offsets.push_back(one.offsets[k] + one.offsets.back());
   for (VertexIndex t : one.targets) two.targets.push_back(t + n);
@@ -143,7 +141,7 @@ TEST_P(RepartitionerTest, BalanceToleranceHoldsAndTheCutImproves) {
 TEST_P(RepartitionerTest, InputsWithFewOrNoOldPartsArePartitionedByTheBackendItself) {
   // Scotch 7.0.3's graphRepart crashes when most vertices have no old part; the wrapper must not.
   const Adjacency graph = GridAdjacency(8);
-  const std::size_t n = NumVertices(graph);
+  const std::size_t n = graph.num_vertices();
   std::vector<PartId> old(n, kNoPart);
   const RepartitionResult none = Make()->Repartition(graph, old, 10);
   for (std::size_t v = 0; v < n / 20; ++v) old[v] = static_cast<PartId>(v % 10);

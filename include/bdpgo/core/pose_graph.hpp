@@ -79,6 +79,9 @@ int Dimension(const AnyPoseGraph& graph);
 struct Adjacency {
   std::vector<std::uint32_t> offsets;  // neighbours of v are targets[offsets[v] .. offsets[v+1])
   std::vector<VertexIndex> targets;
+  [[nodiscard]] std::size_t num_vertices() const {
+    return offsets.empty() ? 0 : offsets.size() - 1;
+  }
 };
 template <int D>
 Adjacency BuildAdjacency(const PoseGraph<D>& graph);
