@@ -126,13 +126,15 @@ void IncrementalPartitioner::Repartition() {
   const Adjacency adjacency = CurrentAdjacency();
   RepartitionResult result =
       repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
+  std::vector<double> predicted_work;  // by part, with the factor balance
   if (options_.factor_balance.tolerance > 0.0) {
-    const FactorBalanceResult balance =
-        BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance);
-    UpdateWorkDensity(balance.part_work, result.labels);
+    predicted_work =
+        BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance)
+            .part_work;
   }
   const Partition before = std::move(partition_);
   partition_ = Partition(options_.num_parts, std::move(result.labels));
+  if (!predicted_work.empty()) UpdateWorkDensity(predicted_work);
   part_work_ = PartWork(WorkWeights(adjacency), partition_.labels(), options_.num_parts);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);
   statistics_.repartition_time_s += watch.ElapsedSeconds();
@@ -142,18 +144,16 @@ void IncrementalPartitioner::Repartition() {
   repartitioned_ = true;
 }
 
-void IncrementalPartitioner::UpdateWorkDensity(std::span<const double> part_work,
-                                               std::span<const PartId> labels) {
-  std::vector<double> sizes(options_.num_parts, 0.0);
-  for (PartId p : labels) {
-    if (p < options_.num_parts) sizes[p] += 1.0;
-  }
+void IncrementalPartitioner::UpdateWorkDensity(std::span<const double> part_work) {
   const double total_work = std::accumulate(part_work.begin(), part_work.end(), 0.0);
-  const double total_size = std::accumulate(sizes.begin(), sizes.end(), 0.0);
+  const std::span<const std::size_t> sizes = partition_.sizes();
+  const auto total_size = static_cast<double>(std::accumulate(sizes.begin(), sizes.end(), 0UL));
   work_density_.assign(options_.num_parts, 1.0);
   if (total_work <= 0.0) return;
-  for (std::size_t p = 0; p < options_.num_parts; ++p) {
-    if (sizes[p] > 0.0) work_density_[p] = part_work[p] / sizes[p] * total_size / total_work;
+  for (PartId p = 0; p < options_.num_parts; ++p) {
+    if (sizes[p] > 0) {
+      work_density_[p] = part_work[p] / static_cast<double>(sizes[p]) * total_size / total_work;
+    }
   }
 }
 

@@ -8,7 +8,7 @@
 // 273k block flops, and robot times of 13 to 32 ms. The prediction is the flops of the AMD
 // factor of the part's internal graph plus kFactorWorkPerVertexWork for each unit of VertexWork
 // (the linearization and the sweeps' per-edge terms); the constant was fitted on the measured
-// robot times of full-graph DGS solves of Cubicle, Grid and Torus (docs/partition.md).
+// robot times of a factor-balanced DGS solve of Cubicle's full graph (docs/partition.md).
 #pragma once
 
 #include <span>
@@ -47,8 +47,9 @@ struct FactorBalanceResult {
 };
 
 // Moves batches of boundary vertices from the heaviest part to a lighter neighbouring part while
-// that lowers the heavier of the two, never splitting a part into more components than it had
-// and never growing one past the size cap. Deterministic. Options must be valid.
+// that lowers both the heaviest part and its ratio to the mean, never splitting a part into more
+// components than it had and never growing one past the size cap. Deterministic. Options must be
+// valid.
 FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,

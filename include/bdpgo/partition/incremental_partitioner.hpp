@@ -84,7 +84,8 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
-  void UpdateWorkDensity(std::span<const double> part_work, std::span<const PartId> labels);
+  // work_density_ from each part's predicted work under the current partition.
+  void UpdateWorkDensity(std::span<const double> part_work);
   // Each part's size times its work density; empty without the factor balance.
   [[nodiscard]] std::vector<std::size_t> DensityWeightedSizes() const;
 
