@@ -73,4 +73,15 @@ std::string DescribeMachine() {
   return fmt::format("{}, {} hardware threads", CpuModel(), std::thread::hardware_concurrency());
 }
 
+std::string DescribeClockNoise(const ClockNoise& noise) {
+  return fmt::format(
+      "a fixed slice of work, {:.1f} µs at the median, timed {} times on the thread's CPU clock, "
+      "took over 1.5× the median in {:.1f} % of the timings (99th percentile {:.1f} µs): a "
+      "robot's step that short measures as unevenly",
+      noise.median_s * 1e6,
+      noise.slices,
+      100.0 * noise.interrupted_fraction,
+      noise.p99_s * 1e6);
+}
+
 }  // namespace bdpgo::cli

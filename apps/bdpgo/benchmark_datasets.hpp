@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <bdpgo/core/clock_noise.hpp>
 #include <bdpgo/core/pose_graph.hpp>
 
 namespace bdpgo::cli {
@@ -24,5 +25,9 @@ Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesyste
 
 // One line naming the machine, for the header of every benchmark table.
 std::string DescribeMachine();
+
+// One sentence on how evenly the machine's thread CPU clock times a fixed slice of work, for the
+// tables whose times are the robots' measured CPU times.
+std::string DescribeClockNoise(const ClockNoise& noise);
 
 }  // namespace bdpgo::cli

@@ -308,8 +308,15 @@ int RunBenchSolver(BenchSolverOptions options) {
     if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   const bool with_full = options.full_graph && options.solver == "dgs";
+  constexpr int kClockNoiseSlices = 10000;
+  const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
   if (options.common.json) {
     nlohmann::json j = {{"machine", DescribeMachine()},
+                        {"clock_noise",
+                         {{"slices", noise.slices},
+                          {"median_us", noise.median_s * 1e6},
+                          {"p99_us", noise.p99_s * 1e6},
+                          {"interrupted_fraction", noise.interrupted_fraction}}},
                         {"solver", options.solver},
                         {"robots", options.partitioner.scenario.robots},
                         {"seed", options.partitioner.scenario.seed},
@@ -321,7 +328,7 @@ int RunBenchSolver(BenchSolverOptions options) {
   }
   fmt::print(
       "Table {}: {} per solve, a solve every {} keyframes{}, {} robots, seed {}\nMachine: {} "
-      "(robots' CPU time; time = the critical path)\n\n{}",
+      "(robots' CPU time; time = the critical path)\nClock: {}\n\n{}",
       options.solver == "asapp" ? "III" : "II",
       options.solver,
       options.solve_every,
@@ -331,6 +338,7 @@ int RunBenchSolver(BenchSolverOptions options) {
       options.partitioner.scenario.robots,
       options.partitioner.scenario.seed,
       DescribeMachine(),
+      DescribeClockNoise(noise),
       protocol.ToMarkdown());
   if (with_full) fmt::print("\nThe full graphs (Proposed partition):\n\n{}", full.ToMarkdown());
   return kExitOk;

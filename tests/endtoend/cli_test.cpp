@@ -391,6 +391,9 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_LE(d["full_graph"][0]["ratio_to_one_robot"].get<double>(), 1.0);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "t2.csv"));
   EXPECT_NE(dgs.err.find("Grid proposed at 210 keyframes"), std::string::npos) << dgs.err;
+  // The clock the robots' times come from, as steady as the machine keeps it.
+  EXPECT_EQ(d["clock_noise"]["slices"], 10000);
+  EXPECT_GE(d["clock_noise"]["p99_us"].get<double>(), d["clock_noise"]["median_us"].get<double>());
 
   const CliRun asapp =
       Run("bench asapp --grid-side 6 --max-solves 2 --time-budget 0.01 --json "

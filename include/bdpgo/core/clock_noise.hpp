@@ -1,0 +1,20 @@
+// How steadily this machine's thread CPU clock counts a fixed piece of work. The runners time
+// each robot's step with that clock (ThreadCpuStopwatch), and a step of a few microseconds (a
+// sweep of a small part) is as long as one interruption of the thread, so the benchmarks print
+// this beside the machine: it bounds how balanced such steps can measure.
+#pragma once
+
+namespace bdpgo {
+
+struct ClockNoise {
+  int slices = 0;                     // timings of the same fixed slice of work
+  double median_s = 0.0;              // the slice's median CPU time
+  double p99_s = 0.0;                 // its 99th percentile
+  double interrupted_fraction = 0.0;  // of the timings that took over 1.5× the median
+};
+
+// Times a fixed slice of arithmetic (a few microseconds) `slices` times, back to back, on the
+// calling thread's CPU clock. Takes about slices × 10 µs.
+[[nodiscard]] ClockNoise MeasureClockNoise(int slices);
+
+}  // namespace bdpgo
