@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/sim/scenario_io.hpp>
 
 #include "cli_common.hpp"
@@ -74,9 +75,10 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       command
           ->add_option("--factor-tolerance",
                        o.factor_balance.tolerance,
-                       "After each repartition, move poses until every part's predicted DGS work "
-                       "(its AMD factor's flops + 33 per work unit) is within this fraction of "
-                       "the mean (0: off)")
+                       fmt::format("After each repartition, move poses until every part's "
+                                   "predicted DGS work (its AMD factor's flops + {:g} per work "
+                                   "unit) is within this fraction of the mean (0: off)",
+                                   partition::kFactorWorkPerVertexWork))
           ->capture_default_str(),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);
