@@ -1,10 +1,9 @@
-#include <bdpgo/core/clock_noise.hpp>
-
 #include <algorithm>
 #include <vector>
 
 #include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/clock.hpp>
+#include <bdpgo/core/clock_noise.hpp>
 
 namespace bdpgo {
 namespace {
