@@ -31,12 +31,11 @@ ClockNoise MeasureClockNoise(int slices) {
   // Each slice feeds the next and the last is stored, so none can be optimized away.
   volatile double sink = chain;
   static_cast<void>(sink);
-  std::vector<double> sorted = seconds;
-  std::sort(sorted.begin(), sorted.end());
+  std::sort(seconds.begin(), seconds.end());
   ClockNoise noise;
   noise.slices = slices;
-  noise.median_s = sorted[sorted.size() / 2];
-  noise.p99_s = sorted[sorted.size() * 99 / 100];
+  noise.median_s = seconds[seconds.size() / 2];
+  noise.p99_s = seconds[seconds.size() * 99 / 100];
   const auto interrupted = std::count_if(
       seconds.begin(), seconds.end(), [&](double s) { return s > 1.5 * noise.median_s; });
   noise.interrupted_fraction = static_cast<double>(interrupted) / static_cast<double>(slices);

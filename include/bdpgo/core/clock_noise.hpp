@@ -13,8 +13,8 @@ struct ClockNoise {
   double interrupted_fraction = 0.0;  // of the timings that took over 1.5× the median
 };
 
-// Times a fixed slice of arithmetic (a few microseconds) `slices` times, back to back, on the
-// calling thread's CPU clock. Takes about slices × 10 µs.
+// Times a fixed slice of arithmetic (about 6 µs on this project's machine) `slices` times, back
+// to back, on the calling thread's CPU clock.
 [[nodiscard]] ClockNoise MeasureClockNoise(int slices);
 
 }  // namespace bdpgo
