@@ -75,9 +75,11 @@ std::string DescribeMachine() {
 
 std::string DescribeClockNoise(const ClockNoise& noise) {
   return fmt::format(
-      "a fixed slice of work, {:.1f} µs at the median, timed {} times on the thread's CPU clock, "
-      "took over 1.5× the median in {:.1f} % of the timings (99th percentile {:.1f} µs): a "
-      "robot's step that short measures as unevenly",
+      "reading the thread's CPU clock costs {:.2f} µs, taken off every timing; a fixed slice of "
+      "work, {:.1f} µs at the median, timed {} times on that clock, took over 1.5× the median in "
+      "{:.1f} % of the timings (99th percentile {:.1f} µs): a robot's step that short measures as "
+      "unevenly",
+      noise.reading_cost_s * 1e6,
       noise.median_s * 1e6,
       noise.slices,
       100.0 * noise.interrupted_fraction,

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <ctime>
+#include <vector>
 
 #include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/clock.hpp>
@@ -15,6 +17,33 @@ double ThreadCpuStopwatch::ThreadCpuSeconds() {
   [[maybe_unused]] const int status = clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   BDPGO_ASSERT(status == 0, "CLOCK_THREAD_CPUTIME_ID is available on Linux");
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+namespace {
+
+double MedianEmptyReading() {
+  constexpr std::size_t kReadings = 1001;
+  std::vector<double> readings(kReadings);
+  for (double& reading : readings) {
+    const double start = ThreadCpuStopwatch::ThreadCpuSeconds();
+    reading = ThreadCpuStopwatch::ThreadCpuSeconds() - start;
+  }
+  const auto median = readings.begin() + kReadings / 2;
+  std::nth_element(readings.begin(), median, readings.end());
+  return *median;
+}
+
+}  // namespace
+
+double ThreadCpuStopwatch::ReadingCostSeconds() {
+  static const double cost = MedianEmptyReading();
+  return cost;
+}
+
+double ThreadCpuStopwatch::ElapsedSeconds() const {
+  // Read the clock before the first call of ReadingCostSeconds can spend time measuring it.
+  const double now = ThreadCpuSeconds();
+  return std::max(0.0, now - start_ - ReadingCostSeconds());
 }
 
 }  // namespace bdpgo

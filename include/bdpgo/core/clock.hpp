@@ -52,8 +52,15 @@ class Stopwatch {
 class ThreadCpuStopwatch {
  public:
   ThreadCpuStopwatch() : start_(ThreadCpuSeconds()) {}
-  [[nodiscard]] double ElapsedSeconds() const { return ThreadCpuSeconds() - start_; }
+  // The CPU time since construction, less the clock's own reading cost: the thread CPU clock is
+  // a system call (no vDSO fast path), and on a virtual machine one reading is over a microsecond,
+  // a fifth of a small part's sweep, which no robot's work contains. Never negative.
+  [[nodiscard]] double ElapsedSeconds() const;
   [[nodiscard]] static double ThreadCpuSeconds();
+  // What an empty scope reads, at the median: measured once per process, on first use. Back to
+  // back the clock's code is warm, so this is the least a reading costs, and taking it off a
+  // timing never takes off work.
+  [[nodiscard]] static double ReadingCostSeconds();
 
  private:
   double start_;

@@ -11,6 +11,7 @@ struct ClockNoise {
   double median_s = 0.0;              // the slice's median CPU time
   double p99_s = 0.0;                 // its 99th percentile
   double interrupted_fraction = 0.0;  // of the timings that took over 1.5× the median
+  double reading_cost_s = 0.0;        // taken off every timing (ThreadCpuStopwatch)
 };
 
 // Times a fixed slice of arithmetic (about 6 µs on this project's machine) `slices` times, back
