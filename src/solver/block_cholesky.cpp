@@ -29,7 +29,7 @@ class BlockCholeskyOf final : public BlockCholesky {
   // The rows of each column of L (elimination_tree.hpp).
   explicit BlockCholeskyOf(const BlockSparseMatrix& a);
   bool Factorize(const BlockSparseMatrix& a) override;
-  Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const override;
+  void Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) const override;
 
  private:
   // Solves for the R columns of `rhs` from `first` into the same columns of `x`.
@@ -44,6 +44,8 @@ class BlockCholeskyOf final : public BlockCholesky {
   // One block per entry of rows_: L_ij below the diagonal, and L_jj⁻ᵀ in place of L_jj (the
   // solves need only its inverse, which turns their triangular solves into products).
   std::vector<Block> factor_;
+  // The solves' B×R blocks of y, one per unknown, contiguous; kept so a sweep allocates nothing.
+  mutable std::vector<double> solve_scratch_;
 };
 
 template <int B>
@@ -105,19 +107,18 @@ bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
 }
 
 template <int B>
-Eigen::MatrixXd BlockCholeskyOf<B>::Solve(const Eigen::MatrixXd& rhs) const {
+void BlockCholeskyOf<B>::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) const {
   BDPGO_ASSERT(rhs.rows() == static_cast<Eigen::Index>(B) * (std::ssize(offsets_) - 1),
                "one block of rows per unknown");
-  Eigen::MatrixXd x(rhs.rows(), rhs.cols());
+  x->resize(rhs.rows(), rhs.cols());
   // The rotation stage has D right-hand sides, the pose stage one: fixed sizes for those.
   if (rhs.cols() == 2) {
-    SolveColumns<2>(rhs, 0, &x);
+    SolveColumns<2>(rhs, 0, x);
   } else if (rhs.cols() == 3) {
-    SolveColumns<3>(rhs, 0, &x);
+    SolveColumns<3>(rhs, 0, x);
   } else {
-    for (Eigen::Index c = 0; c < rhs.cols(); ++c) SolveColumns<1>(rhs, c, &x);
+    for (Eigen::Index c = 0; c < rhs.cols(); ++c) SolveColumns<1>(rhs, c, x);
   }
-  return x;
 }
 
 template <int B>
@@ -126,19 +127,24 @@ void BlockCholeskyOf<B>::SolveColumns(const Eigen::MatrixXd& rhs,
                                       Eigen::Index first,
                                       Eigen::MatrixXd* x) const {
   const int n = static_cast<int>(offsets_.size()) - 1;
-  std::vector<Eigen::Matrix<double, B, R>> y(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) y[j] = rhs.template block<B, R>(B * j, first);
+  solve_scratch_.resize(static_cast<std::size_t>(B * R * n));
+  const auto y = [&](int j) {
+    return Eigen::Map<Eigen::Matrix<double, B, R>>(solve_scratch_.data() + B * R * j);
+  };
+  for (int j = 0; j < n; ++j) y(j) = rhs.template block<B, R>(B * j, first);
   for (int j = 0; j < n; ++j) {  // L·y = rhs
-    y[j] = factor_[offsets_[j]].transpose() * y[j];
+    const Eigen::Matrix<double, B, R> yj = factor_[offsets_[j]].transpose() * y(j);
+    y(j) = yj;
     for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
-      y[rows_[p]].noalias() -= factor_[p] * y[j];
+      y(rows_[p]).noalias() -= factor_[p] * yj;
   }
   for (int j = n - 1; j >= 0; --j) {  // Lᵀ·x = y
+    Eigen::Matrix<double, B, R> yj = y(j);
     for (int p = offsets_[j] + 1; p < offsets_[j + 1]; ++p)
-      y[j].noalias() -= factor_[p].transpose() * y[rows_[p]];
-    y[j] = factor_[offsets_[j]] * y[j];
+      yj.noalias() -= factor_[p].transpose() * y(rows_[p]);
+    y(j) = factor_[offsets_[j]] * yj;
   }
-  for (int j = 0; j < n; ++j) x->template block<B, R>(B * j, first) = y[j];
+  for (int j = 0; j < n; ++j) x->template block<B, R>(B * j, first) = y(j);
 }
 
 }  // namespace

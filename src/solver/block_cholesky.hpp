@@ -22,8 +22,9 @@ class BlockCholesky {
   virtual ~BlockCholesky() = default;
   // Factors `a` (of the analyzed pattern); false if it is not positive definite.
   [[nodiscard]] virtual bool Factorize(const BlockSparseMatrix& a) = 0;
-  // Solves A·X = rhs with the last factorization, for rhs of as many rows as A.
-  [[nodiscard]] virtual Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const = 0;
+  // Solves A·X = rhs with the last factorization, for rhs of as many rows as A, into `x`
+  // (resized to rhs's shape; a sweep's x keeps its storage from the last one).
+  virtual void Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) const = 0;
 };
 
 }  // namespace bdpgo::solver::detail

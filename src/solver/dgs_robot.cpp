@@ -125,10 +125,11 @@ void DgsRobot<D>::ResetMatrices(int block) {
 }
 
 template <int D>
-std::vector<bool> DgsRobot<D>::ActiveMask(const std::vector<bool>& updated) const {
-  std::vector<bool> active(couplings_.size());
-  for (std::size_t s = 0; s < couplings_.size(); ++s) active[s] = updated[couplings_[s].neighbour];
-  return active;
+void DgsRobot<D>::FillActiveMask(const std::vector<bool>& updated,
+                                 std::vector<bool>* active) const {
+  active->resize(couplings_.size());
+  for (std::size_t s = 0; s < couplings_.size(); ++s)
+    (*active)[s] = updated[couplings_[s].neighbour];
 }
 
 template <int D>
@@ -194,12 +195,12 @@ Result<double> DgsRobot<D>::Step(const std::vector<bool>& updated,
                                  double relaxation,
                                  Contribution contribution) {
   if (num_unknowns_ == 0) return 0.0;
-  const std::vector<bool> active = ActiveMask(updated);
-  BDPGO_RETURN_IF_ERROR(Factor(active));
+  FillActiveMask(updated, &active_);
+  BDPGO_RETURN_IF_ERROR(Factor(active_));
   rhs_ = internal_rhs_;  // same size every sweep of a stage: no allocation
   for (std::size_t s = 0; s < couplings_.size(); ++s) {
     const Coupling& c = couplings_[s];
-    if (active[s] && c.slot >= 0) rhs_.middleRows<Rows>(Rows * c.slot) += contribution(c);
+    if (active_[s] && c.slot >= 0) rhs_.middleRows<Rows>(Rows * c.slot) += contribution(c);
   }
   return SolveAndRelax(rhs_, relaxation);
 }
@@ -207,10 +208,10 @@ Result<double> DgsRobot<D>::Step(const std::vector<bool>& updated,
 template <int D>
 double DgsRobot<D>::SolveAndRelax(const Eigen::MatrixXd& rhs, double relaxation) {
   // x ← (1 − γ)·x + γ·x_new moves x by γ·(x_new − x).
-  Eigen::MatrixXd step = factorization_->Solve(rhs);
-  step -= x_;
-  x_.noalias() += relaxation * step;
-  return relaxation * step.norm();
+  factorization_->Solve(rhs, &step_);
+  step_ -= x_;
+  x_.noalias() += relaxation * step_;
+  return relaxation * step_.norm();
 }
 
 template <int D>

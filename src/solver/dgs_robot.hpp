@@ -60,7 +60,9 @@ class DgsRobot {
   // initialization a block that borders only blocks yet to update is tied to nothing. Valid once
   // a stage has begun.
   [[nodiscard]] bool CanStep(const std::vector<bool>& updated) const {
-    return CheckAnchored(ActiveMask(updated)).ok();
+    std::vector<bool> active;
+    FillActiveMask(updated, &active);
+    return CheckAnchored(active).ok();
   }
 
   // --- Stage 1 ---
@@ -100,7 +102,8 @@ class DgsRobot {
     Eigen::VectorXd constant;  // stage 2 only
   };
 
-  [[nodiscard]] std::vector<bool> ActiveMask(const std::vector<bool>& updated) const;
+  // Which separators are active: those whose neighbour has updated.
+  void FillActiveMask(const std::vector<bool>& updated, std::vector<bool>* active) const;
   // OK, or which own poses no anchor or active separator ties down.
   [[nodiscard]] Status CheckAnchored(const std::vector<bool>& active) const;
   // Starts a stage's matrices, zero, with blocks of `block` rows per unknown pose.
@@ -151,8 +154,12 @@ class DgsRobot {
   std::vector<Coupling> couplings_;
   std::unique_ptr<LocalCholesky> factorization_;
   std::vector<bool> factored_mask_;
-  Eigen::MatrixXd x_;    // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
-  Eigen::MatrixXd rhs_;  // a sweep's right-hand side, kept for its storage
+  Eigen::MatrixXd x_;  // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
+  // A sweep's right-hand side, active separators and solution, kept for their storage: a sweep
+  // of a small part is a few microseconds, and allocating these took a tenth of it.
+  Eigen::MatrixXd rhs_;
+  std::vector<bool> active_;
+  Eigen::MatrixXd step_;
 };
 
 }  // namespace bdpgo::solver::detail

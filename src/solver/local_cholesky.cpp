@@ -38,9 +38,12 @@ bool LocalCholesky::Factorize(const BlockSparseMatrix& h) {
   return supernodal_->info() == Eigen::Success;
 }
 
-Eigen::MatrixXd LocalCholesky::Solve(const Eigen::MatrixXd& rhs) const {
-  if (!supernodal_) return block_->Solve(rhs);
-  return supernodal_->solve(rhs);
+void LocalCholesky::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) const {
+  if (!supernodal_) {
+    block_->Solve(rhs, x);
+    return;
+  }
+  *x = supernodal_->solve(rhs);
 }
 
 }  // namespace bdpgo::solver::detail

@@ -30,7 +30,8 @@ class LocalCholesky {
   void Analyze(const BlockSparseMatrix& h);
   // Fails if `h` (the analyzed pattern) is not positive definite.
   [[nodiscard]] bool Factorize(const BlockSparseMatrix& h);
-  [[nodiscard]] Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const;
+  // Solves with the last factorization into `x` (BlockCholesky::Solve).
+  void Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) const;
 
  private:
   using SparseMatrix = Eigen::SparseMatrix<double>;

@@ -20,6 +20,14 @@ Eigen::MatrixXd RandomBlock(int size, std::mt19937* rng) {
   return m;
 }
 
+// A factorization's solution, as a fresh matrix.
+template <typename Factorization>
+Eigen::MatrixXd SolveWith(const Factorization& factorization, const Eigen::MatrixXd& rhs) {
+  Eigen::MatrixXd x;
+  factorization.Solve(rhs, &x);
+  return x;
+}
+
 // A chain of `block`×`block` blocks with a few long-range couplings (which make fill), assembled
 // both in the block matrix and densely; diagonally dominant, so positive definite.
 struct TestSystem {
@@ -87,7 +95,7 @@ TEST(LocalCholeskyTest, EveryMethodSolvesTheSystem) {
     LocalCholesky cholesky(method);
     cholesky.Analyze(system.sparse);
     ASSERT_TRUE(cholesky.Factorize(system.sparse));
-    EXPECT_LT((cholesky.Solve(rhs) - expected).norm(), 1e-10 * expected.norm());
+    EXPECT_LT((SolveWith(cholesky, rhs) - expected).norm(), 1e-10 * expected.norm());
   }
 }
 
@@ -113,7 +121,7 @@ TEST(BlockCholeskyTest, SolvesEveryBlockSizeWithFill) {
     const auto factor = BlockCholesky::Analyze(system.sparse);
     ASSERT_TRUE(factor->Factorize(system.sparse));
     const Eigen::MatrixXd expected = system.dense.llt().solve(rhs);
-    EXPECT_LT((factor->Solve(rhs) - expected).norm(), 1e-10 * expected.norm()) << block;
+    EXPECT_LT((SolveWith(*factor, rhs) - expected).norm(), 1e-10 * expected.norm()) << block;
   }
 }
 
@@ -125,7 +133,22 @@ TEST(BlockCholeskyTest, RefactorsNewValuesOfThePattern) {
   ASSERT_TRUE(factor->Factorize(second.sparse));
   const Eigen::VectorXd rhs = Eigen::VectorXd::Ones(3 * TestSystem::kBlocks);
   const Eigen::VectorXd expected = second.dense.llt().solve(rhs);
-  EXPECT_LT((factor->Solve(rhs) - expected).norm(), 1e-10 * expected.norm());
+  EXPECT_LT((SolveWith(*factor, rhs) - expected).norm(), 1e-10 * expected.norm());
+}
+
+TEST(BlockCholeskyTest, ReusesOneSolutionForRightHandSidesOfAnyShape) {
+  // A sweep solves into last sweep's storage; the stages differ in their number of columns.
+  const TestSystem system(10, 6);
+  std::mt19937 rng(11);
+  const auto factor = BlockCholesky::Analyze(system.sparse);
+  ASSERT_TRUE(factor->Factorize(system.sparse));
+  Eigen::MatrixXd x;
+  for (int columns : {3, 1, 1, 2}) {
+    const Eigen::MatrixXd rhs = RandomBlock(6 * TestSystem::kBlocks, &rng).leftCols(columns);
+    factor->Solve(rhs, &x);
+    const Eigen::MatrixXd expected = system.dense.llt().solve(rhs);
+    EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm()) << columns;
+  }
 }
 
 TEST(LocalCholeskyTest, ReportsASingularMatrix) {
