@@ -29,7 +29,8 @@ struct PlotOptions {
   std::string path;
   std::string kind = "partition";
   std::string method = "both";
-  double range_m = 10.0;  // subswarms: the ad hoc radio range
+  double range_m = 10.0;       // subswarms: the ad hoc radio range
+  double time_budget_s = 0.5;  // convergence: ASAPP's simulated seconds
   std::string output;
   PartitionerOptions partitioner;
   io::ReadOptions read;
@@ -325,16 +326,17 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
   return svg.Write(options.output);
 }
 
-// A point of a convergence curve: a run with a larger budget.
+// A point of a convergence curve: the swarm's time and the cost it reached.
 struct Budgeted {
   double time_s = 0.0;
   double cost = 0.0;
 };
 
 // Cost against time for DGS and ASAPP on the scenario's final graph and Proposed partition: each
-// point is a run of its own with a larger budget (DGS sweeps per stage, ASAPP simulated
-// seconds), the time the swarm would take (DGS: the critical path; ASAPP: its DGS start plus the
-// simulated time), the cost the chordal one with SE-Sync weights, as a gap to the central F*.
+// DGS point is a run of its own with more sweeps per stage, the ASAPP points are one run's
+// checkpoints in simulated seconds; the time is what the swarm would take (DGS: the critical
+// path; ASAPP: its DGS start plus the simulated time), the cost the chordal one with SE-Sync
+// weights, as a gap to the central F*.
 template <int D>
 Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& options) {
   const partition::IncrementalOptions& incremental = options.partitioner.incremental;
@@ -344,32 +346,29 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
   const std::vector<RobotId>& owners = replayed.owners;
   Result<CentralReference> central = SolveCentralReference(graph);
   if (!central.ok()) return central.status();
-  const auto run = [&](const DistributedOptions& o) -> Result<Budgeted> {
-    Result<DistributedRun<D>> r = SolveDistributed(graph, owners, incremental.num_parts, o);
-    if (!r.ok()) return r.status();
-    const solver::Summary& s = r->summary;
-    return Budgeted{s.time_s + (o.solver == "asapp" ? s.initialization_time_s : 0.0),
-                    s.final.chordal};
-  };
   std::vector<std::vector<Budgeted>> curves(2);
   for (int sweeps : {1, 2, 3, 5, 8, 13, 21, 34, 55, 100}) {
     DistributedOptions o;
     o.dgs.weighting = ChordalWeighting::kSeSync;
     o.dgs.max_iterations = sweeps;
     o.dgs.rotation_threshold = o.dgs.pose_threshold = 1e-12;  // spend the whole budget
-    Result<Budgeted> point = run(o);
-    if (!point.ok()) return point.status();
-    curves[0].push_back(*point);
+    Result<DistributedRun<D>> r = SolveDistributed(graph, owners, incremental.num_parts, o);
+    if (!r.ok()) return r.status();
+    curves[0].push_back({r->summary.time_s, r->summary.final.chordal});
   }
-  for (double budget : {0.01, 0.02, 0.05, 0.1, 0.2, 0.5}) {
-    DistributedOptions o;
-    o.solver = "asapp";
-    o.asapp.dgs.weighting = ChordalWeighting::kSeSync;
-    o.asapp.time_budget_s = budget;
-    Result<Budgeted> point = run(o);
-    if (!point.ok()) return point.status();
-    curves[1].push_back(*point);
-  }
+  // One ASAPP run, its cost recorded along the way; the time adds its DGS start.
+  DistributedOptions o;
+  o.solver = "asapp";
+  o.asapp.dgs.weighting = ChordalWeighting::kSeSync;
+  o.asapp.time_budget_s = options.time_budget_s;
+  for (double fraction : {0.02, 0.04, 0.1, 0.2, 0.4})
+    o.asapp.checkpoints_s.push_back(fraction * options.time_budget_s);
+  Result<DistributedRun<D>> r = SolveDistributed(graph, owners, incremental.num_parts, o);
+  if (!r.ok()) return r.status();
+  const double start_s = r->summary.initialization_time_s;
+  for (const auto& [time_s, costs] : r->checkpoints)
+    curves[1].push_back({start_s + time_s, costs.chordal});
+  curves[1].push_back({start_s + r->summary.time_s, r->summary.final.chordal});
   const double optimum = central->optimum_chordal;
   const auto gap = [&](double cost) {
     return std::log10(std::max((cost - optimum) / optimum, 1e-6));
@@ -476,6 +475,10 @@ void AddPlotCommand(CLI::App* app, int* exit_code) {
       ->check(CLI::IsMember(methods))
       ->capture_default_str();
   command->add_option("--range", options->range_m, "subswarms: the ad hoc radio range, m")
+      ->capture_default_str();
+  command
+      ->add_option("--time-budget", options->time_budget_s, "convergence: ASAPP simulated seconds")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "OUT.svg, or OUT.png (rsvg-convert)")
       ->required();

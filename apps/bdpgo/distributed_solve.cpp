@@ -30,8 +30,10 @@ PoseGraph<D> WithAdditionalEdges(const PoseGraph<D>& graph,
   return connected;
 }
 
+// Solves `connected` (the graph with the additional edges); checkpoint costs are on `graph`.
 template <int D>
-Result<DistributedRun<D>> Solve(const PoseGraph<D>& connected,
+Result<DistributedRun<D>> Solve(const PoseGraph<D>& graph,
+                                const PoseGraph<D>& connected,
                                 std::span<const RobotId> owner,
                                 std::size_t robots,
                                 const DistributedOptions& options) {
@@ -40,11 +42,15 @@ Result<DistributedRun<D>> Solve(const PoseGraph<D>& connected,
     asapp.dgs = options.dgs;
     Result<solver::AsappResult<D>> r = solver::SolveAsapp(connected, owner, robots, asapp);
     if (!r.ok()) return r.status();
-    return DistributedRun<D>{std::move(r->summary), std::move(r->poses)};
+    DistributedRun<D> run{std::move(r->summary), std::move(r->poses), {}};
+    // The additional edges repeat information the graph already has: measure on the graph itself.
+    for (const solver::AsappCheckpoint<D>& c : r->checkpoints)
+      run.checkpoints.emplace_back(c.time_s, solver::EvaluateCosts<D>(graph, c.poses));
+    return run;
   }
   Result<solver::DgsResult<D>> r = solver::SolveDgs(connected, owner, robots, options.dgs);
   if (!r.ok()) return r.status();
-  return DistributedRun<D>{std::move(r->summary), std::move(r->poses)};
+  return DistributedRun<D>{std::move(r->summary), std::move(r->poses), {}};
 }
 
 }  // namespace
@@ -66,7 +72,7 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
   }
   std::size_t additional = 0;
   const PoseGraph<D> connected = WithAdditionalEdges(graph, owner, robots, &additional);
-  Result<DistributedRun<D>> run = Solve(connected, owner, robots, options);
+  Result<DistributedRun<D>> run = Solve(graph, connected, owner, robots, options);
   if (!run.ok()) return run.status();
   run->summary.distributed.additional_edges = additional;
   // The additional edges repeat information the graph already has: measure on the graph itself.

@@ -32,6 +32,8 @@ template <int D>
 struct DistributedRun {
   solver::Summary summary;  // costs on the graph as given (without the additional edges)
   std::vector<Pose<D>> poses;
+  // ASAPP's costs at its checkpoints (AsappOptions::checkpoints_s), on the graph as given.
+  std::vector<std::pair<double, solver::Costs>> checkpoints;
 };
 
 // `owner` has one robot per vertex of `graph`. The DGS start needs every part internally

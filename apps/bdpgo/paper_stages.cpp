@@ -26,7 +26,7 @@ std::vector<std::string> QuickArgs(const std::string& bench) {
   if (bench == "central") return {"--repeat", "1"};
   if (bench == "partition") return {"--seeds", "1"};
   if (bench == "dgs") return {"--max-solves", "2", "--no-full-graph"};
-  if (bench == "asapp") return {"--max-solves", "1", "--time-budget", "0.05"};
+  if (bench == "asapp") return {"--max-solves", "1", "--time-budget", "0.02"};
   if (bench == "split") return {"--seeds", "1"};
   return {};
 }
@@ -155,8 +155,10 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
                                intel,
                                options,
                                {"--kind", "subswarms", "--seed", "2"}));
+    std::vector<std::string> convergence = {"--kind", "convergence"};
+    if (options.quick) convergence.insert(convergence.end(), {"--time-budget", "0.1"});
     stages.push_back(PlotStage(
-        "intel_convergence", "Intel's convergence", intel, options, {"--kind", "convergence"}));
+        "intel_convergence", "Intel's convergence", intel, options, std::move(convergence)));
   } else {
     for (const char* name :
          {"split", "intel_partition", "intel_metrics", "intel_split", "intel_convergence"})

@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <utility>
+
 #include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/event_queue.hpp>
 
@@ -5,14 +8,18 @@ namespace bdpgo {
 
 void EventQueue::Schedule(double time, Action action) {
   BDPGO_ASSERT(time >= now_, "events are scheduled in the future");
-  events_.push({time, scheduled_++, std::move(action)});
+  events_.push_back({time, scheduled_++, std::move(action)});
+  std::push_heap(events_.begin(), events_.end(), Later{});
 }
 
 bool EventQueue::RunNext(double until) {
-  if (events_.empty() || events_.top().time > until) return false;
-  // Copy out before popping: the action may schedule events and reorder the heap.
-  Event event = events_.top();
-  events_.pop();
+  if (events_.empty() || events_.front().time > until) return false;
+  // Move out before running: the action may schedule events and reorder the heap. (A priority
+  // queue's top can only be copied, and a message's action holds its poses: ASAPP's runs spent a
+  // fifth of their time copying them.)
+  std::pop_heap(events_.begin(), events_.end(), Later{});
+  Event event = std::move(events_.back());
+  events_.pop_back();
   now_ = event.time;
   event.action();
   return true;

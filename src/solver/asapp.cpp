@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include <fmt/format.h>
@@ -56,12 +57,17 @@ class AsappRun {
     position_.assign(problems_.size(), -1);
     for (std::size_t k = 0; k < robots_.size(); ++k)
       position_[robots_[k].robot()] = static_cast<int>(k);
+    links_.resize(robots_.size() * robots_.size());
     iterations_.assign(robots_.size(), 0);
     busy_s_.assign(robots_.size(), 0.0);
     step_time_s_.resize(robots_.size());
   }
 
-  void Run() {
+  // Runs to the budget, calling `checkpoint(t)` at each checkpoint's simulated time t.
+  template <typename Checkpoint>
+  void Run(Checkpoint checkpoint) {
+    // Scheduled first, a checkpoint sees the steps before its time and none at it.
+    for (double t : options_.checkpoints_s) queue_.Schedule(t, [checkpoint, t] { checkpoint(t); });
     for (std::size_t k = 0; k < robots_.size(); ++k) {
       queue_.Schedule(0.0, [this, k] { StepRobot(k); });
     }
@@ -71,8 +77,13 @@ class AsappRun {
     }
   }
 
-  void Collect(std::vector<detail::Variable<D>>* values, DistributedStatistics* statistics) const {
+  // The robots' current values of their own poses.
+  void WriteOwn(std::vector<detail::Variable<D>>* values) const {
     for (const auto& robot : robots_) robot.WriteOwn(*values);
+  }
+
+  void Collect(std::vector<detail::Variable<D>>* values, DistributedStatistics* statistics) const {
+    WriteOwn(values);
     statistics->robots = robots_.size();
     for (const auto& robot : robots_) {
       const RobotProblem& problem = problems_[robot.robot()];
@@ -83,12 +94,13 @@ class AsappRun {
     statistics->robot_time_s = busy_s_;
     statistics->step_time_s = step_time_s_;
     statistics->robot_iterations = iterations_;
-    statistics->critical_path_s = queue_.now();
+    statistics->critical_path_s = last_robot_event_s_;
     statistics->comm_bytes = bytes_;
   }
 
  private:
   void StepRobot(std::size_t k) {
+    last_robot_event_s_ = queue_.now();
     if (options_.max_iterations > 0 && iterations_[k] >= options_.max_iterations) return;
     detail::AsappRobot<D>& robot = robots_[k];
     const ThreadCpuStopwatch watch;
@@ -104,13 +116,37 @@ class AsappRun {
     const double done = queue_.now() + duration;
     for (auto& [to, message] : robot.Outbox()) {
       bytes_ += kBytesPerPose * message.size();
-      const int target = position_[to];
-      queue_.Schedule(done + options_.latency_s, [this, target, message = std::move(message)] {
-        robots_[static_cast<std::size_t>(target)].Receive(message);
-      });
+      Send(k,
+           static_cast<std::size_t>(position_[to]),
+           done + options_.latency_s,
+           std::move(message));
     }
     queue_.Schedule(done, [this, k] { StepRobot(k); });
   }
+
+  // Messages of one link arrive in the order they were sent (one latency for all), so only the
+  // link's next arrival is an event: a step of a small part is a microsecond, and with every
+  // message of 20 ms in flight an event, the queue held 10⁵ of them and its heap took a sixth of
+  // the run.
+  void Send(std::size_t from, std::size_t to, double arrival, detail::PoseMessage<D> message) {
+    const std::size_t link = from * robots_.size() + to;
+    links_[link].push_back({arrival, std::move(message)});
+    if (links_[link].size() == 1) queue_.Schedule(arrival, [this, link] { Deliver(link); });
+  }
+
+  void Deliver(std::size_t link) {
+    last_robot_event_s_ = queue_.now();
+    std::deque<InFlight>& messages = links_[link];
+    robots_[link % robots_.size()].Receive(messages.front().message);
+    messages.pop_front();
+    if (!messages.empty())
+      queue_.Schedule(messages.front().arrival, [this, link] { Deliver(link); });
+  }
+
+  struct InFlight {
+    double arrival;
+    detail::PoseMessage<D> message;
+  };
 
   std::vector<RobotProblem> problems_;
   AsappOptions options_;
@@ -121,7 +157,9 @@ class AsappRun {
   std::vector<double> busy_s_;
   std::vector<std::vector<double>> step_time_s_;
   EventQueue queue_;
+  std::vector<std::deque<InFlight>> links_;  // by sender · robots + receiver (positions)
   std::size_t bytes_ = 0;
+  double last_robot_event_s_ = 0.0;  // a checkpoint's event is not the robots'
 };
 
 template <int D>
@@ -164,6 +202,18 @@ Status AsappOptions::Validate() const {
   if (time_budget_s == 0.0 && max_iterations == 0) {
     return Status::InvalidArgument("asapp needs a time budget or an iteration budget");
   }
+  for (std::size_t i = 0; i < checkpoints_s.size(); ++i) {
+    const double t = checkpoints_s[i];
+    if (!(t >= 0.0) || (time_budget_s > 0.0 && t > time_budget_s) ||
+        (i > 0 && t < checkpoints_s[i - 1])) {
+      return Status::InvalidArgument(fmt::format(
+          "asapp checkpoint {} = {:g} s must be >= 0, within the time budget ({:g} s) and not "
+          "before the one before it",
+          i,
+          t,
+          time_budget_s));
+    }
+  }
   if (!(latency_s >= 0.0) || !(modelled_step_s >= 0.0) || !(modelled_edge_s >= 0.0)) {
     return Status::InvalidArgument("asapp latency and modelled times must be >= 0");
   }
@@ -195,21 +245,31 @@ Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
                          ? options.step_size
                          : AsappStepSize(graph, options.weighting, options.step_scale);
   AsappRun<D> run(graph, owner, std::move(*problems), *start, options, result.step_size);
-  const Stopwatch wall;
-  run.Run();
-  std::vector<detail::Variable<D>> values(graph.num_vertices());
+  std::vector<detail::Variable<D>> start_values(graph.num_vertices());
   for (VertexIndex v = 0; v < graph.num_vertices(); ++v)
-    values[v] = {(*start)[v].rotation(), (*start)[v].translation()};
+    start_values[v] = {(*start)[v].rotation(), (*start)[v].translation()};
+  const std::vector<bool> anchors = GaugeAnchors(graph);
+  const auto anchor =
+      static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
+  // The robots' values rounded to SE(d) in the first anchor's frame (poses no robot owns keep
+  // their start).
+  const auto rounded = [&](const std::vector<detail::Variable<D>>& values) {
+    return graph.num_vertices() == 0 ? std::vector<Pose<D>>{}
+                                     : Round<D>(values, anchor, graph.vertex(anchor).pose);
+  };
+  const Stopwatch wall;
+  run.Run([&](double t) {
+    std::vector<detail::Variable<D>> values = start_values;
+    run.WriteOwn(&values);
+    result.checkpoints.push_back({t, rounded(values)});
+  });
+  std::vector<detail::Variable<D>> values = start_values;
   const int dgs_rotation = summary.distributed.rotation_iterations;
   const int dgs_pose = summary.distributed.pose_iterations;
   run.Collect(&values, &summary.distributed);
   summary.distributed.rotation_iterations = dgs_rotation;
   summary.distributed.pose_iterations = dgs_pose;
-  const std::vector<bool> anchors = GaugeAnchors(graph);
-  const auto anchor =
-      static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
-  result.poses = graph.num_vertices() == 0 ? std::vector<Pose<D>>{}
-                                           : Round<D>(values, anchor, graph.vertex(anchor).pose);
+  result.poses = rounded(values);
   summary.final = EvaluateCosts<D>(graph, result.poses);
   const auto& its = summary.distributed.robot_iterations;
   summary.iterations = its.empty() ? 0 : *std::max_element(its.begin(), its.end());

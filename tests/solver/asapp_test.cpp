@@ -159,6 +159,49 @@ TEST(AsappTest, ModelledTimingIsReproducible) {
   EXPECT_EQ(a.summary.distributed.robot_iterations, b.summary.distributed.robot_iterations);
 }
 
+TEST(AsappTest, ACheckpointIsTheEstimateOfARunThatEndsThere) {
+  const PoseGraph<3> graph = SmallGrid();
+  const auto owner = Blocks(graph.num_vertices(), 5);
+  AsappOptions options = Deterministic(0);
+  options.time_budget_s = 0.0123457;  // between modelled steps, not on one
+  const AsappResult<3> shorter = testing::ValueOrDie(SolveAsapp(graph, owner, 5, options));
+  options.time_budget_s = 0.02;
+  options.checkpoints_s = {0.0, 0.0123457};
+  const AsappResult<3> longer = testing::ValueOrDie(SolveAsapp(graph, owner, 5, options));
+  ASSERT_EQ(longer.checkpoints.size(), 2u);
+  EXPECT_EQ(longer.checkpoints[1].time_s, 0.0123457);
+  ASSERT_EQ(longer.checkpoints[1].poses.size(), shorter.poses.size());
+  for (std::size_t v = 0; v < shorter.poses.size(); ++v) {
+    EXPECT_EQ(longer.checkpoints[1].poses[v].translation(), shorter.poses[v].translation()) << v;
+    EXPECT_EQ(longer.checkpoints[1].poses[v].rotation(), shorter.poses[v].rotation()) << v;
+  }
+  // At time 0 no robot has stepped: the estimate is the DGS start.
+  const double start = longer.summary.initial.chordal;
+  EXPECT_NEAR(ChordalCost<3>(graph, longer.checkpoints[0].poses, ChordalWeighting::kSeSync),
+              start,
+              1e-9 * start);
+  // Recording does not change the run.
+  options.checkpoints_s.clear();
+  const AsappResult<3> unrecorded = testing::ValueOrDie(SolveAsapp(graph, owner, 5, options));
+  EXPECT_EQ(unrecorded.summary.final.chordal, longer.summary.final.chordal);
+  EXPECT_EQ(unrecorded.summary.time_s, longer.summary.time_s);
+}
+
+TEST(AsappTest, RejectsCheckpointsOutsideTheBudgetOrOutOfOrder) {
+  const PoseGraph<3> graph = SmallGrid();
+  const std::vector<RobotId> owner(graph.num_vertices(), 0);
+  AsappOptions options;
+  options.time_budget_s = 0.1;
+  options.checkpoints_s = {0.2};
+  const Status beyond = SolveAsapp(graph, owner, 1, options).status();
+  EXPECT_NE(beyond.message().find("checkpoint 0 = 0.2 s"), std::string::npos) << beyond.message();
+  options.checkpoints_s = {0.05, 0.01};
+  EXPECT_NE(SolveAsapp(graph, owner, 1, options).status().message().find("checkpoint 1"),
+            std::string::npos);
+  options.checkpoints_s = {-0.01};
+  EXPECT_FALSE(SolveAsapp(graph, owner, 1, options).ok());
+}
+
 TEST(AsappTest, RejectsBadOptions) {
   const PoseGraph<3> graph = SmallGrid();
   const std::vector<RobotId> owner(graph.num_vertices(), 0);

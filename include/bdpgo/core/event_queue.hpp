@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <queue>
 #include <vector>
 
 namespace bdpgo {
@@ -33,7 +32,7 @@ class EventQueue {
     }
   };
 
-  std::priority_queue<Event, std::vector<Event>, Later> events_;
+  std::vector<Event> events_;  // a heap ordered by Later: the earliest event at the front
   std::uint64_t scheduled_ = 0;
   double now_ = 0.0;
 };

@@ -42,7 +42,16 @@ struct AsappOptions {
   double modelled_step_s = 2e-6;  // fixed cost of a modelled step
   double modelled_edge_s = 1e-7;  // and per edge term it evaluates
   ChordalWeighting weighting = ChordalWeighting::kSeSync;
+  // Simulated times, ascending and within the time budget, at which to record the rounded
+  // estimate: a cost-against-time curve from one run.
+  std::vector<double> checkpoints_s;
   [[nodiscard]] Status Validate() const;
+};
+
+template <int D>
+struct AsappCheckpoint {
+  double time_s = 0.0;         // simulated
+  std::vector<Pose<D>> poses;  // as AsappResult::poses, at that time
 };
 
 template <int D>
@@ -50,6 +59,7 @@ struct AsappResult {
   std::vector<Pose<D>> poses;  // rounded to SE(d), in the frame of the first gauge anchor
   double step_size = 0.0;      // the γ used
   Summary summary;             // solver "asapp": initial costs are those ASAPP started from
+  std::vector<AsappCheckpoint<D>> checkpoints;  // one per AsappOptions::checkpoints_s
 };
 
 // Solves `graph` from its current poses, vertices distributed as `owner` says. Fails on invalid
