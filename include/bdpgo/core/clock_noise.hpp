@@ -14,7 +14,7 @@ struct ClockNoise {
   double reading_cost_s = 0.0;        // taken off every timing (ThreadCpuStopwatch)
 };
 
-// Times a fixed slice of arithmetic (about 6 µs on this project's machine) `slices` times, back
+// Times a fixed slice of arithmetic (about 4.5 µs on this project's machine) `slices` times, back
 // to back, on the calling thread's CPU clock.
 [[nodiscard]] ClockNoise MeasureClockNoise(int slices);
 
