@@ -15,8 +15,7 @@ void EventQueue::Schedule(double time, Action action) {
 bool EventQueue::RunNext(double until) {
   if (events_.empty() || events_.front().time > until) return false;
   // Move out before running: the action may schedule events and reorder the heap. (A priority
-  // queue's top can only be copied, and a message's action holds its poses: ASAPP's runs spent a
-  // fifth of their time copying them.)
+  // queue's top can only be copied, and an action may hold a message's poses.)
   std::pop_heap(events_.begin(), events_.end(), Later{});
   Event event = std::move(events_.back());
   events_.pop_back();
