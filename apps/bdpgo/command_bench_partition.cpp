@@ -117,9 +117,7 @@ std::vector<SeedMeans> RunDataset(const BenchmarkDataset& dataset,
                                   Status* status) {
   std::vector<SeedMeans> means(std::size(kMethods));
   for (int i = 0; i < options.seeds; ++i) {
-    PartitionerOptions partitioner = options.partitioner;
-    partitioner.scenario.seed += static_cast<std::uint64_t>(i);
-    partitioner.incremental.repartition.seed = partitioner.scenario.seed;
+    const PartitionerOptions partitioner = WithSeedOffset(options.partitioner, i);
     Result<sim::AnyScenario> scenario = sim::MakeAnyScenario(dataset.graph, partitioner.scenario);
     if (!scenario.ok()) {
       *status = scenario.status();

@@ -1,9 +1,10 @@
 // `bdpgo bench dgs` and `bdpgo bench asapp`: the paper's Tables II and III. The protocol of the
 // paper: a swarm scenario of each dataset, and a distributed solve every `--solve-every` new
 // keyframes, from the raw initial values, on the partition the swarm has at that moment; the
-// rows are the means over the solves. `bench dgs` also solves each full graph with 10 robots,
-// 1 robot and the central solver, side by side.
+// rows are the means over the solves of every seed's scenario. `bench dgs` also solves each full
+// graph (the first seed's) with 10 robots, 1 robot and the central solver, side by side.
 #include <algorithm>
+#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -33,6 +34,10 @@ struct BenchSolverOptions {
   // Per run; 0: every solve point; else evenly spaced ones. Every point of Grid's 800 would take
   // 40 minutes per method here, and 50 points estimate the mean of all within a few percent.
   int max_solves = 50;
+  // Scenarios per dataset (seeds --seed, --seed + 1, ...). The scenario moves the mean final cost
+  // more than the partitioner does (Intel's Proposed, seeds 1 to 8: 0.200-0.261), so one seed
+  // is no measurement of it.
+  int seeds = 3;
   bool full_graph = true;
   std::string csv;
   CommonOptions common;
@@ -44,7 +49,7 @@ constexpr partition::PartitionMethod kMethods[] = {
     partition::PartitionMethod::kProposed,
 };
 
-// Means over the solves of one run.
+// Means over the solves of one run, or of several seeds' runs pooled.
 struct ProtocolMeans {
   int solves = 0;
   int failures = 0;
@@ -56,6 +61,9 @@ struct ProtocolMeans {
   double final_cost = 0.0;
   double comm_bytes = 0.0;
   double additional_edges = 0.0;
+  // The lowest and highest of the seeds' mean final costs: the scenarios' spread.
+  double seed_final_cost_min = std::numeric_limits<double>::infinity();
+  double seed_final_cost_max = -std::numeric_limits<double>::infinity();
 
   void Add(const nlohmann::json& j) {
     ++solves;
@@ -68,7 +76,26 @@ struct ProtocolMeans {
     comm_bytes += j["comm_bytes"].get<double>();
     additional_edges += j["additional_edges"].get<double>();
   }
+  // Pools one seed's run into these means.
+  void AddSeed(const ProtocolMeans& run) {
+    solves += run.solves;
+    failures += run.failures;
+    time_ms += run.time_ms;
+    utilization += run.utilization;
+    iterations += run.iterations;
+    iteration_imbalance += run.iteration_imbalance;
+    initial_cost += run.initial_cost;
+    final_cost += run.final_cost;
+    comm_bytes += run.comm_bytes;
+    additional_edges += run.additional_edges;
+    if (run.solves == 0) return;
+    seed_final_cost_min = std::min(seed_final_cost_min, run.Mean(run.final_cost));
+    seed_final_cost_max = std::max(seed_final_cost_max, run.Mean(run.final_cost));
+  }
   [[nodiscard]] double Mean(double sum) const { return solves == 0 ? 0.0 : sum / solves; }
+  [[nodiscard]] nlohmann::json SeedRange(double bound) const {
+    return solves == 0 ? nlohmann::json("-") : nlohmann::json(bound);
+  }
 };
 
 // The keyframe counts at which the run solves.
@@ -124,6 +151,8 @@ Table ProtocolTable(const std::string& solver) {
                   {"iterations", "iterations", 1},
                   {"initial cost", "initial_cost", 4},
                   {"final cost", "final_cost", 4},
+                  {"lowest seed", "final_cost_lowest_seed", 4},
+                  {"highest seed", "final_cost_highest_seed", 4},
                   {"comm bytes", "comm_bytes", 0},
                   {"paper iter. imb. %", "paper_iteration_imbalance_percent", 1},
                   {"paper initial", "paper_initial_cost", 2},
@@ -139,6 +168,8 @@ Table ProtocolTable(const std::string& solver) {
                 {"iterations", "iterations", 1},
                 {"initial cost", "initial_cost", 2},
                 {"final cost", "final_cost", 4},
+                {"lowest seed", "final_cost_lowest_seed", 4},
+                {"highest seed", "final_cost_highest_seed", 4},
                 {"comm bytes", "comm_bytes", 0},
                 {"failures", "failures"},
                 {"paper add. edges", "paper_additional_edges", 1},
@@ -169,6 +200,8 @@ void AddProtocolRow(const std::string& dataset,
                    m.Mean(m.iterations),
                    m.Mean(m.initial_cost),
                    m.Mean(m.final_cost),
+                   m.SeedRange(m.seed_final_cost_min),
+                   m.SeedRange(m.seed_final_cost_max),
                    m.Mean(m.comm_bytes),
                    value(paper, &PaperAsappRow::iteration_imbalance_percent),
                    value(paper, &PaperAsappRow::initial_cost),
@@ -186,6 +219,8 @@ void AddProtocolRow(const std::string& dataset,
                  m.Mean(m.iterations),
                  m.Mean(m.initial_cost),
                  m.Mean(m.final_cost),
+                 m.SeedRange(m.seed_final_cost_min),
+                 m.SeedRange(m.seed_final_cost_max),
                  m.Mean(m.comm_bytes),
                  m.failures,
                  paper && paper->additional_edges ? nlohmann::json(*paper->additional_edges) : none,
@@ -265,16 +300,63 @@ std::size_t CountSolves(const std::vector<BenchmarkDataset>& datasets,
   std::size_t steps = 0;
   for (const BenchmarkDataset& d : datasets) {
     const std::size_t n = std::visit([](const auto& g) { return g.num_vertices(); }, d.graph);
-    steps += std::size(kMethods) * SolvePoints(n, options).size();
+    steps += std::size(kMethods) * SolvePoints(n, options).size() *
+             static_cast<std::size_t>(options.seeds);
     if (options.full_graph && options.solver == "dgs") steps += 3;
   }
   return steps;
+}
+
+// Every method on every seed's scenario of one dataset, the seeds' solves pooled per method; the
+// first seed's full graph besides.
+Status RunDataset(const BenchmarkDataset& dataset,
+                  const BenchSolverOptions& options,
+                  Progress* progress,
+                  Table* protocol,
+                  Table* full) {
+  std::vector<ProtocolMeans> means(std::size(kMethods));
+  for (int i = 0; i < options.seeds; ++i) {
+    BenchSolverOptions seeded = options;
+    seeded.partitioner = WithSeedOffset(options.partitioner, i);
+    Result<sim::AnyScenario> scenario =
+        sim::MakeAnyScenario(dataset.graph, seeded.partitioner.scenario);
+    if (!scenario.ok()) return scenario.status();
+    const std::string label =
+        options.seeds == 1
+            ? dataset.name
+            : fmt::format("{} seed {}", dataset.name, seeded.partitioner.scenario.seed);
+    Status status = Status::Ok();
+    std::visit(
+        [&](const auto& sc) {
+          for (std::size_t m = 0; m < std::size(kMethods); ++m)
+            means[m].AddSeed(RunProtocol(sc, kMethods[m], seeded, label, progress));
+          if (i == 0 && options.full_graph && options.solver == "dgs")
+            status = RunFullGraph(sc, dataset.name, seeded, progress, full);
+        },
+        *scenario);
+    BDPGO_RETURN_IF_ERROR(status);
+  }
+  for (std::size_t m = 0; m < std::size(kMethods); ++m)
+    AddProtocolRow(dataset.name, kMethods[m], means[m], options.solver, protocol);
+  return Status::Ok();
+}
+
+std::string DescribeSeeds(const BenchSolverOptions& options) {
+  const std::uint64_t first = options.partitioner.scenario.seed;
+  if (options.seeds == 1) return fmt::format("seed {}", first);
+  return fmt::format("the pooled solves of seeds {}..{}",
+                     first,
+                     first + static_cast<std::uint64_t>(options.seeds) - 1);
 }
 
 int RunBenchSolver(BenchSolverOptions options) {
   if (options.solve_every < 1) {
     return ReportError(Status::InvalidArgument(
         fmt::format("--solve-every = {} must be at least 1", options.solve_every)));
+  }
+  if (options.seeds < 1) {
+    return ReportError(
+        Status::InvalidArgument(fmt::format("--seeds = {} must be at least 1", options.seeds)));
   }
   options.distributed.solver = options.solver;
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
@@ -288,21 +370,8 @@ int RunBenchSolver(BenchSolverOptions options) {
   Table full = FullGraphTable();
   Progress progress(CountSolves(*datasets, options));
   for (const BenchmarkDataset& dataset : *datasets) {
-    Result<sim::AnyScenario> scenario =
-        sim::MakeAnyScenario(dataset.graph, options.partitioner.scenario);
-    if (!scenario.ok()) return ReportError(scenario.status());
-    Status status = Status::Ok();
-    std::visit(
-        [&](const auto& sc) {
-          for (partition::PartitionMethod method : kMethods) {
-            const ProtocolMeans m = RunProtocol(sc, method, options, dataset.name, &progress);
-            AddProtocolRow(dataset.name, method, m, options.solver, &protocol);
-          }
-          if (options.full_graph && options.solver == "dgs")
-            status = RunFullGraph(sc, dataset.name, options, &progress, &full);
-        },
-        *scenario);
-    if (!status.ok()) return ReportError(status);
+    if (const Status s = RunDataset(dataset, options, &progress, &protocol, &full); !s.ok())
+      return ReportError(s);
   }
   if (!options.csv.empty()) {
     if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
@@ -311,24 +380,27 @@ int RunBenchSolver(BenchSolverOptions options) {
   constexpr int kClockNoiseSlices = 10000;
   const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
   if (options.common.json) {
-    nlohmann::json j = {{"machine", DescribeMachine()},
-                        {"clock_noise",
-                         {{"slices", noise.slices},
-                          {"median_us", noise.median_s * 1e6},
-                          {"p99_us", noise.p99_s * 1e6},
-                          {"interrupted_fraction", noise.interrupted_fraction},
-                          {"reading_cost_us", noise.reading_cost_s * 1e6}}},
-                        {"solver", options.solver},
-                        {"robots", options.partitioner.scenario.robots},
-                        {"seed", options.partitioner.scenario.seed},
-                        {"solve_every", options.solve_every},
-                        {"rows", protocol.ToJson()}};
+    nlohmann::json j = {
+        {"machine", DescribeMachine()},
+        {"clock_noise",
+         {{"slices", noise.slices},
+          {"median_us", noise.median_s * 1e6},
+          {"p99_us", noise.p99_s * 1e6},
+          {"interrupted_fraction", noise.interrupted_fraction},
+          {"reading_cost_us", noise.reading_cost_s * 1e6}}},
+        {"solver", options.solver},
+        {"robots", options.partitioner.scenario.robots},
+        {"seeds",
+         {options.partitioner.scenario.seed,
+          options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
+        {"solve_every", options.solve_every},
+        {"rows", protocol.ToJson()}};
     if (with_full) j["full_graph"] = full.ToJson();
     PrintJson(j);
     return kExitOk;
   }
   fmt::print(
-      "Table {}: {} per solve, a solve every {} keyframes{}, {} robots, seed {}\nMachine: {} "
+      "Table {}: {} per solve, a solve every {} keyframes{}, {} robots, {}\nMachine: {} "
       "(robots' CPU time; time = the critical path)\nClock: {}\n\n{}",
       options.solver == "asapp" ? "III" : "II",
       options.solver,
@@ -337,11 +409,15 @@ int RunBenchSolver(BenchSolverOptions options) {
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
           : "",
       options.partitioner.scenario.robots,
-      options.partitioner.scenario.seed,
+      DescribeSeeds(options),
       DescribeMachine(),
       DescribeClockNoise(noise),
       protocol.ToMarkdown());
-  if (with_full) fmt::print("\nThe full graphs (Proposed partition):\n\n{}", full.ToMarkdown());
+  if (with_full) {
+    fmt::print("\nThe full graphs (Proposed partition, seed {}):\n\n{}",
+               options.partitioner.scenario.seed,
+               full.ToMarkdown());
+  }
   return kExitOk;
 }
 
@@ -355,6 +431,7 @@ void AddBenchSolver(CLI::App* bench,
     // 10 robots simulated for 5 s cost 50 s of CPU per solve: fewer, shorter solves by default.
     options->distributed.asapp.time_budget_s = 0.5;
     options->max_solves = 5;
+    options->seeds = 1;
     options->full_graph = false;
   }
   CLI::App* command =
@@ -372,6 +449,11 @@ void AddBenchSolver(CLI::App* bench,
       ->add_option("--max-solves",
                    options->max_solves,
                    "Solves per run, evenly spaced over the solve points (0: all)")
+      ->capture_default_str();
+  command
+      ->add_option("--seeds",
+                   options->seeds,
+                   "Scenarios per dataset (seeds --seed, --seed + 1, ...); rows pool their solves")
       ->capture_default_str();
   if (solver == "dgs") {
     command->add_flag("!--no-full-graph", options->full_graph, "Skip the full-graph comparison");

@@ -25,7 +25,7 @@ std::filesystem::path StampPath(const PaperStage& stage, const fs::path& out_dir
 std::vector<std::string> QuickArgs(const std::string& bench) {
   if (bench == "central") return {"--repeat", "1"};
   if (bench == "partition") return {"--seeds", "1"};
-  if (bench == "dgs") return {"--max-solves", "2", "--no-full-graph"};
+  if (bench == "dgs") return {"--max-solves", "2", "--seeds", "1", "--no-full-graph"};
   if (bench == "asapp") return {"--max-solves", "1", "--time-budget", "0.02"};
   if (bench == "split") return {"--seeds", "1"};
   return {};

@@ -111,6 +111,14 @@ Status FinishPartitionerOptions(PartitionerOptions* options) {
   return o.Validate();
 }
 
+PartitionerOptions WithSeedOffset(const PartitionerOptions& options, int offset) {
+  BDPGO_ASSERT(offset >= 0, "seeds count up from --seed");
+  PartitionerOptions shifted = options;
+  shifted.scenario.seed += static_cast<std::uint64_t>(offset);
+  shifted.incremental.repartition.seed = shifted.scenario.seed;
+  return shifted;
+}
+
 Result<sim::AnyScenario> LoadScenario(const std::string& path,
                                       const io::ReadOptions& read,
                                       PartitionerOptions* options) {

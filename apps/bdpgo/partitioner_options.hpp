@@ -32,6 +32,10 @@ void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
 // the seed) and validates both sets. The method must be set before.
 Status FinishPartitionerOptions(PartitionerOptions* options);
 
+// The options of scenario `offset` of a benchmark over several seeds: the scenario's seed and the
+// repartitioner's both advanced by `offset` (FinishPartitionerOptions must have run).
+PartitionerOptions WithSeedOffset(const PartitionerOptions& options, int offset);
+
 // The scenario a command runs on: a scenario file replays its own stream (the partitioner must
 // have one part per robot of it, and takes the seed it was made with, so a replay matches the
 // original run); a dataset gets a fresh scenario from `options`. Errors name the file.

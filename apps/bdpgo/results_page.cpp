@@ -42,15 +42,18 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "default (`partition.md` says how and why it differs from the paper's)."}},
       {"dgs",
        {"DGS (Table II)",
-        "The paper's protocol: the scenario of each dataset (10 robots, seed 1), a DGS solve every "
-        "10 keyframes from the raw initial values on the partition the swarm has at that moment, "
-        "evenly spaced solves over the run, the means. DGS: thresholds 0.1 / 0.1, at most 100 "
+        "The paper's protocol: three scenarios of each dataset (10 robots, seeds 1 to 3), a DGS "
+        "solve every 10 keyframes from the raw initial values on the partition the swarm has at "
+        "that moment, evenly spaced solves over each run, the means over the three runs' solves "
+        "(*lowest seed* and *highest seed*: the lowest and highest of the runs' mean final "
+        "costs, the scenarios' spread). DGS: thresholds 0.1 / 0.1, at most 100 "
         "sweeps per stage, unit weights, flagged initialization, Gauss–Seidel. *time* is the "
         "critical path (Σ over rounds of the slowest robot's CPU time, the robots' set-up "
         "included), *util.* Σ t_i / (n · max t_i), costs the ½·unit-weight chordal error of "
         "distributed-mapper (the paper's unit), *comm* 32 bytes per pose read per sweep. The "
-        "scenarios are ours, so costs compare only roughly with the paper's. The full graphs: "
-        "DGS with 10 robots and with 1 (the centralized two-stage solution) and the central "
+        "scenarios are ours, so costs compare only roughly with the paper's. The full graphs "
+        "(seed 1's): DGS with 10 robots and with 1 (the centralized two-stage solution) and the "
+        "central "
         "solver in the same run; the gap is (F − F*)/F* in the SE-Sync-weighted chordal cost."}},
       {"dgs_work",
        {"DGS on work-balanced partitions",
@@ -65,7 +68,8 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "purpose, and the cut grows)."}},
       {"asapp",
        {"ASAPP (Table III)",
-        "The same protocol, fewer solves per run, each a budget of simulated seconds (the paper: "
+        "The same protocol on one scenario (seed 1), fewer solves per run, each a budget of "
+        "simulated seconds (the paper: "
         "5 s), initialized by DGS, automatic step size, 20 ms message latency, measured step "
         "times. *iter. imbalance* is min/max of the robots' iterations; costs are the "
         "SE-Sync-weighted chordal F (the paper's unit is not stated; its numbers are not "

@@ -377,20 +377,28 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
 }
 
 TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
-  const CliRun dgs = Run("bench dgs --grid-side 6 --max-solves 3 --json --csv " +
+  const CliRun dgs = Run("bench dgs --grid-side 6 --max-solves 3 --seeds 2 --json --csv " +
                          (dir_ / "t2.csv").string() + " --data-dir " + dir_.string());
   ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
   const auto d = nlohmann::json::parse(dgs.out);
   ASSERT_EQ(d["rows"].size(), 3u);  // the Grid with baseline, nofennel, proposed
-  EXPECT_EQ(d["rows"][2]["method"], "proposed");
-  EXPECT_EQ(d["rows"][2]["solves"], 3);
-  EXPECT_EQ(d["rows"][2]["failures"], 0);
-  EXPECT_DOUBLE_EQ(d["rows"][2]["paper_time_ms"].get<double>(), 299.3);
-  EXPECT_LT(d["rows"][2]["final_cost"].get<double>(), d["rows"][2]["initial_cost"].get<double>());
+  const auto& proposed = d["rows"][2];
+  EXPECT_EQ(proposed["method"], "proposed");
+  EXPECT_EQ(proposed["solves"], 6);  // both seeds' solves, pooled
+  EXPECT_EQ(d["seeds"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(proposed["failures"], 0);
+  EXPECT_DOUBLE_EQ(proposed["paper_time_ms"].get<double>(), 299.3);
+  EXPECT_LT(proposed["final_cost"].get<double>(), proposed["initial_cost"].get<double>());
+  // The pooled mean lies between the seeds' own means, and two scenarios differ.
+  EXPECT_LE(proposed["final_cost_lowest_seed"].get<double>(), proposed["final_cost"].get<double>());
+  EXPECT_GE(proposed["final_cost_highest_seed"].get<double>(),
+            proposed["final_cost"].get<double>());
+  EXPECT_LT(proposed["final_cost_lowest_seed"].get<double>(),
+            proposed["final_cost_highest_seed"].get<double>());
   ASSERT_EQ(d["full_graph"].size(), 2u);  // unit and information weights
   EXPECT_LE(d["full_graph"][0]["ratio_to_one_robot"].get<double>(), 1.0);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "t2.csv"));
-  EXPECT_NE(dgs.err.find("Grid proposed at 210 keyframes"), std::string::npos) << dgs.err;
+  EXPECT_NE(dgs.err.find("Grid seed 2 proposed at 210 keyframes"), std::string::npos) << dgs.err;
   // The clock the robots' times come from, as steady as the machine keeps it.
   EXPECT_EQ(d["clock_noise"]["slices"], 10000);
   EXPECT_GE(d["clock_noise"]["p99_us"].get<double>(), d["clock_noise"]["median_us"].get<double>());
@@ -405,7 +413,11 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   ASSERT_EQ(a["rows"].size(), 3u);
   EXPECT_GT(a["rows"][2]["iteration_imbalance_percent"].get<double>(), 0.0);
   EXPECT_FALSE(a.contains("full_graph"));
+  EXPECT_EQ(a["seeds"], nlohmann::json::array({1, 1}));  // ASAPP's default: one scenario
   EXPECT_EQ(Run("bench dgs --solve-every 0 --data-dir " + dir_.string()).exit_code, 2);
+  const CliRun no_seeds = Run("bench dgs --seeds 0 --data-dir " + dir_.string());
+  EXPECT_EQ(no_seeds.exit_code, 2);
+  EXPECT_NE(no_seeds.err.find("--seeds = 0 must be at least 1"), std::string::npos) << no_seeds.err;
 }
 
 TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {
