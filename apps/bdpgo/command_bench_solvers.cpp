@@ -111,33 +111,52 @@ std::vector<std::size_t> SolvePoints(std::size_t keyframes, const BenchSolverOpt
   return chosen;
 }
 
+// One solve of the protocol at the replay's current keyframe, added to `means` (a failure is
+// counted and reported, naming the run and the keyframe).
 template <int D>
-ProtocolMeans RunProtocol(const sim::Scenario<D>& scenario,
-                          partition::PartitionMethod method,
-                          const BenchSolverOptions& options,
-                          const std::string& label,
-                          Progress* progress) {
-  partition::IncrementalOptions incremental = options.partitioner.incremental;
-  incremental.method = method;
-  ScenarioReplay<D> replay(scenario, incremental);
-  ProtocolMeans means;
+void SolveAt(const ScenarioReplay<D>& replay,
+             partition::PartitionMethod method,
+             const BenchSolverOptions& options,
+             const std::string& label,
+             ProtocolMeans* means) {
+  const PoseGraph<D> graph = replay.DeliveredGraph();
+  Result<DistributedRun<D>> run = SolveDistributed(
+      graph, replay.Owners(), options.partitioner.incremental.num_parts, options.distributed);
+  if (!run.ok()) {
+    ++means->failures;
+    fmt::print(stderr,
+               "bdpgo: {} {} at {} keyframes: {}\n",
+               label,
+               ToString(method),
+               replay.keyframes(),
+               run.status().message());
+    return;
+  }
+  means->Add(DistributedJson(run->summary, std::nullopt));
+}
+
+// Every method's run on one scenario, one mean per method. The runs are interleaved: at each
+// solve point every method's replay catches up and solves before the next point, so a slow phase
+// of the machine falls on all methods alike and their ratios, measured side by side, hold.
+template <int D>
+std::vector<ProtocolMeans> RunProtocols(const sim::Scenario<D>& scenario,
+                                        const BenchSolverOptions& options,
+                                        const std::string& label,
+                                        Progress* progress) {
+  std::vector<std::unique_ptr<ScenarioReplay<D>>> replays;
+  for (partition::PartitionMethod method : kMethods) {
+    partition::IncrementalOptions incremental = options.partitioner.incremental;
+    incremental.method = method;
+    replays.push_back(std::make_unique<ScenarioReplay<D>>(scenario, incremental));
+  }
+  std::vector<ProtocolMeans> means(std::size(kMethods));
   for (std::size_t point : SolvePoints(scenario.stream.size(), options)) {
-    while (replay.keyframes() < point) replay.Step();
-    progress->Step(fmt::format("{} {} at {} keyframes", label, ToString(method), point));
-    const PoseGraph<D> graph = replay.DeliveredGraph();
-    Result<DistributedRun<D>> run =
-        SolveDistributed(graph, replay.Owners(), incremental.num_parts, options.distributed);
-    if (!run.ok()) {
-      ++means.failures;
-      fmt::print(stderr,
-                 "bdpgo: {} {} at {} keyframes: {}\n",
-                 label,
-                 ToString(method),
-                 point,
-                 run.status().message());
-      continue;
+    for (std::size_t m = 0; m < std::size(kMethods); ++m) {
+      ScenarioReplay<D>& replay = *replays[m];
+      while (replay.keyframes() < point) replay.Step();
+      progress->Step(fmt::format("{} {} at {} keyframes", label, ToString(kMethods[m]), point));
+      SolveAt(replay, kMethods[m], options, label, &means[m]);
     }
-    means.Add(DistributedJson(run->summary, std::nullopt));
   }
   return means;
 }
@@ -328,8 +347,8 @@ Status RunDataset(const BenchmarkDataset& dataset,
     Status status = Status::Ok();
     std::visit(
         [&](const auto& sc) {
-          for (std::size_t m = 0; m < std::size(kMethods); ++m)
-            means[m].AddSeed(RunProtocol(sc, kMethods[m], seeded, label, progress));
+          const std::vector<ProtocolMeans> runs = RunProtocols(sc, seeded, label, progress);
+          for (std::size_t m = 0; m < std::size(kMethods); ++m) means[m].AddSeed(runs[m]);
           if (i == 0 && options.full_graph && options.solver == "dgs")
             status = RunFullGraph(sc, dataset.name, seeded, progress, full);
         },
