@@ -483,6 +483,7 @@ void AddBenchSolver(CLI::App* bench,
                      "Simulated seconds per solve (the paper: 5)")
         ->capture_default_str();
   }
+  AddConnectPartsFlag(command, &options->distributed);
   command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });

@@ -1,6 +1,7 @@
 #include "distributed_solve.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -30,17 +31,18 @@ PoseGraph<D> WithAdditionalEdges(const PoseGraph<D>& graph,
   return connected;
 }
 
-// Solves `connected` (the graph with the additional edges); checkpoint costs are on `graph`.
+// Solves `solved` (`graph`, with the additional edges when asked for); checkpoint costs are on
+// `graph`.
 template <int D>
 Result<DistributedRun<D>> Solve(const PoseGraph<D>& graph,
-                                const PoseGraph<D>& connected,
+                                const PoseGraph<D>& solved,
                                 std::span<const RobotId> owner,
                                 std::size_t robots,
                                 const DistributedOptions& options) {
   if (options.solver == "asapp") {
     solver::AsappOptions asapp = options.asapp;
     asapp.dgs = options.dgs;
-    Result<solver::AsappResult<D>> r = solver::SolveAsapp(connected, owner, robots, asapp);
+    Result<solver::AsappResult<D>> r = solver::SolveAsapp(solved, owner, robots, asapp);
     if (!r.ok()) return r.status();
     DistributedRun<D> run{std::move(r->summary), std::move(r->poses), {}};
     // The additional edges repeat information the graph already has: measure on the graph itself.
@@ -48,7 +50,7 @@ Result<DistributedRun<D>> Solve(const PoseGraph<D>& graph,
       run.checkpoints.emplace_back(c.time_s, solver::EvaluateCosts<D>(graph, c.poses));
     return run;
   }
-  Result<solver::DgsResult<D>> r = solver::SolveDgs(connected, owner, robots, options.dgs);
+  Result<solver::DgsResult<D>> r = solver::SolveDgs(solved, owner, robots, options.dgs);
   if (!r.ok()) return r.status();
   return DistributedRun<D>{std::move(r->summary), std::move(r->poses), {}};
 }
@@ -71,8 +73,11 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
     }
   }
   std::size_t additional = 0;
-  const PoseGraph<D> connected = WithAdditionalEdges(graph, owner, robots, &additional);
-  Result<DistributedRun<D>> run = Solve(graph, connected, owner, robots, options);
+  std::optional<PoseGraph<D>> connected;
+  if (options.connect_parts || options.dgs.robot_blocks)
+    connected = WithAdditionalEdges(graph, owner, robots, &additional);
+  Result<DistributedRun<D>> run =
+      Solve(graph, connected ? *connected : graph, owner, robots, options);
   if (!run.ok()) return run.status();
   run->summary.distributed.additional_edges = additional;
   // The additional edges repeat information the graph already has: measure on the graph itself.
@@ -81,6 +86,13 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
   run->summary.final = solver::EvaluateCosts<D>(graph, run->poses);
   if (options.solver == "dgs") run->summary.initial = run->summary.input;
   return run;
+}
+
+void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options) {
+  command->add_flag("--connect-parts",
+                    options->connect_parts,
+                    "dgs/asapp: solve with the connectivity fix's composed edges, as the paper's "
+                    "DGS does (bdpgo's needs none)");
 }
 
 template <int D>

@@ -1,6 +1,6 @@
 // A distributed solve as the CLI and the benchmarks run it: the connectivity fix of the
-// partition, DGS or ASAPP, and optionally the central solver on the same graph for the optimum F*
-// the result is measured against.
+// partition when asked for, DGS or ASAPP, and optionally the central solver on the same graph for
+// the optimum F* the result is measured against.
 #pragma once
 
 #include <optional>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <bdpgo/core/pose_graph.hpp>
@@ -20,6 +21,12 @@ struct DistributedOptions {
   std::string solver = "dgs";  // "dgs" or "asapp"
   solver::DgsOptions dgs;      // also ASAPP's initialization
   solver::AsappOptions asapp;
+  // Solve the graph with the connectivity fix's composed edges (ConnectParts), as the paper's
+  // DGS does. bdpgo's DGS needs them only with whole parts as blocks (DgsOptions::robot_blocks,
+  // which turns them on): its component blocks solve an unconnected part as it is, and the
+  // composed edges, which repeat what the graph's own edges say, only pull the solution off the
+  // graph's optimum (solvers.md).
+  bool connect_parts = false;
 };
 
 // The central chordal optimum of a graph (SE-Sync weights), the yardstick of the gap.
@@ -36,13 +43,17 @@ struct DistributedRun {
   std::vector<std::pair<double, solver::Costs>> checkpoints;
 };
 
-// `owner` has one robot per vertex of `graph`. The DGS start needs every part internally
-// connected, so the additional edges of ConnectParts join the graph the solver sees.
+// `owner` has one robot per vertex of `graph`. With `connect_parts` (or whole parts as DGS's
+// blocks) the additional edges of ConnectParts join the graph the solver sees; the costs are
+// always those of `graph`.
 template <int D>
 Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
                                            std::span<const RobotId> owner,
                                            std::size_t robots,
                                            const DistributedOptions& options);
+
+// --connect-parts, DistributedOptions::connect_parts.
+void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options);
 
 template <int D>
 Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph);

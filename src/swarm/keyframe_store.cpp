@@ -1,6 +1,5 @@
 #include <algorithm>
 
-#include <bdpgo/partition/connectivity_fixer.hpp>
 #include <bdpgo/swarm/keyframe_store.hpp>
 
 namespace bdpgo::swarm {

@@ -376,6 +376,30 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   EXPECT_EQ(Run("solve " + graph + " --solver asapp --time-budget 0").exit_code, 2);
 }
 
+TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
+  // DGS gives each connected piece of a part its own turn, so it solves an unconnected partition
+  // as it is; --connect-parts adds the composed edges the paper's DGS needs, as many as the
+  // partition command counts for the same stream.
+  const std::string graph = (dir_ / "city.g2o").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
+  const std::string options = " --partition nofennel --robots 6 --no-reference --json";
+  const CliRun partition = Run("partition " + graph + " --method nofennel --robots 6 --json");
+  ASSERT_EQ(partition.exit_code, 0) << partition.err;
+  const auto fixed_edges = nlohmann::json::parse(partition.out)["additional_edges"].get<int>();
+  ASSERT_GT(fixed_edges, 0);  // the stream leaves a part in pieces
+  const CliRun as_is = Run("solve " + graph + " --solver dgs" + options);
+  ASSERT_EQ(as_is.exit_code, 0) << as_is.err;
+  const auto a = nlohmann::json::parse(as_is.out);
+  EXPECT_EQ(a["additional_edges"], 0);
+  EXPECT_EQ(a["termination"], "converged");
+  for (const char* solver : {"dgs", "asapp --time-budget 0.02 --timing modelled"}) {
+    const CliRun connected =
+        Run("solve " + graph + " --solver " + solver + options + " --connect-parts");
+    ASSERT_EQ(connected.exit_code, 0) << connected.err;
+    EXPECT_EQ(nlohmann::json::parse(connected.out)["additional_edges"], fixed_edges) << solver;
+  }
+}
+
 TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   const CliRun dgs = Run("bench dgs --grid-side 6 --max-solves 3 --seeds 2 --json --csv " +
                          (dir_ / "t2.csv").string() + " --data-dir " + dir_.string());

@@ -24,8 +24,7 @@ template <int D>
 struct SessionGraph {
   PoseGraph<D> graph;
   std::vector<RobotId> owner;          // by dense index
-  std::size_t additional_edges = 0;    // added so that every part is connected
-  std::uint64_t ownership_digest = 0;  // of (keyframe, owner), before the additional edges
+  std::uint64_t ownership_digest = 0;  // of (keyframe, owner)
 };
 
 // Keyframe ranges one robot lacks and another holds: for robot r, sequences in [from[r], to[r]).
@@ -83,9 +82,9 @@ class KeyframeStore {
 
   // The graph of the keyframes within `snapshot` (a version vector; robots whose entry is 0
   // contribute nothing), starting from the current estimates. A keyframe whose part is not in
-  // `members` goes to the part of its first neighbour that is, or else to members.front(); then
-  // the connectivity fix joins each part's pieces. Returns nothing if a keyframe of the snapshot
-  // is not held.
+  // `members` goes to the part of its first neighbour that is, or else to members.front(). A part
+  // may be in pieces: DGS gives each connected piece its own turn. Returns nothing if a keyframe
+  // of the snapshot is not held.
   [[nodiscard]] std::optional<SessionGraph<D>> BuildSession(
       std::span<const std::uint64_t> snapshot, const std::vector<RobotId>& members) const;
 
