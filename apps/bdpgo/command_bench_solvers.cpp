@@ -76,21 +76,13 @@ struct ProtocolMeans {
     comm_bytes += j["comm_bytes"].get<double>();
     additional_edges += j["additional_edges"].get<double>();
   }
-  // Pools one seed's run into these means.
-  void AddSeed(const ProtocolMeans& run) {
-    solves += run.solves;
-    failures += run.failures;
-    time_ms += run.time_ms;
-    utilization += run.utilization;
-    iterations += run.iterations;
-    iteration_imbalance += run.iteration_imbalance;
-    initial_cost += run.initial_cost;
-    final_cost += run.final_cost;
-    comm_bytes += run.comm_bytes;
-    additional_edges += run.additional_edges;
-    if (run.solves == 0) return;
-    seed_final_cost_min = std::min(seed_final_cost_min, run.Mean(run.final_cost));
-    seed_final_cost_max = std::max(seed_final_cost_max, run.Mean(run.final_cost));
+  // Records the mean final cost of the solves added since `before` (one seed's run).
+  void CloseSeed(const ProtocolMeans& before) {
+    const int added = solves - before.solves;
+    if (added == 0) return;
+    const double seed_mean = (final_cost - before.final_cost) / added;
+    seed_final_cost_min = std::min(seed_final_cost_min, seed_mean);
+    seed_final_cost_max = std::max(seed_final_cost_max, seed_mean);
   }
   [[nodiscard]] double Mean(double sum) const { return solves == 0 ? 0.0 : sum / solves; }
   [[nodiscard]] nlohmann::json SeedRange(double bound) const {
@@ -135,30 +127,29 @@ void SolveAt(const ScenarioReplay<D>& replay,
   means->Add(DistributedJson(run->summary, std::nullopt));
 }
 
-// Every method's run on one scenario, one mean per method. The runs are interleaved: at each
-// solve point every method's replay catches up and solves before the next point, so a slow phase
-// of the machine falls on all methods alike and their ratios, measured side by side, hold.
+// Every method's run on one scenario, added to `means` (one per method). The runs are interleaved:
+// at each solve point every method's replay catches up and solves before the next point, so a slow
+// phase of the machine falls on all methods alike and their ratios, measured side by side, hold.
 template <int D>
-std::vector<ProtocolMeans> RunProtocols(const sim::Scenario<D>& scenario,
-                                        const BenchSolverOptions& options,
-                                        const std::string& label,
-                                        Progress* progress) {
+void RunProtocols(const sim::Scenario<D>& scenario,
+                  const BenchSolverOptions& options,
+                  const std::string& label,
+                  Progress* progress,
+                  std::vector<ProtocolMeans>* means) {
   std::vector<std::unique_ptr<ScenarioReplay<D>>> replays;
   for (partition::PartitionMethod method : kMethods) {
     partition::IncrementalOptions incremental = options.partitioner.incremental;
     incremental.method = method;
     replays.push_back(std::make_unique<ScenarioReplay<D>>(scenario, incremental));
   }
-  std::vector<ProtocolMeans> means(std::size(kMethods));
   for (std::size_t point : SolvePoints(scenario.stream.size(), options)) {
     for (std::size_t m = 0; m < std::size(kMethods); ++m) {
       ScenarioReplay<D>& replay = *replays[m];
       while (replay.keyframes() < point) replay.Step();
       progress->Step(fmt::format("{} {} at {} keyframes", label, ToString(kMethods[m]), point));
-      SolveAt(replay, kMethods[m], options, label, &means[m]);
+      SolveAt(replay, kMethods[m], options, label, &(*means)[m]);
     }
   }
-  return means;
 }
 
 Table ProtocolTable(const std::string& solver) {
@@ -347,8 +338,9 @@ Status RunDataset(const BenchmarkDataset& dataset,
     Status status = Status::Ok();
     std::visit(
         [&](const auto& sc) {
-          const std::vector<ProtocolMeans> runs = RunProtocols(sc, seeded, label, progress);
-          for (std::size_t m = 0; m < std::size(kMethods); ++m) means[m].AddSeed(runs[m]);
+          const std::vector<ProtocolMeans> before = means;
+          RunProtocols(sc, seeded, label, progress, &means);
+          for (std::size_t m = 0; m < std::size(kMethods); ++m) means[m].CloseSeed(before[m]);
           if (i == 0 && options.full_graph && options.solver == "dgs")
             status = RunFullGraph(sc, dataset.name, seeded, progress, full);
         },
