@@ -1,28 +1,13 @@
 // bdpgo: the command-line program. This is the only place that parses argv.
-#include <malloc.h>
-
 #include <CLI/CLI.hpp>
+
+#include <bdpgo/core/warm_heap.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 
-namespace {
-
-// Freed memory stays in the process for reuse, as in a robot's long-running process. glibc's
-// defaults give the top of the heap back to the kernel, so each solve paid page faults again for
-// its factors, counted in the robot's CPU time: a robot whose turn came last in a round, when the
-// heap had to grow, took up to 40 % longer to factor the same matrix (Cubicle, 10 robots).
-void KeepFreedMemory() {
-  constexpr int kMaxMmapThreshold = 32 << 20;  // glibc's largest on 64-bit systems
-  constexpr int kTrimThreshold = 1 << 30;
-  mallopt(M_MMAP_THRESHOLD, kMaxMmapThreshold);
-  mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  KeepFreedMemory();
+  bdpgo::KeepFreedMemory();  // for every command's timings, not only the distributed runs'
   CLI::App app{
       "bdpgo: balanced distributed pose graph optimization for robot swarms.\n"
       "Run 'bdpgo COMMAND --help' for the options of a command."};
