@@ -1,8 +1,8 @@
-#include <malloc.h>
-
 #include <algorithm>
 #include <cstdlib>
+#include <malloc.h>
 #include <mutex>
+#include <unistd.h>
 #include <vector>
 
 #include <bdpgo/core/warm_heap.hpp>
@@ -17,6 +17,13 @@ constexpr std::size_t kPage = 4096;
 
 }  // namespace
 
+std::size_t WarmHeapLimit() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page_size <= 0) return 0;  // unknown memory: warm nothing
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page_size) / 4;
+}
+
 void KeepFreedMemory() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -28,6 +35,7 @@ void KeepFreedMemory() {
 
 void WarmHeap(std::size_t bytes) {
   KeepFreedMemory();
+  bytes = std::min(bytes, WarmHeapLimit());
   std::vector<void*> blocks;
   blocks.reserve(bytes / kWarmBlock + 1);
   for (std::size_t warmed = 0; warmed < bytes; warmed += kWarmBlock) {

@@ -1,8 +1,9 @@
-#include <sys/resource.h>
-
 #include <cstddef>
 #include <cstring>
+#include <fstream>
 #include <memory>
+#include <string>
+#include <sys/resource.h>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -62,6 +63,18 @@ TEST(WarmHeapTest, FreedMemoryIsKeptForTheNextRun) {
 }
 
 #endif
+
+TEST(WarmHeapTest, ItsLimitIsAQuarterOfTheMachinesMemory) {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::size_t total_kib = 0;
+  while (meminfo >> key && key != "MemTotal:") meminfo.ignore(256, '\n');
+  ASSERT_TRUE(meminfo >> total_kib) << "/proc/meminfo has MemTotal";
+  const double quarter = 1024.0 * static_cast<double>(total_kib) / 4.0;
+  // The kernel's MemTotal leaves out what it reserved at boot; the page count includes it.
+  EXPECT_GE(static_cast<double>(WarmHeapLimit()), quarter);
+  EXPECT_LE(static_cast<double>(WarmHeapLimit()), 1.1 * quarter);
+}
 
 }  // namespace
 }  // namespace bdpgo

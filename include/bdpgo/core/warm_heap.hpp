@@ -18,9 +18,13 @@ namespace bdpgo {
 // 40 % longer to factor the same matrix (Cubicle, 10 robots). Idempotent; process-wide.
 void KeepFreedMemory();
 
-// Keeps freed memory, then faults in `bytes` of it: a block that size is allocated (from the
-// heap's free memory, or by growing its top), one byte per page is written, and it is freed for
-// the run that follows to allocate from.
+// Keeps freed memory, then faults in `bytes` of it, at most WarmHeapLimit(): blocks that size are
+// allocated (from the heap's free memory, or by growing its top), one byte per page is written,
+// and they are freed for the run that follows to allocate from.
 void WarmHeap(std::size_t bytes);
+
+// A quarter of the machine's physical memory: an estimate of a run's need for a huge graph never
+// makes the process hold more than that.
+[[nodiscard]] std::size_t WarmHeapLimit();
 
 }  // namespace bdpgo
