@@ -3,8 +3,9 @@
 // cost that falls on whichever robot, and method, first reaches the heap's new high-water mark,
 // and that no robot of a real swarm pays in its long-running process. On Grid's Table II protocol
 // 15 525 such faults landed in NoFENNEL's first pose sweeps (up to 24 ms of a 52 ms sweep), 1 177
-// in Proposed's and one in Baseline's. The runners therefore keep freed memory and fault in the
-// heap's headroom before they start their clocks.
+// in Proposed's and one in Baseline's. So the process keeps freed memory, and SolveDgs faults in
+// what its run will allocate before it starts the robots' clocks (ASAPP's timed steps allocate
+// nothing; its DGS start is a SolveDgs).
 #pragma once
 
 #include <cstddef>
