@@ -476,6 +476,7 @@ void AddBenchSolver(CLI::App* bench,
         ->capture_default_str();
   }
   AddConnectPartsFlag(command, &options->distributed);
+  AddCoarseCorrectionFlag(command, &options->distributed);
   command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });

@@ -95,6 +95,13 @@ void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options) {
                     "DGS does (bdpgo's needs none)");
 }
 
+void AddCoarseCorrectionFlag(CLI::App* command, DistributedOptions* options) {
+  command->add_flag("--coarse-correction",
+                    options->dgs.coarse_correction,
+                    "DGS: before each rotation sweep, move every block's rotations by the factor "
+                    "that lowers the stage's cost most (a coarse correction; not the paper's DGS)");
+}
+
 template <int D>
 Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph) {
   PoseGraph<D> copy = graph;

@@ -54,6 +54,8 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
 
 // --connect-parts, DistributedOptions::connect_parts.
 void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options);
+// --coarse-correction: DgsOptions::coarse_correction.
+void AddCoarseCorrectionFlag(CLI::App* command, DistributedOptions* options);
 
 template <int D>
 Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph);

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include <bdpgo/solver/robot_problem.hpp>
 #include <bdpgo/solver/round_timer.hpp>
 
+#include "solver/coarse_rotation.hpp"
 #include "solver/dgs_robot.hpp"
 
 namespace bdpgo::solver {
@@ -28,6 +30,8 @@ constexpr std::size_t kWarmBytesPerEdge = 6 << 10;
 
 // 32 bytes per pose value sent (an int32 id and 7 float32), as in the paper's scripts.
 constexpr std::size_t kBytesPerPose = 32;
+// The coarse correction's values (its matrix's rows, its right-hand sides) go out as doubles.
+constexpr std::size_t kBytesPerCoarseValue = 8;
 
 // The blocks in the order they take turns (solvers.md §2.2, orderRobots, here over the blocks):
 // from the block of the first anchor, repeatedly every block with poses bordering the ordered
@@ -166,14 +170,21 @@ class DgsRun {
     timer_.EndRound();
   }
 
-  // Sweeps of one stage: `step(robot, updated)` solves a robot's block and returns its change,
-  // `publish(robot)` makes its values visible to the others.
-  template <typename Step, typename Publish>
-  Status Sweeps(double threshold, int* iterations, bool* converged, Step step, Publish publish) {
+  // Sweeps of one stage: `prepare(sweep)` runs before each, `step(robot, updated)` solves a
+  // robot's block and returns its change, `publish(robot)` makes its values visible to the
+  // others.
+  template <typename Prepare, typename Step, typename Publish>
+  Status Sweeps(double threshold,
+                int* iterations,
+                bool* converged,
+                Prepare prepare,
+                Step step,
+                Publish publish) {
     std::vector<bool> updated(blocks_.size(), !options_.flagged_initialization);
     const bool gauss_seidel = options_.update == DgsUpdate::kGaussSeidel;
     Status failure = Status::Ok();
     for (int sweep = 0; sweep < options_.max_iterations; ++sweep) {
+      prepare(sweep);
       // A robot's change is the norm over all its blocks.
       std::vector<double> squared_change(num_robots_, 0.0);
       Round([&](detail::DgsRobot<D>& robot) {
@@ -221,10 +232,82 @@ class DgsRun {
         options_.rotation_threshold,
         iterations,
         converged,
+        [&](int sweep) {
+          // After the first sweep every block has values of its own to move.
+          if (options_.coarse_correction && sweep >= 1) CoarseCorrection(sweep == 1);
+        },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.RotationStep(updated, rotations_, options_.relaxation);
         },
         [&](const detail::DgsRobot<D>& robot) { robot.PublishRotations(rotations_); });
+  }
+
+  // The coarse correction of the rotations (solver/coarse_rotation.hpp). At the stage's first
+  // one every block sends its row of the coarse matrix to every robot, and each factors the
+  // same matrix; then, every time, each block sends its right-hand side, each robot solves the
+  // same system and moves its own blocks (and its copies of its neighbours', by the same
+  // factors). The identical solves are timed once and charged to every robot.
+  void CoarseCorrection(bool first) {
+    const std::size_t recipients = robots_with_poses_ > 0 ? robots_with_poses_ - 1 : 0;
+    const std::size_t entry_bytes =
+        kBytesPerCoarseValue * detail::CoarseRotationTerms<D>::ValuesPerEntry() * recipients;
+    if (first) {
+      coarse_terms_.clear();
+      for (const RobotProblem& block : blocks_) {
+        coarse_terms_.emplace_back(
+            graph_, block, coarse_terms_.size(), index_.block_of, anchors_, options_.weighting);
+      }
+      coarse_system_.emplace(blocks_.size());
+      std::vector<detail::CoarseRow<D>> rows(blocks_.size());
+      Round([&](detail::DgsRobot<D>& robot) {
+        rows[robot.block()] = coarse_terms_[robot.block()].BeginStage(rotations_);
+      });
+      for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
+        coarse_system_->AddRow(b, rows[b]);
+        bytes_ += entry_bytes * rows[b].size();
+      }
+      ChargeEveryRobot([&] { coarse_system_->Factor(); });
+    }
+    std::vector<detail::CoarseBlock<D>> rhs(blocks_.size());
+    Round([&](detail::DgsRobot<D>& robot) {
+      rhs[robot.block()] = coarse_terms_[robot.block()].RightHandSide(rotations_);
+    });
+    bytes_ += entry_bytes * blocks_.size();
+    std::vector<detail::CoarseBlock<D>> factors;
+    const double solve_s = TimeOnce([&] { factors = coarse_system_->Solve(rhs); });
+    timer_.BeginRound();
+    std::vector<bool> charged(num_robots_, false);
+    for (std::size_t k : turns_) {
+      detail::DgsRobot<D>& robot = robots_[k];
+      const ThreadCpuStopwatch watch;
+      coarse_terms_[robot.block()].Apply(factors[robot.block()], rotations_);
+      robot.ReadRotations(rotations_);
+      const double solve_share = charged[robot.robot()] ? 0.0 : solve_s;
+      charged[robot.robot()] = true;
+      timer_.Record(robot.robot(), watch.ElapsedSeconds() + solve_share);
+    }
+    timer_.EndRound();
+  }
+
+  // The CPU time of `work`, done once.
+  template <typename Work>
+  static double TimeOnce(Work work) {
+    const ThreadCpuStopwatch watch;
+    work();
+    return watch.ElapsedSeconds();
+  }
+
+  // `work`, which every robot would do alike, done once and charged to every robot in a round.
+  template <typename Work>
+  void ChargeEveryRobot(Work work) {
+    const double seconds = TimeOnce(work);
+    timer_.BeginRound();
+    std::vector<bool> charged(num_robots_, false);
+    for (const auto& robot : robots_) {
+      if (!charged[robot.robot()]) timer_.Record(robot.robot(), seconds);
+      charged[robot.robot()] = true;
+    }
+    timer_.EndRound();
   }
 
   // Every robot projects its rotations, then reads its neighbours' projected ones, so both sides
@@ -243,6 +326,7 @@ class DgsRun {
         options_.pose_threshold,
         iterations,
         converged,
+        [](int) {},
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.PoseStep(updated, increments_, options_.relaxation);
         },
@@ -270,6 +354,8 @@ class DgsRun {
   std::vector<Tangent<D>> increments_;               // stage 2 copies
   std::vector<RotationMatrix<D>> stage1_rotations_;
   std::size_t bytes_ = 0;
+  std::vector<detail::CoarseRotationTerms<D>> coarse_terms_;  // by block, with the option
+  std::optional<detail::CoarseRotationSystem<D>> coarse_system_;
 };
 
 }  // namespace

@@ -287,6 +287,13 @@ void DgsRobot<D>::PublishRotations(std::span<RotationBlock<D>> shared) const {
 }
 
 template <int D>
+void DgsRobot<D>::ReadRotations(std::span<const RotationBlock<D>> shared) {
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) x_.middleRows<D>(D * slot_[k]) = shared[problem_.own[k]];
+  }
+}
+
+template <int D>
 void DgsRobot<D>::ProjectRotations(std::span<Pose<D>> poses) const {
   for (std::size_t k = 0; k < problem_.own.size(); ++k) {
     if (slot_[k] < 0) continue;

@@ -74,6 +74,8 @@ class DgsRobot {
                               std::span<const RotationBlock<D>> shared,
                               double relaxation);
   void PublishRotations(std::span<RotationBlock<D>> shared) const;
+  // Takes the own estimates from `shared`, where the coarse correction moved them.
+  void ReadRotations(std::span<const RotationBlock<D>> shared);
   // Writes the nearest rotations of the own relaxed estimates into `poses` (translations kept).
   void ProjectRotations(std::span<Pose<D>> poses) const;
 

@@ -155,27 +155,59 @@ TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
   EXPECT_EQ(central.summary.iterations, 4);  // one robot: exact in each stage's first sweep
   for (DgsUpdate update : {DgsUpdate::kGaussSeidel, DgsUpdate::kJacobi}) {
     for (double relaxation : {1.0, 1.4}) {
-      if (update == DgsUpdate::kJacobi && relaxation != 1.0) continue;  // JOR diverges here
-      DgsOptions options = Tight();
-      options.update = update;
-      options.relaxation = relaxation;
-      const DgsResult<3> distributed =
-          testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options));
-      double largest = 0.0;
-      double scale = 0.0;
-      for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
-        largest = std::max(
-            largest, (distributed.poses[v].translation() - central.poses[v].translation()).norm());
-        largest = std::max(largest,
-                           (distributed.poses[v].rotation() - central.poses[v].rotation()).norm());
-        scale = std::max(scale, central.poses[v].translation().norm());
+      for (bool coarse : {false, true}) {
+        if (update == DgsUpdate::kJacobi && relaxation != 1.0) continue;  // JOR diverges here
+        DgsOptions options = Tight();
+        options.update = update;
+        options.relaxation = relaxation;
+        options.coarse_correction = coarse;
+        const DgsResult<3> distributed =
+            testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options));
+        double largest = 0.0;
+        double scale = 0.0;
+        for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
+          largest = std::max(
+              largest,
+              (distributed.poses[v].translation() - central.poses[v].translation()).norm());
+          largest = std::max(
+              largest, (distributed.poses[v].rotation() - central.poses[v].rotation()).norm());
+          scale = std::max(scale, central.poses[v].translation().norm());
+        }
+        EXPECT_LT(largest / scale, 1e-6)
+            << ToString(update) << ", relaxation " << relaxation << ", coarse " << coarse;
+        EXPECT_NEAR(distributed.summary.final.dgs,
+                    central.summary.final.dgs,
+                    1e-6 * central.summary.final.dgs);
       }
-      EXPECT_LT(largest / scale, 1e-6) << ToString(update) << ", relaxation " << relaxation;
-      EXPECT_NEAR(distributed.summary.final.dgs,
-                  central.summary.final.dgs,
-                  1e-6 * central.summary.final.dgs);
     }
   }
+}
+
+// A torus of 12 rings of 16 poses with noisy measurements, cut into 8 robots along the rings:
+// the rotations' error must travel around the tube, one robot per sweep.
+PoseGraph<3> NoisyTorus() {
+  io::TorusOptions options;
+  options.rings = 12;
+  options.poses_per_ring = 16;
+  options.noise = {0.05, 0.05};
+  return testing::ValueOrDie(io::GenerateTorus(options)).noisy;
+}
+
+TEST(DgsTest, CoarseCorrectionCrossesTheSwarmInFewerRotationSweeps) {
+  const PoseGraph<3> graph = NoisyTorus();
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
+  DgsOptions options;
+  options.rotation_threshold = 1e-6;
+  options.max_iterations = 1000;
+  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  options.coarse_correction = true;
+  const DgsResult<3> coarse = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  EXPECT_EQ(coarse.summary.termination, TerminationType::kConverged);
+  EXPECT_LT(2 * coarse.summary.distributed.rotation_iterations,
+            plain.summary.distributed.rotation_iterations)
+      << "plain " << plain.summary.distributed.rotation_iterations << ", coarse "
+      << coarse.summary.distributed.rotation_iterations;
+  EXPECT_NEAR(coarse.summary.final.dgs, plain.summary.final.dgs, 1e-3 * plain.summary.final.dgs);
 }
 
 TEST(DgsTest, ReportsTheDistributedStatistics) {
@@ -224,6 +256,16 @@ TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
       testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
   const int sweeps = r.summary.iterations;
   EXPECT_EQ(r.summary.distributed.comm_bytes, static_cast<std::size_t>(32 * 2 * (sweeps + 1)));
+  // The coarse correction sends each block's row once (two 3×3 entries: its own and its
+  // neighbour's) and its right-hand side (one) before every rotation sweep after the first, as
+  // doubles, to the other robot.
+  options.coarse_correction = true;
+  const DgsResult<3> c =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
+  const int corrections = c.summary.distributed.rotation_iterations - 1;
+  EXPECT_EQ(c.summary.distributed.comm_bytes,
+            static_cast<std::size_t>(32 * 2 * (c.summary.iterations + 1) + 72 * 2 * 2 +
+                                     72 * 2 * corrections));
 }
 
 // A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,
