@@ -1,6 +1,6 @@
-#include <bdpgo/core/assert.hpp>
-
 #include "solver/coarse_rotation.hpp"
+
+#include <bdpgo/core/assert.hpp>
 
 namespace bdpgo::solver::detail {
 namespace {
@@ -40,29 +40,31 @@ CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseBlock<D>> 
   };
   own_basis_.clear();
   for (VertexIndex v : problem_.own) own_basis_.push_back(basis(v));
+  // Residual X_j − R̃ᵀX_i: its Jacobians in the factors are −R̃ᵀP_i (E_b(i)) and P_j (E_b(j)).
   edges_.clear();
+  CoarseRow<D> row;
   for (const auto* list : {&problem_.internal, &problem_.separators}) {
     for (EdgeIndex e : *list) {
       const Edge<D>& edge = graph_.edge(e);
-      edges_.push_back({e, basis(edge.from), basis(edge.to)});
-    }
-  }
-  // Residual X_j − R̃ᵀX_i: its Jacobians in the factors are −R̃ᵀP_i (E_b(i)) and P_j (E_b(j)).
-  CoarseRow<D> row;
-  for (const EdgeBasis& end : edges_) {
-    const Edge<D>& edge = graph_.edge(end.edge);
-    const double kappa = EdgeWeight(edge, weighting_).kappa;
-    const CoarseBlock<D> jacobian_i = -edge.measurement.rotation().transpose() * end.from;
-    const CoarseBlock<D>& jacobian_j = end.to;
-    const std::uint32_t bi = block_of_[edge.from];
-    const std::uint32_t bj = block_of_[edge.to];
-    if (bi == block_ && !anchors_[edge.from]) {
-      AddToRow<D>(block_, kappa * jacobian_i.transpose() * jacobian_i, &row);
-      if (!anchors_[edge.to]) AddToRow<D>(bj, kappa * jacobian_i.transpose() * jacobian_j, &row);
-    }
-    if (bj == block_ && !anchors_[edge.to]) {
-      AddToRow<D>(block_, kappa * jacobian_j.transpose() * jacobian_j, &row);
-      if (!anchors_[edge.from]) AddToRow<D>(bi, kappa * jacobian_j.transpose() * jacobian_i, &row);
+      const double kappa = EdgeWeight(edge, weighting_).kappa;
+      EdgeTerms terms{edge.from, edge.to, edge.measurement.rotation().transpose(), {}};
+      terms.to_rhs.setZero();
+      const CoarseBlock<D> jacobian_i = -terms.rotation_t * basis(edge.from);
+      const CoarseBlock<D> jacobian_j = basis(edge.to);
+      const std::uint32_t bi = block_of_[edge.from];
+      const std::uint32_t bj = block_of_[edge.to];
+      if (bi == block_ && !anchors_[edge.from]) {
+        AddToRow<D>(block_, kappa * jacobian_i.transpose() * jacobian_i, &row);
+        if (!anchors_[edge.to]) AddToRow<D>(bj, kappa * jacobian_i.transpose() * jacobian_j, &row);
+        terms.to_rhs -= kappa * jacobian_i.transpose();
+      }
+      if (bj == block_ && !anchors_[edge.to]) {
+        AddToRow<D>(block_, kappa * jacobian_j.transpose() * jacobian_j, &row);
+        if (!anchors_[edge.from])
+          AddToRow<D>(bi, kappa * jacobian_j.transpose() * jacobian_i, &row);
+        terms.to_rhs -= kappa * jacobian_j.transpose();
+      }
+      edges_.push_back(terms);
     }
   }
   return row;
@@ -71,15 +73,9 @@ CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseBlock<D>> 
 template <int D>
 CoarseBlock<D> CoarseRotationTerms<D>::RightHandSide(std::span<const CoarseBlock<D>> shared) const {
   CoarseBlock<D> rhs = CoarseBlock<D>::Zero();
-  for (const EdgeBasis& end : edges_) {
-    const Edge<D>& edge = graph_.edge(end.edge);
-    const double kappa = EdgeWeight(edge, weighting_).kappa;
-    const CoarseBlock<D> rotation_t = edge.measurement.rotation().transpose();
-    const CoarseBlock<D> residual = shared[edge.to] - rotation_t * shared[edge.from];
-    if (block_of_[edge.from] == block_ && !anchors_[edge.from])
-      rhs += kappa * (rotation_t * end.from).transpose() * residual;
-    if (block_of_[edge.to] == block_ && !anchors_[edge.to])
-      rhs -= kappa * end.to.transpose() * residual;
+  for (const EdgeTerms& edge : edges_) {
+    const CoarseBlock<D> residual = shared[edge.to] - edge.rotation_t * shared[edge.from];
+    rhs.noalias() += edge.to_rhs * residual;
   }
   return rhs;
 }
@@ -123,8 +119,7 @@ std::vector<CoarseBlock<D>> CoarseRotationSystem<D>::Solve(
   for (std::size_t b = 0; b < rhs.size(); ++b) stacked.template middleRows<D>(D * b) = rhs[b];
   const Eigen::MatrixXd solution = factor_.solve(stacked);
   std::vector<CoarseBlock<D>> factors(rhs.size());
-  for (std::size_t b = 0; b < rhs.size(); ++b)
-    factors[b] = solution.template middleRows<D>(D * b);
+  for (std::size_t b = 0; b < rhs.size(); ++b) factors[b] = solution.template middleRows<D>(D * b);
   return factors;
 }
 

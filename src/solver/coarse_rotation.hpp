@@ -59,11 +59,13 @@ class CoarseRotationTerms {
   [[nodiscard]] static constexpr std::size_t ValuesPerEntry() { return D * D; }
 
  private:
-  // The bases of one edge's ends (zero at an anchor, which never moves).
-  struct EdgeBasis {
-    EdgeIndex edge = 0;
-    CoarseBlock<D> from;
-    CoarseBlock<D> to;
+  // One edge's terms: its residual X_j − R̃ᵀX_i, and the factor −Σ κ·Jᵀ over the block's free
+  // ends of it that maps the residual to the edge's share of the right-hand side.
+  struct EdgeTerms {
+    VertexIndex from = 0;
+    VertexIndex to = 0;
+    CoarseBlock<D> rotation_t;  // R̃ᵀ
+    CoarseBlock<D> to_rhs;
   };
 
   const PoseGraph<D>& graph_;
@@ -72,7 +74,7 @@ class CoarseRotationTerms {
   std::span<const std::uint32_t> block_of_;
   const std::vector<bool>& anchors_;
   ChordalWeighting weighting_;
-  std::vector<EdgeBasis> edges_;          // internal edges, then separators
+  std::vector<EdgeTerms> edges_;           // internal edges, then separators
   std::vector<CoarseBlock<D>> own_basis_;  // by position in problem_.own
 };
 

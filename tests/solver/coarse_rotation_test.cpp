@@ -1,3 +1,5 @@
+#include "solver/coarse_rotation.hpp"
+
 #include <algorithm>
 
 #include <gtest/gtest.h>
@@ -6,7 +8,6 @@
 #include <bdpgo/io/generators.hpp>
 #include <bdpgo/solver/robot_problem.hpp>
 
-#include "solver/coarse_rotation.hpp"
 #include "testing/testing.hpp"
 
 namespace bdpgo::solver::detail {
@@ -40,7 +41,8 @@ Swarm SlabSwarm(double rotation_noise) {
   Swarm swarm;
   swarm.truth = std::move(data.ground_truth);
   for (VertexIndex v = 0; v < swarm.truth.num_vertices(); ++v)
-    testing::ValueOrDie(swarm.graph.AddVertex(swarm.truth.vertex(v).id, swarm.truth.vertex(v).pose));
+    testing::ValueOrDie(
+        swarm.graph.AddVertex(swarm.truth.vertex(v).id, swarm.truth.vertex(v).pose));
   for (Edge<3> e : data.noisy.edges()) {
     if (rotation_noise == 0.0)
       e.measurement = swarm.truth.vertex(e.from).pose.Between(swarm.truth.vertex(e.to).pose);
@@ -102,9 +104,9 @@ TEST(CoarseRotationTest, NeverRaisesTheStagesCost) {
     std::vector<Block3> x;
     for (VertexIndex v = 0; v < swarm.graph.num_vertices(); ++v) {
       const Eigen::Vector3d w(rng.Normal(0, 0.2), rng.Normal(0, 0.2), rng.Normal(0, 0.2));
-      x.push_back(swarm.anchors[v] ? Block3(swarm.truth.vertex(v).pose.rotation().transpose())
-                                   : Block3((swarm.truth.vertex(v).pose.rotation() * So3Exp(w))
-                                                .transpose()));
+      x.push_back(swarm.anchors[v]
+                      ? Block3(swarm.truth.vertex(v).pose.rotation().transpose())
+                      : Block3((swarm.truth.vertex(v).pose.rotation() * So3Exp(w)).transpose()));
     }
     const double before = StageCost(swarm.graph, x);
     Correct(swarm, &x);
