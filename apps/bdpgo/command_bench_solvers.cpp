@@ -400,6 +400,7 @@ int RunBenchSolver(BenchSolverOptions options) {
           {"interrupted_fraction", noise.interrupted_fraction},
           {"reading_cost_us", noise.reading_cost_s * 1e6}}},
         {"solver", options.solver},
+        {"coarse_correction", options.distributed.dgs.coarse_correction},
         {"robots", options.partitioner.scenario.robots},
         {"seeds",
          {options.partitioner.scenario.seed,
@@ -411,10 +412,11 @@ int RunBenchSolver(BenchSolverOptions options) {
     return kExitOk;
   }
   fmt::print(
-      "Table {}: {} per solve, a solve every {} keyframes{}, {} robots, {}\nMachine: {} "
+      "Table {}: {}{} per solve, a solve every {} keyframes{}, {} robots, {}\nMachine: {} "
       "(robots' CPU time; time = the critical path)\nClock: {}\n\n{}",
       options.solver == "asapp" ? "III" : "II",
       options.solver,
+      options.distributed.dgs.coarse_correction ? " (DGS with the coarse correction)" : "",
       options.solve_every,
       options.max_solves > 0
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)

@@ -141,6 +141,11 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
       BalancedStage("dgs", "work", "Table II on work-balanced partitions", kWorkBalance, options),
       BalancedStage(
           "dgs", "factor", "Table II on factor-balanced partitions", kFactorBalance, options),
+      BalancedStage("dgs",
+                    "coarse",
+                    "Table II with DGS's coarse correction",
+                    {"--coarse-correction"},
+                    options),
       BalancedStage(
           "asapp", "work", "Table III on work-balanced partitions", kWorkBalance, options),
   };

@@ -68,6 +68,13 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "predicted DGS work (the flops of each part's AMD factor plus 19 per unit of work): "
         "`--factor-tolerance 0.03` (`partition.md`: the parts' pose counts then differ on "
         "purpose, and the cut grows)."}},
+      {"dgs_coarse",
+       {"DGS with the coarse correction",
+        "Table II's protocol on the default partitions, DGS with `--coarse-correction`: before "
+        "every rotation sweep after the first, each block's relaxed rotations move by the right "
+        "factor that lowers the stage's cost most, one D×D factor per block, which every robot "
+        "solves for (`solvers.md`). Not the paper's DGS; its row entries and right-hand sides "
+        "are in *comm*, as D² doubles to every other robot."}},
       {"asapp",
        {"ASAPP (Table III)",
         "The same protocol on one scenario (seed 1), fewer solves per run, each a budget of "

@@ -400,6 +400,27 @@ TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
   }
 }
 
+TEST_F(CliTest, TheCoarseCorrectionIsAnOption) {
+  // The same solution in fewer rotation sweeps, and its values in the traffic.
+  const std::string graph = (dir_ / "tube.g2o").string();
+  ASSERT_EQ(Run("generate torus --rings 12 --poses-per-ring 16 -o " + graph).exit_code, 0);
+  const std::string solve =
+      "solve " + graph + " --solver dgs --robots 8 --rotation-threshold 1e-6 --no-reference --json";
+  const CliRun plain = Run(solve);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CliRun coarse = Run(solve + " --coarse-correction");
+  ASSERT_EQ(coarse.exit_code, 0) << coarse.err;
+  const auto p = nlohmann::json::parse(plain.out);
+  const auto c = nlohmann::json::parse(coarse.out);
+  EXPECT_LT(c["rotation_iterations"].get<int>(), p["rotation_iterations"].get<int>());
+  EXPECT_NEAR(c["final_cost"].get<double>(),
+              p["final_cost"].get<double>(),
+              1e-3 * p["final_cost"].get<double>());
+  const double per_sweep_plain = p["comm_bytes"].get<double>() / p["iterations"].get<double>();
+  const double per_sweep_coarse = c["comm_bytes"].get<double>() / c["iterations"].get<double>();
+  EXPECT_GT(per_sweep_coarse, per_sweep_plain);
+}
+
 TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   const CliRun dgs = Run("bench dgs --grid-side 6 --max-solves 3 --seeds 2 --json --csv " +
                          (dir_ / "t2.csv").string() + " --data-dir " + dir_.string());
@@ -541,6 +562,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## ASAPP (Table III)",
                               "## DGS on work-balanced partitions",
                               "## DGS on factor-balanced partitions",
+                              "## DGS with the coarse correction",
                               "## ASAPP on work-balanced partitions",
                               "## The network-split experiment",
                               "## Pictures"})
@@ -560,9 +582,9 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
   const auto dgs_time = std::filesystem::last_write_time(out / "results/dgs.csv");
   const CliRun again = Run(command + " --grid-side 4");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(Occurrences(again.err, "done earlier"), 13u) << again.err;
+  EXPECT_EQ(Occurrences(again.err, "done earlier"), 14u) << again.err;
   EXPECT_EQ(std::filesystem::last_write_time(out / "results/dgs.csv"), dgs_time);
-  // Another Grid: the six benchmarks with the Grid run again, the rest is kept.
+  // Another Grid: the benchmarks that include the Grid run again, the rest is kept.
   const CliRun changed = Run(command + " --grid-side 5");
   ASSERT_EQ(changed.exit_code, 0) << changed.err;
   EXPECT_EQ(Occurrences(changed.err, "done earlier"), 6u) << changed.err;
