@@ -248,31 +248,12 @@ class DgsRun {
   // same system and moves its own blocks (and its copies of its neighbours', by the same
   // factors). The identical solves are timed once and charged to every robot.
   void CoarseCorrection(bool first) {
-    const std::size_t recipients = robots_with_poses_ > 0 ? robots_with_poses_ - 1 : 0;
-    const std::size_t entry_bytes =
-        kBytesPerCoarseValue * detail::CoarseRotationTerms<D>::ValuesPerEntry() * recipients;
-    if (first) {
-      coarse_terms_.clear();
-      for (const RobotProblem& block : blocks_) {
-        coarse_terms_.emplace_back(
-            graph_, block, coarse_terms_.size(), index_.block_of, anchors_, options_.weighting);
-      }
-      coarse_system_.emplace(blocks_.size());
-      std::vector<detail::CoarseRow<D>> rows(blocks_.size());
-      Round([&](detail::DgsRobot<D>& robot) {
-        rows[robot.block()] = coarse_terms_[robot.block()].BeginStage(rotations_);
-      });
-      for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
-        coarse_system_->AddRow(b, rows[b]);
-        bytes_ += entry_bytes * rows[b].size();
-      }
-      ChargeEveryRobot([&] { coarse_system_->Factor(); });
-    }
+    if (first) BeginCoarseSystem();
     std::vector<detail::CoarseBlock<D>> rhs(blocks_.size());
     Round([&](detail::DgsRobot<D>& robot) {
       rhs[robot.block()] = coarse_terms_[robot.block()].RightHandSide(rotations_);
     });
-    bytes_ += entry_bytes * blocks_.size();
+    bytes_ += CoarseEntryBytes() * blocks_.size();
     std::vector<detail::CoarseBlock<D>> factors;
     const double solve_s = TimeOnce([&] { factors = coarse_system_->Solve(rhs); });
     timer_.BeginRound();
@@ -287,6 +268,32 @@ class DgsRun {
       timer_.Record(robot.robot(), watch.ElapsedSeconds() + solve_share);
     }
     timer_.EndRound();
+  }
+
+  // Every block's row of the coarse matrix, sent to every robot, and the factorization each
+  // robot makes of the same matrix.
+  void BeginCoarseSystem() {
+    coarse_terms_.clear();
+    for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
+      coarse_terms_.emplace_back(
+          graph_, blocks_[b], b, index_.block_of, anchors_, options_.weighting);
+    }
+    coarse_system_.emplace(blocks_.size());
+    std::vector<detail::CoarseRow<D>> rows(blocks_.size());
+    Round([&](detail::DgsRobot<D>& robot) {
+      rows[robot.block()] = coarse_terms_[robot.block()].BeginStage(rotations_);
+    });
+    for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
+      coarse_system_->AddRow(b, rows[b]);
+      bytes_ += CoarseEntryBytes() * rows[b].size();
+    }
+    ChargeEveryRobot([&] { coarse_system_->Factor(); });
+  }
+
+  // One D×D entry of the coarse system, sent to every other robot.
+  [[nodiscard]] std::size_t CoarseEntryBytes() const {
+    const std::size_t recipients = robots_with_poses_ > 0 ? robots_with_poses_ - 1 : 0;
+    return kBytesPerCoarseValue * detail::CoarseRotationTerms<D>::ValuesPerEntry() * recipients;
   }
 
   // The CPU time of `work`, done once.
