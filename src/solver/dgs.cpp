@@ -255,19 +255,11 @@ class DgsRun {
     });
     bytes_ += CoarseEntryBytes() * blocks_.size();
     std::vector<detail::CoarseBlock<D>> factors;
-    const double solve_s = TimeOnce([&] { factors = coarse_system_->Solve(rhs); });
-    timer_.BeginRound();
-    std::vector<bool> charged(num_robots_, false);
-    for (std::size_t k : turns_) {
-      detail::DgsRobot<D>& robot = robots_[k];
-      const ThreadCpuStopwatch watch;
+    ChargeEveryRobot([&] { factors = coarse_system_->Solve(rhs); });
+    Round([&](detail::DgsRobot<D>& robot) {
       coarse_terms_[robot.block()].Apply(factors[robot.block()], rotations_);
       robot.ReadRotations(rotations_);
-      const double solve_share = charged[robot.robot()] ? 0.0 : solve_s;
-      charged[robot.robot()] = true;
-      timer_.Record(robot.robot(), watch.ElapsedSeconds() + solve_share);
-    }
-    timer_.EndRound();
+    });
   }
 
   // Every block's row of the coarse matrix, sent to every robot, and the factorization each
@@ -296,18 +288,12 @@ class DgsRun {
     return kBytesPerCoarseValue * detail::CoarseRotationTerms<D>::ValuesPerEntry() * recipients;
   }
 
-  // The CPU time of `work`, done once.
-  template <typename Work>
-  static double TimeOnce(Work work) {
-    const ThreadCpuStopwatch watch;
-    work();
-    return watch.ElapsedSeconds();
-  }
-
   // `work`, which every robot would do alike, done once and charged to every robot in a round.
   template <typename Work>
   void ChargeEveryRobot(Work work) {
-    const double seconds = TimeOnce(work);
+    const ThreadCpuStopwatch watch;
+    work();
+    const double seconds = watch.ElapsedSeconds();
     timer_.BeginRound();
     std::vector<bool> charged(num_robots_, false);
     for (const auto& robot : robots_) {
