@@ -23,7 +23,7 @@ bdpgo_add_test(partition_test
           partition/incremental_partitioner_test.cpp partition/repartitioner_test.cpp
   DEPS bdpgo::partition)
 bdpgo_add_test(solver_test
-  SOURCES solver/central_test.cpp solver/asapp_test.cpp solver/coarse_rotation_test.cpp solver/chordal_initialization_test.cpp solver/dgs_test.cpp
+  SOURCES solver/central_test.cpp solver/asapp_test.cpp solver/coarse_correction_test.cpp solver/chordal_initialization_test.cpp solver/dgs_test.cpp
           solver/fill_reducing_ordering_test.cpp solver/local_linear_algebra_test.cpp
           solver/reference_optima_test.cpp
           solver/trajectory_error_test.cpp

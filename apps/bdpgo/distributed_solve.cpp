@@ -98,8 +98,9 @@ void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options) {
 void AddCoarseCorrectionFlag(CLI::App* command, DistributedOptions* options) {
   command->add_flag("--coarse-correction",
                     options->dgs.coarse_correction,
-                    "DGS: before each rotation sweep, move every block's rotations by the factor "
-                    "that lowers the stage's cost most (a coarse correction; not the paper's DGS)");
+                    "DGS: before each sweep, move every block's rotations (stage 1) or "
+                    "translations (stage 2) by what lowers the stage's cost most (a coarse "
+                    "correction; not the paper's DGS)");
 }
 
 template <int D>

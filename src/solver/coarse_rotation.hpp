@@ -13,41 +13,31 @@
 // Each block computes its row of the coarse matrix once per stage and its right-hand side before
 // every correction, from its own edges and the copies it holds (its internal and separator
 // edges: a separator's two ends are added by the two blocks that own them); every robot solves
-// the same small system (D·blocks unknowns) and applies its blocks' factors.
+// the same small system (solver/coarse_system.hpp) and applies its blocks' factors.
 #pragma once
 
 #include <cstdint>
 #include <span>
-#include <utility>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include <bdpgo/core/costs.hpp>
 #include <bdpgo/core/pose_graph.hpp>
 #include <bdpgo/solver/robot_problem.hpp>
 
+#include "solver/coarse_system.hpp"
+
 namespace bdpgo::solver::detail {
 
 template <int D>
-using CoarseBlock = Eigen::Matrix<double, D, D>;
-
-// One block's row of the coarse matrix: (block, D×D entry) pairs, its own block included.
-template <int D>
-using CoarseRow = std::vector<std::pair<std::uint32_t, CoarseBlock<D>>>;
+using CoarseBlock = CoarseEntry<D>;
 
 // The coarse terms of one block, over the stage's shared values X (every vertex's current relaxed
 // rotation, transposed: own, anchors and the copies of the neighbours').
 template <int D>
 class CoarseRotationTerms {
  public:
-  // `block` is `problem`'s id in `block_of`. The arguments must outlive the terms.
-  CoarseRotationTerms(const PoseGraph<D>& graph,
-                      const RobotProblem& problem,
-                      std::uint32_t block,
-                      std::span<const std::uint32_t> block_of,
-                      const std::vector<bool>& anchors,
-                      ChordalWeighting weighting);
+  using Move = CoarseBlock<D>;  // a block's right factor E_b
+  explicit CoarseRotationTerms(const CoarseBlockContext<D>& context) : context_(context) {}
 
   // Takes the basis P_v = X_v from `shared` and returns this block's row of the coarse matrix.
   CoarseRow<D> BeginStage(std::span<const CoarseBlock<D>> shared);
@@ -55,8 +45,9 @@ class CoarseRotationTerms {
   [[nodiscard]] CoarseBlock<D> RightHandSide(std::span<const CoarseBlock<D>> shared) const;
   // X_v += P_v·factor for the block's free poses, written into `shared`.
   void Apply(const CoarseBlock<D>& factor, std::span<CoarseBlock<D>> shared) const;
-  // Values sent for one right-hand side, and for the row (D² each entry).
-  [[nodiscard]] static constexpr std::size_t ValuesPerEntry() { return D * D; }
+  // Values sent for each entry of the row, and for one right-hand side.
+  [[nodiscard]] static constexpr std::size_t ValuesPerRowEntry() { return D * D; }
+  [[nodiscard]] static constexpr std::size_t ValuesPerRightHandSide() { return D * D; }
 
  private:
   // One edge's terms: its residual X_j − R̃ᵀX_i, and the factor −Σ κ·Jᵀ over the block's free
@@ -68,29 +59,9 @@ class CoarseRotationTerms {
     CoarseBlock<D> to_rhs;
   };
 
-  const PoseGraph<D>& graph_;
-  const RobotProblem& problem_;
-  std::uint32_t block_;
-  std::span<const std::uint32_t> block_of_;
-  const std::vector<bool>& anchors_;
-  ChordalWeighting weighting_;
+  CoarseBlockContext<D> context_;
   std::vector<EdgeTerms> edges_;           // internal edges, then separators
   std::vector<CoarseBlock<D>> own_basis_;  // by position in problem_.own
-};
-
-// The coarse system every robot solves: D·blocks unknowns, factored once per stage.
-template <int D>
-class CoarseRotationSystem {
- public:
-  explicit CoarseRotationSystem(std::size_t num_blocks);
-  void AddRow(std::uint32_t block, const CoarseRow<D>& row);
-  void Factor();
-  // Each block's factor E_b for the right-hand sides of all blocks (by block id).
-  [[nodiscard]] std::vector<CoarseBlock<D>> Solve(std::span<const CoarseBlock<D>> rhs) const;
-
- private:
-  Eigen::MatrixXd matrix_;
-  Eigen::LDLT<Eigen::MatrixXd> factor_;
 };
 
 }  // namespace bdpgo::solver::detail

@@ -14,6 +14,7 @@
 #include <bdpgo/solver/round_timer.hpp>
 
 #include "solver/coarse_rotation.hpp"
+#include "solver/coarse_translation.hpp"
 #include "solver/dgs_robot.hpp"
 
 namespace bdpgo::solver {
@@ -234,7 +235,13 @@ class DgsRun {
         converged,
         [&](int sweep) {
           // After the first sweep every block has values of its own to move.
-          if (options_.coarse_correction && sweep >= 1) CoarseCorrection(sweep == 1);
+          if (options_.coarse_correction && sweep >= 1) {
+            CoarseCorrection(sweep == 1,
+                             &rotation_level_,
+                             std::span<const detail::RotationBlock<D>>(rotations_),
+                             rotations_,
+                             [&](detail::DgsRobot<D>& robot) { robot.ReadRotations(rotations_); });
+          }
         },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.RotationStep(updated, rotations_, options_.relaxation);
@@ -242,50 +249,63 @@ class DgsRun {
         [&](const detail::DgsRobot<D>& robot) { robot.PublishRotations(rotations_); });
   }
 
-  // The coarse correction of the rotations (solver/coarse_rotation.hpp). At the stage's first
-  // one every block sends its row of the coarse matrix to every robot, and each factors the
-  // same matrix; then, every time, each block sends its right-hand side, each robot solves the
-  // same system and moves its own blocks (and its copies of its neighbours', by the same
-  // factors). The identical solves are timed once and charged to every robot.
-  void CoarseCorrection(bool first) {
-    if (first) BeginCoarseSystem();
-    std::vector<detail::CoarseBlock<D>> rhs(blocks_.size());
+  // Every block's coarse terms of a stage, and the system they make.
+  template <typename Terms>
+  struct CoarseLevel {
+    std::vector<Terms> terms;  // by block
+    std::optional<detail::CoarseSystem<D>> system;
+  };
+
+  // A stage's coarse correction (solver/coarse_rotation.hpp, solver/coarse_translation.hpp). At
+  // the stage's first one every block sends its row of the coarse matrix, from the terms'
+  // BeginStage(source), to every robot, and each factors the same matrix; then, every time, each
+  // block sends its right-hand side, each robot solves the same system and moves its own blocks'
+  // values in `shared` (and its copies of its neighbours', by the same moves), and `read(robot)`
+  // takes the robot's own values back. The identical solves are timed once and charged to every
+  // robot.
+  template <typename Terms, typename Source, typename Value, typename Read>
+  void CoarseCorrection(
+      bool first, CoarseLevel<Terms>* level, Source source, std::vector<Value>& shared, Read read) {
+    using Move = typename Terms::Move;
+    if (first) BeginCoarseLevel(level, source);
+    std::vector<Move> rhs(blocks_.size());
     Round([&](detail::DgsRobot<D>& robot) {
-      rhs[robot.block()] = coarse_terms_[robot.block()].RightHandSide(rotations_);
+      rhs[robot.block()] = level->terms[robot.block()].RightHandSide(shared);
     });
-    bytes_ += CoarseEntryBytes() * blocks_.size();
-    std::vector<detail::CoarseBlock<D>> factors;
-    ChargeEveryRobot([&] { factors = coarse_system_->Solve(rhs); });
+    bytes_ += CoarseBytes(Terms::ValuesPerRightHandSide()) * blocks_.size();
+    std::vector<Move> moves;
+    ChargeEveryRobot([&] { moves = level->system->template Solve<Move::ColsAtCompileTime>(rhs); });
     Round([&](detail::DgsRobot<D>& robot) {
-      coarse_terms_[robot.block()].Apply(factors[robot.block()], rotations_);
-      robot.ReadRotations(rotations_);
+      level->terms[robot.block()].Apply(moves[robot.block()], shared);
+      read(robot);
     });
   }
 
-  // Every block's row of the coarse matrix, sent to every robot, and the factorization each
+  // Every block's row of a stage's coarse matrix, sent to every robot, and the factorization each
   // robot makes of the same matrix.
-  void BeginCoarseSystem() {
-    coarse_terms_.clear();
+  template <typename Terms, typename Source>
+  void BeginCoarseLevel(CoarseLevel<Terms>* level, Source source) {
+    level->terms.clear();
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
-      coarse_terms_.emplace_back(
-          graph_, blocks_[b], b, index_.block_of, anchors_, options_.weighting);
+      level->terms.emplace_back(detail::CoarseBlockContext<D>{
+          graph_, blocks_[b], b, index_.block_of, anchors_, options_.weighting});
     }
-    coarse_system_.emplace(blocks_.size());
+    level->system.emplace(blocks_.size());
     std::vector<detail::CoarseRow<D>> rows(blocks_.size());
     Round([&](detail::DgsRobot<D>& robot) {
-      rows[robot.block()] = coarse_terms_[robot.block()].BeginStage(rotations_);
+      rows[robot.block()] = level->terms[robot.block()].BeginStage(source);
     });
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
-      coarse_system_->AddRow(b, rows[b]);
-      bytes_ += CoarseEntryBytes() * rows[b].size();
+      level->system->AddRow(b, rows[b]);
+      bytes_ += CoarseBytes(Terms::ValuesPerRowEntry()) * rows[b].size();
     }
-    ChargeEveryRobot([&] { coarse_system_->Factor(); });
+    ChargeEveryRobot([&] { level->system->Factor(); });
   }
 
-  // One D×D entry of the coarse system, sent to every other robot.
-  [[nodiscard]] std::size_t CoarseEntryBytes() const {
+  // `values` doubles of the coarse system, sent to every other robot.
+  [[nodiscard]] std::size_t CoarseBytes(std::size_t values) const {
     const std::size_t recipients = robots_with_poses_ > 0 ? robots_with_poses_ - 1 : 0;
-    return kBytesPerCoarseValue * detail::CoarseRotationTerms<D>::ValuesPerEntry() * recipients;
+    return kBytesPerCoarseValue * values * recipients;
   }
 
   // `work`, which every robot would do alike, done once and charged to every robot in a round.
@@ -319,7 +339,16 @@ class DgsRun {
         options_.pose_threshold,
         iterations,
         converged,
-        [](int) {},
+        [&](int sweep) {
+          if (options_.coarse_correction && sweep >= 1) {
+            CoarseCorrection(
+                sweep == 1,
+                &translation_level_,
+                std::span<const Pose<D>>(poses_),
+                increments_,
+                [&](detail::DgsRobot<D>& robot) { robot.ReadIncrements(increments_); });
+          }
+        },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.PoseStep(updated, increments_, options_.relaxation);
         },
@@ -347,8 +376,9 @@ class DgsRun {
   std::vector<Tangent<D>> increments_;               // stage 2 copies
   std::vector<RotationMatrix<D>> stage1_rotations_;
   std::size_t bytes_ = 0;
-  std::vector<detail::CoarseRotationTerms<D>> coarse_terms_;  // by block, with the option
-  std::optional<detail::CoarseRotationSystem<D>> coarse_system_;
+  // With the coarse correction.
+  CoarseLevel<detail::CoarseRotationTerms<D>> rotation_level_;
+  CoarseLevel<detail::CoarseTranslationTerms<D>> translation_level_;
 };
 
 }  // namespace

@@ -222,6 +222,14 @@ void DgsRobot<D>::Publish(std::span<Block> shared) const {
   }
 }
 
+template <int D>
+template <int Rows, typename Block>
+void DgsRobot<D>::Read(std::span<const Block> shared) {
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) x_.middleRows<Rows>(Rows * slot_[k]) = shared[problem_.own[k]];
+  }
+}
+
 // --- Stage 1 -------------------------------------------------------------------------------------
 
 template <int D>
@@ -288,9 +296,7 @@ void DgsRobot<D>::PublishRotations(std::span<RotationBlock<D>> shared) const {
 
 template <int D>
 void DgsRobot<D>::ReadRotations(std::span<const RotationBlock<D>> shared) {
-  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
-    if (slot_[k] >= 0) x_.middleRows<D>(D * slot_[k]) = shared[problem_.own[k]];
-  }
+  Read<D>(shared);
 }
 
 template <int D>
@@ -362,6 +368,11 @@ Result<double> DgsRobot<D>::PoseStep(const std::vector<bool>& updated,
 template <int D>
 void DgsRobot<D>::PublishIncrements(std::span<Tangent<D>> shared) const {
   Publish<kTangentDim<D>>(shared);
+}
+
+template <int D>
+void DgsRobot<D>::ReadIncrements(std::span<const Tangent<D>> shared) {
+  Read<kTangentDim<D>>(shared);
 }
 
 template <int D>

@@ -86,6 +86,8 @@ class DgsRobot {
                           std::span<const Tangent<D>> shared,
                           double relaxation);
   void PublishIncrements(std::span<Tangent<D>> shared) const;
+  // Takes the own increments from `shared`, where the coarse correction moved them.
+  void ReadIncrements(std::span<const Tangent<D>> shared);
   // The own poses of `linearization` moved by their increments, written into `poses`.
   void Retract(std::span<const Pose<D>> linearization, std::span<Pose<D>> poses) const;
 
@@ -124,6 +126,9 @@ class DgsRobot {
   // Writes the own unknowns (blocks of `Rows` rows) into the shared copies.
   template <int Rows, typename Block>
   void Publish(std::span<Block> shared) const;
+  // Reads the own unknowns back from the shared copies.
+  template <int Rows, typename Block>
+  void Read(std::span<const Block> shared);
   // The edge's terms of the normal equations at the linearization point, with its weights.
   ChordalNormalTerms<D> Linearize(const Edge<D>& edge,
                                   std::span<const Pose<D>> linearization) const;

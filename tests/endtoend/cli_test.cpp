@@ -401,7 +401,8 @@ TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
 }
 
 TEST_F(CliTest, TheCoarseCorrectionIsAnOption) {
-  // The same solution in fewer rotation sweeps, and its values in the traffic.
+  // Fewer rotation sweeps, a final cost no higher (the corrected pose stage stops at its own
+  // threshold), and the correction's values in the traffic.
   const std::string graph = (dir_ / "tube.g2o").string();
   ASSERT_EQ(Run("generate torus --rings 12 --poses-per-ring 16 -o " + graph).exit_code, 0);
   const std::string solve =
@@ -413,9 +414,7 @@ TEST_F(CliTest, TheCoarseCorrectionIsAnOption) {
   const auto p = nlohmann::json::parse(plain.out);
   const auto c = nlohmann::json::parse(coarse.out);
   EXPECT_LT(c["rotation_iterations"].get<int>(), p["rotation_iterations"].get<int>());
-  EXPECT_NEAR(c["final_cost"].get<double>(),
-              p["final_cost"].get<double>(),
-              1e-3 * p["final_cost"].get<double>());
+  EXPECT_LT(c["final_cost"].get<double>(), (1 + 1e-3) * p["final_cost"].get<double>());
   const double per_sweep_plain = p["comm_bytes"].get<double>() / p["iterations"].get<double>();
   const double per_sweep_coarse = c["comm_bytes"].get<double>() / c["iterations"].get<double>();
   EXPECT_GT(per_sweep_coarse, per_sweep_plain);

@@ -207,7 +207,39 @@ TEST(DgsTest, CoarseCorrectionCrossesTheSwarmInFewerRotationSweeps) {
             plain.summary.distributed.rotation_iterations)
       << "plain " << plain.summary.distributed.rotation_iterations << ", coarse "
       << coarse.summary.distributed.rotation_iterations;
-  EXPECT_NEAR(coarse.summary.final.dgs, plain.summary.final.dgs, 1e-3 * plain.summary.final.dgs);
+  // The same rotations; the pose stage, corrected too, stops at a threshold of its own.
+  ASSERT_EQ(coarse.stage1_rotations.size(), plain.stage1_rotations.size());
+  for (VertexIndex v = 0; v < graph.num_vertices(); ++v)
+    EXPECT_LT((coarse.stage1_rotations[v] - plain.stage1_rotations[v]).norm(), 1e-4) << v;
+  EXPECT_LT(coarse.summary.final.dgs, (1 + 1e-3) * plain.summary.final.dgs);
+}
+
+TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerPoseSweeps) {
+  // Information weights on measurements whose rotations are nearly exact make the rotations
+  // stiff: the pose stage's slow error is then the blocks' translations shifted against each
+  // other, which the correction of stage 2 removes.
+  io::Grid3dOptions grid;
+  grid.side = 6;
+  grid.noise = {0.05, 1e-4};
+  const PoseGraph<3> graph = testing::ValueOrDie(io::GenerateGrid3d(grid)).noisy;
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
+  DgsOptions options;
+  options.rotation_threshold = 1e-6;
+  options.pose_threshold = 1e-6;
+  options.max_iterations = 1000;
+  options.weighting = ChordalWeighting::kSeSync;
+  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  options.coarse_correction = true;
+  const DgsResult<3> coarse = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  EXPECT_EQ(plain.summary.termination, TerminationType::kConverged);
+  EXPECT_EQ(coarse.summary.termination, TerminationType::kConverged);
+  EXPECT_LT(2 * coarse.summary.distributed.pose_iterations,
+            plain.summary.distributed.pose_iterations)
+      << "plain " << plain.summary.distributed.pose_iterations << ", coarse "
+      << coarse.summary.distributed.pose_iterations;
+  EXPECT_NEAR(coarse.summary.final.chordal,
+              plain.summary.final.chordal,
+              1e-4 * plain.summary.final.chordal);
 }
 
 TEST(DgsTest, ReportsTheDistributedStatistics) {
@@ -256,16 +288,19 @@ TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
       testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
   const int sweeps = r.summary.iterations;
   EXPECT_EQ(r.summary.distributed.comm_bytes, static_cast<std::size_t>(32 * 2 * (sweeps + 1)));
-  // The coarse correction sends each block's row once (two 3×3 entries: its own and its
-  // neighbour's) and its right-hand side (one) before every rotation sweep after the first, as
-  // doubles, to the other robot.
+  // The coarse correction sends each block's row once per stage (two entries: its own and its
+  // neighbour's) and its right-hand side before every sweep after the stage's first, as doubles,
+  // to the other robot: in stage 1 each a 3×3 factor (72 B), in stage 2 a row entry is a weight
+  // (8 B) and a right-hand side a translation (24 B).
   options.coarse_correction = true;
   const DgsResult<3> c =
       testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
-  const int corrections = c.summary.distributed.rotation_iterations - 1;
+  const int rotation_corrections = c.summary.distributed.rotation_iterations - 1;
+  const int pose_corrections = c.summary.distributed.pose_iterations - 1;
   EXPECT_EQ(c.summary.distributed.comm_bytes,
             static_cast<std::size_t>(32 * 2 * (c.summary.iterations + 1) + 72 * 2 * 2 +
-                                     72 * 2 * corrections));
+                                     72 * 2 * rotation_corrections + 8 * 2 * 2 +
+                                     24 * 2 * pose_corrections));
 }
 
 // A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,

@@ -45,10 +45,12 @@ struct DgsOptions {
   // component tied to nothing in a first sweep (a singular system, reported as an error) and
   // converge slowly where a component hangs on a robot later in the order.
   bool robot_blocks = false;
-  // Before every rotation sweep after the first, move each block's relaxed rotations by the
-  // right factor that lowers the stage's cost most (a coarse correction over the blocks, solved
-  // by every robot: solver/coarse_rotation.hpp). Not the paper's DGS; the same solution in fewer
-  // sweeps where the parts cut the robots' trajectories. Costs D² values per block and sweep.
+  // Before every sweep after a stage's first, move each block by the few unknowns of its own
+  // that lower the stage's cost most (a coarse correction over the blocks, solved by every
+  // robot): its relaxed rotations by a right factor in stage 1 (solver/coarse_rotation.hpp), its
+  // increments by a translation in stage 2 (solver/coarse_translation.hpp). Not the paper's DGS;
+  // the same solution in fewer sweeps where the parts cut the robots' trajectories. Costs D²
+  // values per block and sweep in stage 1, D in stage 2.
   bool coarse_correction = false;
   // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
   ChordalWeighting weighting = ChordalWeighting::kUnit;
