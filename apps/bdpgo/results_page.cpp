@@ -71,10 +71,11 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
       {"dgs_coarse",
        {"DGS with the coarse correction",
         "Table II's protocol on the default partitions, DGS with `--coarse-correction`: before "
-        "every rotation sweep after the first, each block's relaxed rotations move by the right "
-        "factor that lowers the stage's cost most, one D×D factor per block, which every robot "
-        "solves for (`solvers.md`). Not the paper's DGS; its row entries and right-hand sides "
-        "are in *comm*, as D² doubles to every other robot."}},
+        "every sweep after a stage's first, each block moves by what lowers the stage's cost "
+        "most, from a small system every robot solves: its relaxed rotations by a D×D right "
+        "factor (stage 1), its translations by a shift (stage 2) (`solvers.md`). Not the "
+        "paper's DGS; its row entries and right-hand sides are in *comm*, as doubles to every "
+        "other robot."}},
       {"asapp",
        {"ASAPP (Table III)",
         "The same protocol on one scenario (seed 1), fewer solves per run, each a budget of "
