@@ -3,9 +3,9 @@
 namespace bdpgo::solver::detail {
 
 template <int D>
-CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseBlock<D>> shared) {
+CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseEntry<D>> shared) {
   const auto basis = [&](VertexIndex v) {
-    return context_.anchors[v] ? CoarseBlock<D>::Zero().eval() : shared[v];
+    return context_.anchors[v] ? CoarseEntry<D>::Zero().eval() : shared[v];
   };
   own_basis_.clear();
   for (VertexIndex v : context_.problem.own) own_basis_.push_back(basis(v));
@@ -17,8 +17,8 @@ CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseBlock<D>> 
       const Edge<D>& edge = context_.graph.edge(e);
       const double kappa = EdgeWeight(edge, context_.weighting).kappa;
       EdgeTerms terms{edge.from, edge.to, edge.measurement.rotation().transpose(), {}};
-      const CoarseBlock<D> jacobian_i = -terms.rotation_t * basis(edge.from);
-      const CoarseBlock<D> jacobian_j = basis(edge.to);
+      const CoarseEntry<D> jacobian_i = -terms.rotation_t * basis(edge.from);
+      const CoarseEntry<D> jacobian_j = basis(edge.to);
       terms.to_rhs = AddEdgeToRow<D>(
           context_.block, PlaceEdge<D>(context_, edge, jacobian_i, jacobian_j, kappa), &row);
       edges_.push_back(terms);
@@ -28,18 +28,18 @@ CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseBlock<D>> 
 }
 
 template <int D>
-CoarseBlock<D> CoarseRotationTerms<D>::RightHandSide(std::span<const CoarseBlock<D>> shared) const {
-  CoarseBlock<D> rhs = CoarseBlock<D>::Zero();
+CoarseEntry<D> CoarseRotationTerms<D>::RightHandSide(std::span<const CoarseEntry<D>> shared) const {
+  CoarseEntry<D> rhs = CoarseEntry<D>::Zero();
   for (const EdgeTerms& edge : edges_) {
-    const CoarseBlock<D> residual = shared[edge.to] - edge.rotation_t * shared[edge.from];
+    const CoarseEntry<D> residual = shared[edge.to] - edge.rotation_t * shared[edge.from];
     rhs.noalias() += edge.to_rhs * residual;
   }
   return rhs;
 }
 
 template <int D>
-void CoarseRotationTerms<D>::Apply(const CoarseBlock<D>& factor,
-                                   std::span<CoarseBlock<D>> shared) const {
+void CoarseRotationTerms<D>::Apply(const CoarseEntry<D>& factor,
+                                   std::span<CoarseEntry<D>> shared) const {
   for (std::size_t k = 0; k < context_.problem.own.size(); ++k) {
     const VertexIndex v = context_.problem.own[k];
     if (!context_.anchors[v]) shared[v] += own_basis_[k] * factor;

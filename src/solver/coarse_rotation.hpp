@@ -28,23 +28,20 @@
 
 namespace bdpgo::solver::detail {
 
-template <int D>
-using CoarseBlock = CoarseEntry<D>;
-
 // The coarse terms of one block, over the stage's shared values X (every vertex's current relaxed
 // rotation, transposed: own, anchors and the copies of the neighbours').
 template <int D>
 class CoarseRotationTerms {
  public:
-  using Move = CoarseBlock<D>;  // a block's right factor E_b
+  using Move = CoarseEntry<D>;  // a block's right factor E_b
   explicit CoarseRotationTerms(const CoarseBlockContext<D>& context) : context_(context) {}
 
   // Takes the basis P_v = X_v from `shared` and returns this block's row of the coarse matrix.
-  CoarseRow<D> BeginStage(std::span<const CoarseBlock<D>> shared);
+  CoarseRow<D> BeginStage(std::span<const CoarseEntry<D>> shared);
   // −Σ_v P_vᵀ·∇_v of the stage's cost at `shared`, over this block's poses and edge ends.
-  [[nodiscard]] CoarseBlock<D> RightHandSide(std::span<const CoarseBlock<D>> shared) const;
+  [[nodiscard]] CoarseEntry<D> RightHandSide(std::span<const CoarseEntry<D>> shared) const;
   // X_v += P_v·factor for the block's free poses, written into `shared`.
-  void Apply(const CoarseBlock<D>& factor, std::span<CoarseBlock<D>> shared) const;
+  void Apply(const CoarseEntry<D>& factor, std::span<CoarseEntry<D>> shared) const;
   // Values sent for each entry of the row, and for one right-hand side.
   [[nodiscard]] static constexpr std::size_t ValuesPerRowEntry() { return D * D; }
   [[nodiscard]] static constexpr std::size_t ValuesPerRightHandSide() { return D * D; }
@@ -55,13 +52,13 @@ class CoarseRotationTerms {
   struct EdgeTerms {
     VertexIndex from = 0;
     VertexIndex to = 0;
-    CoarseBlock<D> rotation_t;  // R̃ᵀ
-    CoarseBlock<D> to_rhs;
+    CoarseEntry<D> rotation_t;  // R̃ᵀ
+    CoarseEntry<D> to_rhs;
   };
 
   CoarseBlockContext<D> context_;
   std::vector<EdgeTerms> edges_;           // internal edges, then separators
-  std::vector<CoarseBlock<D>> own_basis_;  // by position in problem_.own
+  std::vector<CoarseEntry<D>> own_basis_;  // by position in problem_.own
 };
 
 }  // namespace bdpgo::solver::detail

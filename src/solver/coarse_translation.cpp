@@ -48,8 +48,7 @@ Vector<D> CoarseTranslationTerms<D>::RightHandSide(std::span<const Tangent<D>> s
 }
 
 template <int D>
-void CoarseTranslationTerms<D>::Apply(const Vector<D>& shift,
-                                      std::span<Tangent<D>> shared) const {
+void CoarseTranslationTerms<D>::Apply(const Vector<D>& shift, std::span<Tangent<D>> shared) const {
   for (VertexIndex v : context_.problem.own) {
     if (!context_.anchors[v]) shared[v].template head<D>() += shift;
   }

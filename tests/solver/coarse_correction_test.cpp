@@ -13,7 +13,7 @@
 namespace bdpgo::solver::detail {
 namespace {
 
-using Block3 = CoarseBlock<3>;
+using Block3 = CoarseEntry<3>;
 
 // The rotation stage's cost Σ ‖X_j − R̃ᵀX_i‖² (unit weights).
 double StageCost(const PoseGraph<3>& graph, const std::vector<Block3>& x) {
