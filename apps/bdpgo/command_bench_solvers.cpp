@@ -352,6 +352,15 @@ Status RunDataset(const BenchmarkDataset& dataset,
   return Status::Ok();
 }
 
+// The variants of DGS beyond the paper's that the run uses, for the table's title.
+std::string DescribeDgsVariants(const solver::DgsOptions& dgs) {
+  std::vector<std::string> variants;
+  if (dgs.coarse_correction) variants.emplace_back("the coarse correction");
+  if (dgs.translation_stage) variants.emplace_back("the translation stage");
+  if (variants.empty()) return "";
+  return fmt::format(" (DGS with {})", fmt::join(variants, " and "));
+}
+
 std::string DescribeSeeds(const BenchSolverOptions& options) {
   const std::uint64_t first = options.partitioner.scenario.seed;
   if (options.seeds == 1) return fmt::format("seed {}", first);
@@ -401,6 +410,7 @@ int RunBenchSolver(BenchSolverOptions options) {
           {"reading_cost_us", noise.reading_cost_s * 1e6}}},
         {"solver", options.solver},
         {"coarse_correction", options.distributed.dgs.coarse_correction},
+        {"translation_stage", options.distributed.dgs.translation_stage},
         {"robots", options.partitioner.scenario.robots},
         {"seeds",
          {options.partitioner.scenario.seed,
@@ -416,7 +426,7 @@ int RunBenchSolver(BenchSolverOptions options) {
       "(robots' CPU time; time = the critical path)\nClock: {}\n\n{}",
       options.solver == "asapp" ? "III" : "II",
       options.solver,
-      options.distributed.dgs.coarse_correction ? " (DGS with the coarse correction)" : "",
+      DescribeDgsVariants(options.distributed.dgs),
       options.solve_every,
       options.max_solves > 0
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
@@ -478,7 +488,7 @@ void AddBenchSolver(CLI::App* bench,
         ->capture_default_str();
   }
   AddConnectPartsFlag(command, &options->distributed);
-  AddCoarseCorrectionFlag(command, &options->distributed);
+  AddDgsVariantFlags(command, &options->distributed);
   command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });

@@ -203,7 +203,7 @@ void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
                     options->no_flagged_initialization,
                     "DGS: use every separator from the first sweep");
   AddConnectPartsFlag(command, &options->distributed);
-  AddCoarseCorrectionFlag(command, &options->distributed);
+  AddDgsVariantFlags(command, &options->distributed);
   command->add_option("--weights", options->weights, "DGS edge weights (the paper's DGS: unit)")
       ->check(CLI::IsMember({"unit", "information"}))
       ->capture_default_str();

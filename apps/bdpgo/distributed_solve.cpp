@@ -95,12 +95,16 @@ void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options) {
                     "DGS does (bdpgo's needs none)");
 }
 
-void AddCoarseCorrectionFlag(CLI::App* command, DistributedOptions* options) {
+void AddDgsVariantFlags(CLI::App* command, DistributedOptions* options) {
   command->add_flag("--coarse-correction",
                     options->dgs.coarse_correction,
                     "DGS: before each sweep, move every block's rotations (stage 1) or "
                     "translations (stage 2) by what lowers the stage's cost most (a coarse "
                     "correction; not the paper's DGS)");
+  command->add_flag("--translation-stage",
+                    options->dgs.translation_stage,
+                    "DGS: solve for the translations between the two stages and start stage 2 "
+                    "from them with every separator (one factorization; not the paper's DGS)");
 }
 
 template <int D>
@@ -128,6 +132,7 @@ nlohmann::json DistributedJson(const solver::Summary& summary,
       {"utilization", d.Utilization()},
       {"iterations", summary.iterations},
       {"rotation_iterations", d.rotation_iterations},
+      {"translation_iterations", d.translation_iterations},
       {"pose_iterations", d.pose_iterations},
       {"robot_time_ms", robot_time_ms},
       {"robot_iterations", d.robot_iterations},

@@ -54,8 +54,9 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
 
 // --connect-parts, DistributedOptions::connect_parts.
 void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options);
-// --coarse-correction: DgsOptions::coarse_correction.
-void AddCoarseCorrectionFlag(CLI::App* command, DistributedOptions* options);
+// --coarse-correction and --translation-stage: DgsOptions::coarse_correction and
+// DgsOptions::translation_stage, the variants of DGS beyond the paper's.
+void AddDgsVariantFlags(CLI::App* command, DistributedOptions* options);
 
 template <int D>
 Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph);

@@ -174,6 +174,7 @@ Result<std::vector<Pose<D>>> StartingPoses(const PoseGraph<D>& graph,
   summary->initialization = "dgs";
   summary->initialization_time_s = dgs->summary.time_s;
   summary->distributed.rotation_iterations = dgs->summary.distributed.rotation_iterations;
+  summary->distributed.translation_iterations = dgs->summary.distributed.translation_iterations;
   summary->distributed.pose_iterations = dgs->summary.distributed.pose_iterations;
   return std::move(dgs->poses);
 }
@@ -265,9 +266,11 @@ Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
   });
   std::vector<detail::Variable<D>> values = start_values;
   const int dgs_rotation = summary.distributed.rotation_iterations;
+  const int dgs_translation = summary.distributed.translation_iterations;
   const int dgs_pose = summary.distributed.pose_iterations;
   run.Collect(&values, &summary.distributed);
   summary.distributed.rotation_iterations = dgs_rotation;
+  summary.distributed.translation_iterations = dgs_translation;
   summary.distributed.pose_iterations = dgs_pose;
   result.poses = rounded(values);
   summary.final = EvaluateCosts<D>(graph, result.poses);

@@ -131,6 +131,8 @@ class DgsRun {
     bool poses_converged = false;
     BDPGO_RETURN_IF_ERROR(RunRotationStage(&statistics->rotation_iterations, &rotations_converged));
     ExchangeProjectedRotations();
+    if (options_.translation_stage)
+      BDPGO_RETURN_IF_ERROR(RunTranslationStage(&statistics->translation_iterations));
     BDPGO_RETURN_IF_ERROR(RunPoseStage(&statistics->pose_iterations, &poses_converged));
     *converged = rotations_converged && poses_converged;
     statistics->robots = robots_with_poses_;
@@ -146,6 +148,7 @@ class DgsRun {
       statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->rotation_iterations +
+                                             statistics->translation_iterations +
                                              statistics->pose_iterations);
     }
     statistics->comm_bytes = bytes_;
@@ -176,12 +179,13 @@ class DgsRun {
   // others.
   template <typename Prepare, typename Step, typename Publish>
   Status Sweeps(double threshold,
+                bool flagged,
                 int* iterations,
                 bool* converged,
                 Prepare prepare,
                 Step step,
                 Publish publish) {
-    std::vector<bool> updated(blocks_.size(), !options_.flagged_initialization);
+    std::vector<bool> updated(blocks_.size(), !flagged);
     const bool gauss_seidel = options_.update == DgsUpdate::kGaussSeidel;
     Status failure = Status::Ok();
     for (int sweep = 0; sweep < options_.max_iterations; ++sweep) {
@@ -231,6 +235,7 @@ class DgsRun {
     Round([&](detail::DgsRobot<D>& robot) { robot.BeginRotationStage(poses_); });
     return Sweeps(
         options_.rotation_threshold,
+        options_.flagged_initialization,
         iterations,
         converged,
         [&](int sweep) {
@@ -332,11 +337,36 @@ class DgsRun {
     for (const auto& robot : robots_) bytes_ += kBytesPerPose * robot.ActiveBorrowed(everyone);
   }
 
+  // The translations at the projected rotations, by the same sweeps; every robot then writes
+  // its own into the estimate and reads its neighbours' (one more exchange).
+  Status RunTranslationStage(int* iterations) {
+    translations_.clear();
+    for (const Pose<D>& pose : poses_) translations_.push_back(pose.translation());
+    Round([&](detail::DgsRobot<D>& robot) { robot.BeginTranslationStage(poses_); });
+    bool converged = false;  // stage 2 goes on from wherever this stage stopped
+    BDPGO_RETURN_IF_ERROR(Sweeps(
+        options_.pose_threshold,
+        options_.flagged_initialization,
+        iterations,
+        &converged,
+        [](int) {},
+        [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
+          return robot.TranslationStep(updated, translations_, options_.relaxation);
+        },
+        [&](const detail::DgsRobot<D>& robot) { robot.PublishTranslations(translations_); }));
+    Round([&](detail::DgsRobot<D>& robot) { robot.WriteTranslations(poses_); });
+    const std::vector<bool> everyone(blocks_.size(), true);
+    for (const auto& robot : robots_) bytes_ += kBytesPerPose * robot.ActiveBorrowed(everyone);
+    return Status::Ok();
+  }
+
   Status RunPoseStage(int* iterations, bool* converged) {
     increments_.assign(graph_.num_vertices(), Tangent<D>::Zero());
     Round([&](detail::DgsRobot<D>& robot) { robot.BeginPoseStage(poses_); });
     BDPGO_RETURN_IF_ERROR(Sweeps(
         options_.pose_threshold,
+        // From the translation stage's translations every separator's copy is a fit one.
+        options_.flagged_initialization && !options_.translation_stage,
         iterations,
         converged,
         [&](int sweep) {
@@ -374,6 +404,7 @@ class DgsRun {
   std::vector<Pose<D>> poses_;  // the estimate: stage 2's linearization point, then the result
   std::vector<detail::RotationBlock<D>> rotations_;  // stage 1 copies, transposed
   std::vector<Tangent<D>> increments_;               // stage 2 copies
+  std::vector<Vector<D>> translations_;              // translation stage copies
   std::vector<RotationMatrix<D>> stage1_rotations_;
   std::size_t bytes_ = 0;
   // With the coarse correction.
@@ -429,13 +460,17 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   result.poses = run.poses();
   result.stage1_rotations = run.stage1_rotations();
   summary.final = EvaluateCosts<D>(graph, result.poses);
-  summary.iterations =
-      summary.distributed.rotation_iterations + summary.distributed.pose_iterations;
+  summary.iterations = summary.distributed.rotation_iterations +
+                       summary.distributed.translation_iterations +
+                       summary.distributed.pose_iterations;
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
   summary.message = fmt::format(
-      "{} rotation and {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process",
+      "{} rotation{} {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process",
       summary.distributed.rotation_iterations,
+      options.translation_stage
+          ? fmt::format(", {} translation and", summary.distributed.translation_iterations)
+          : std::string(" and"),
       summary.distributed.pose_iterations,
       summary.distributed.robots,
       converged ? "both stages met their change thresholds" : "stopped at the sweep limit",

@@ -309,6 +309,68 @@ void DgsRobot<D>::ProjectRotations(std::span<Pose<D>> poses) const {
   }
 }
 
+// --- The translation stage ----------------------------------------------------------------------
+template <int D>
+void DgsRobot<D>::BeginTranslationStage(std::span<const Pose<D>> poses) {
+  const RotationBlock<D> identity = RotationBlock<D>::Identity();
+  ResetMatrices(D);
+  internal_rhs_ = Eigen::MatrixXd::Zero(D * num_unknowns_, 1);
+  for (std::size_t k = 0; k < problem_.internal.size(); ++k) {
+    const Edge<D>& edge = graph_.edge(problem_.internal[k]);
+    const double tau = EdgeWeight(edge, weighting_).tau;
+    const Vector<D> a = poses[edge.from].rotation() * edge.measurement.translation();
+    const int si = slot_[internal_ends_[k].first];
+    const int sj = slot_[internal_ends_[k].second];
+    if (si >= 0) internal_matrix_->Add(si, si, tau * identity);
+    if (sj >= 0) internal_matrix_->Add(sj, sj, tau * identity);
+    if (si >= 0 && sj >= 0) {
+      if (si != sj) internal_matrix_->Add(si, sj, -tau * identity);
+      internal_rhs_.middleRows<D>(D * si) -= tau * a;
+      internal_rhs_.middleRows<D>(D * sj) += tau * a;
+    } else if (si >= 0) {
+      internal_rhs_.middleRows<D>(D * si) += tau * (poses[edge.to].translation() - a);
+    } else if (sj >= 0) {
+      internal_rhs_.middleRows<D>(D * sj) += tau * (poses[edge.from].translation() + a);
+    }
+  }
+  for (Coupling& c : couplings_) {
+    const Edge<D>& edge = graph_.edge(c.edge);
+    const double tau = EdgeWeight(edge, weighting_).tau;
+    const Vector<D> a = poses[edge.from].rotation() * edge.measurement.translation();
+    c.diagonal = tau * identity;
+    c.coupling = tau * identity;
+    c.constant = edge.from == c.own ? Vector<D>(-tau * a) : Vector<D>(tau * a);
+  }
+  x_.resize(D * num_unknowns_, 1);
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) x_.middleRows<D>(D * slot_[k]) = poses[problem_.own[k]].translation();
+  }
+  factorization_.reset();
+}
+
+template <int D>
+Result<double> DgsRobot<D>::TranslationStep(const std::vector<bool>& updated,
+                                            std::span<const Vector<D>> shared,
+                                            double relaxation) {
+  return Step<D>(updated, relaxation, [&](const Coupling& c) -> Vector<D> {
+    return c.constant + c.coupling * shared[c.borrowed];
+  });
+}
+
+template <int D>
+void DgsRobot<D>::PublishTranslations(std::span<Vector<D>> shared) const {
+  Publish<D>(shared);
+}
+
+template <int D>
+void DgsRobot<D>::WriteTranslations(std::span<Pose<D>> poses) const {
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] < 0) continue;
+    const VertexIndex v = problem_.own[k];
+    poses[v] = Pose<D>(poses[v].rotation(), x_.middleRows<D>(D * slot_[k]));
+  }
+}
+
 // --- Stage 2 -------------------------------------------------------------------------------------
 
 template <int D>

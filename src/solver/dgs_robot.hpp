@@ -79,6 +79,17 @@ class DgsRobot {
   // Writes the nearest rotations of the own relaxed estimates into `poses` (translations kept).
   void ProjectRotations(std::span<Pose<D>> poses) const;
 
+  // --- The translation stage (DgsOptions::translation_stage) ---
+  // Unknowns t_v at the rotations of `poses` (the whole graph's), from its translations; the
+  // residual is t_j − t_i − R_i t̃.
+  void BeginTranslationStage(std::span<const Pose<D>> poses);
+  Result<double> TranslationStep(const std::vector<bool>& updated,
+                                 std::span<const Vector<D>> shared,
+                                 double relaxation);
+  void PublishTranslations(std::span<Vector<D>> shared) const;
+  // Writes the own translations into `poses` (rotations kept).
+  void WriteTranslations(std::span<Pose<D>> poses) const;
+
   // --- Stage 2 ---
   // Linearizes every own edge at `linearization`, the poses of the whole graph.
   void BeginPoseStage(std::span<const Pose<D>> linearization);

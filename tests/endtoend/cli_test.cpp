@@ -420,6 +420,21 @@ TEST_F(CliTest, TheCoarseCorrectionIsAnOption) {
   EXPECT_GT(per_sweep_coarse, per_sweep_plain);
 }
 
+TEST_F(CliTest, TheTranslationStageIsAnOption) {
+  // Its sweeps are reported beside the two stages' and counted in the iterations.
+  const std::string graph = (dir_ / "tube.g2o").string();
+  ASSERT_EQ(Run("generate torus --rings 12 --poses-per-ring 16 -o " + graph).exit_code, 0);
+  const CliRun staged =
+      Run("solve " + graph + " --solver dgs --robots 8 --translation-stage --no-reference --json");
+  ASSERT_EQ(staged.exit_code, 0) << staged.err;
+  const auto s = nlohmann::json::parse(staged.out);
+  EXPECT_GT(s["translation_iterations"].get<int>(), 0);
+  EXPECT_EQ(s["iterations"].get<int>(),
+            s["rotation_iterations"].get<int>() + s["translation_iterations"].get<int>() +
+                s["pose_iterations"].get<int>());
+  EXPECT_NE(s["message"].get<std::string>().find("translation"), std::string::npos);
+}
+
 TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   const CliRun dgs = Run("bench dgs --grid-side 6 --max-solves 3 --seeds 2 --json --csv " +
                          (dir_ / "t2.csv").string() + " --data-dir " + dir_.string());

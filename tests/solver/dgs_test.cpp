@@ -161,6 +161,8 @@ TEST(DgsTest, FixedPointIsTheCentralizedTwoStageSolution) {
         options.update = update;
         options.relaxation = relaxation;
         options.coarse_correction = coarse;
+        // The translation stage changes stage 2's start, not its fixed point.
+        options.translation_stage = coarse;
         const DgsResult<3> distributed =
             testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 5), 5, options));
         double largest = 0.0;
@@ -214,20 +216,29 @@ TEST(DgsTest, CoarseCorrectionCrossesTheSwarmInFewerRotationSweeps) {
   EXPECT_LT(coarse.summary.final.dgs, (1 + 1e-3) * plain.summary.final.dgs);
 }
 
-TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerPoseSweeps) {
-  // Information weights on measurements whose rotations are nearly exact make the rotations
-  // stiff: the pose stage's slow error is then the blocks' translations shifted against each
-  // other, which the correction of stage 2 removes.
+// Information weights on measurements whose rotations are nearly exact make the rotations stiff:
+// the pose stage's slow error is then the blocks' translations shifted against each other.
+PoseGraph<3> StiffRotationGrid() {
   io::Grid3dOptions grid;
   grid.side = 6;
   grid.noise = {0.05, 1e-4};
-  const PoseGraph<3> graph = testing::ValueOrDie(io::GenerateGrid3d(grid)).noisy;
-  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
+  return testing::ValueOrDie(io::GenerateGrid3d(grid)).noisy;
+}
+
+DgsOptions StiffRotationOptions() {
   DgsOptions options;
   options.rotation_threshold = 1e-6;
   options.pose_threshold = 1e-6;
   options.max_iterations = 1000;
   options.weighting = ChordalWeighting::kSeSync;
+  return options;
+}
+
+TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerPoseSweeps) {
+  // The correction of stage 2 removes the blocks' shifts.
+  const PoseGraph<3> graph = StiffRotationGrid();
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
+  DgsOptions options = StiffRotationOptions();
   const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
   options.coarse_correction = true;
   const DgsResult<3> coarse = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
@@ -238,6 +249,30 @@ TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerPoseSweeps) {
       << "plain " << plain.summary.distributed.pose_iterations << ", coarse "
       << coarse.summary.distributed.pose_iterations;
   EXPECT_NEAR(coarse.summary.final.chordal,
+              plain.summary.final.chordal,
+              1e-4 * plain.summary.final.chordal);
+}
+
+TEST(DgsTest, TheTranslationStageLeavesStageTwoLittleToDo) {
+  // Stage 2 starts from the translations fitted to the projected rotations, with every separator
+  // active, and converges to the same solution in a fraction of the sweeps: the translations'
+  // slow error (StiffRotationGrid) is the translation stage's now.
+  const PoseGraph<3> graph = StiffRotationGrid();
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
+  DgsOptions options = StiffRotationOptions();
+  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  options.translation_stage = true;
+  const DgsResult<3> staged = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  const DistributedStatistics& p = plain.summary.distributed;
+  const DistributedStatistics& s = staged.summary.distributed;
+  EXPECT_EQ(p.translation_iterations, 0);
+  EXPECT_GE(s.translation_iterations, 2);
+  EXPECT_EQ(s.rotation_iterations, p.rotation_iterations);
+  EXPECT_LT(2 * s.pose_iterations, p.pose_iterations)
+      << "plain " << p.pose_iterations << ", staged " << s.pose_iterations;
+  EXPECT_EQ(staged.summary.iterations,
+            s.rotation_iterations + s.translation_iterations + s.pose_iterations);
+  EXPECT_NEAR(staged.summary.final.chordal,
               plain.summary.final.chordal,
               1e-4 * plain.summary.final.chordal);
 }
@@ -301,6 +336,14 @@ TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
             static_cast<std::size_t>(32 * 2 * (c.summary.iterations + 1) + 72 * 2 * 2 +
                                      72 * 2 * rotation_corrections + 8 * 2 * 2 +
                                      24 * 2 * pose_corrections));
+  // The translation stage reads the borrowed pose in each of its sweeps, and once more after it.
+  options.coarse_correction = false;
+  options.translation_stage = true;
+  const DgsResult<3> t =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
+  EXPECT_GE(t.summary.distributed.translation_iterations, 1);
+  EXPECT_EQ(t.summary.distributed.comm_bytes,
+            static_cast<std::size_t>(32 * 2 * (t.summary.iterations + 2)));
 }
 
 // A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,

@@ -52,6 +52,12 @@ struct DgsOptions {
   // the same solution in fewer sweeps where the parts cut the robots' trajectories. Costs D²
   // values per block and sweep in stage 1, D in stage 2.
   bool coarse_correction = false;
+  // Between the two stages, solve for the translations at the projected rotations (a linear
+  // least-squares problem, by the same block Gauss–Seidel, flagged), and start stage 2 from them
+  // with every separator active, so that every robot factors stage 2's matrix once. Stage 2's
+  // solution does not depend on the translations it starts from (the chordal cost is affine in
+  // them), so the fixed point is the same; the start is closer. Not the paper's DGS.
+  bool translation_stage = false;
   // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
   ChordalWeighting weighting = ChordalWeighting::kUnit;
   [[nodiscard]] Status Validate() const;

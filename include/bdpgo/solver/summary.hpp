@@ -46,6 +46,7 @@ struct DistributedStatistics {
   // compute in parallel would take. ASAPP: the simulated time the run lasted.
   double critical_path_s = 0.0;
   int rotation_iterations = 0;       // DGS sweeps of stage 1
+  int translation_iterations = 0;    // DGS sweeps of the translation stage (an option)
   int pose_iterations = 0;           // DGS sweeps of stage 2
   std::size_t comm_bytes = 0;        // 32 bytes per pose sent, as in the paper's scripts
   std::size_t additional_edges = 0;  // of the connectivity fix the graph went through
