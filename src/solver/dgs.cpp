@@ -147,9 +147,7 @@ class DgsRun {
       statistics->robot_edge_ends.push_back(robot_edge_ends_[r]);
       statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
-      statistics->robot_iterations.push_back(statistics->rotation_iterations +
-                                             statistics->translation_iterations +
-                                             statistics->pose_iterations);
+      statistics->robot_iterations.push_back(statistics->DgsSweeps());
     }
     statistics->comm_bytes = bytes_;
     statistics->additional_edges = additional_edges_;
@@ -333,6 +331,11 @@ class DgsRun {
   void ExchangeProjectedRotations() {
     Round([&](detail::DgsRobot<D>& robot) { robot.ProjectRotations(poses_); });
     for (const Pose<D>& pose : poses_) stage1_rotations_.push_back(pose.rotation());
+    CountExchangeOfEveryBorrowedPose();
+  }
+
+  // The traffic of every robot reading each pose it borrows once.
+  void CountExchangeOfEveryBorrowedPose() {
     const std::vector<bool> everyone(blocks_.size(), true);
     for (const auto& robot : robots_) bytes_ += kBytesPerPose * robot.ActiveBorrowed(everyone);
   }
@@ -355,8 +358,7 @@ class DgsRun {
         },
         [&](const detail::DgsRobot<D>& robot) { robot.PublishTranslations(translations_); }));
     Round([&](detail::DgsRobot<D>& robot) { robot.WriteTranslations(poses_); });
-    const std::vector<bool> everyone(blocks_.size(), true);
-    for (const auto& robot : robots_) bytes_ += kBytesPerPose * robot.ActiveBorrowed(everyone);
+    CountExchangeOfEveryBorrowedPose();
     return Status::Ok();
   }
 
@@ -460,9 +462,7 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   result.poses = run.poses();
   result.stage1_rotations = run.stage1_rotations();
   summary.final = EvaluateCosts<D>(graph, result.poses);
-  summary.iterations = summary.distributed.rotation_iterations +
-                       summary.distributed.translation_iterations +
-                       summary.distributed.pose_iterations;
+  summary.iterations = summary.distributed.DgsSweeps();
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
   summary.message = fmt::format(

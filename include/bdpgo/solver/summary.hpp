@@ -51,6 +51,10 @@ struct DistributedStatistics {
   std::size_t comm_bytes = 0;        // 32 bytes per pose sent, as in the paper's scripts
   std::size_t additional_edges = 0;  // of the connectivity fix the graph went through
 
+  // DGS's sweeps over all its stages.
+  [[nodiscard]] int DgsSweeps() const {
+    return rotation_iterations + translation_iterations + pose_iterations;
+  }
   // Σ_i t_i / (n · max_i t_i): 1 when every robot works as long as the busiest.
   [[nodiscard]] double Utilization() const;
   // min_i / max_i of the robots' iterations (ASAPP); 1 when all took as many steps.
