@@ -99,8 +99,8 @@ void AddDgsVariantFlags(CLI::App* command, DistributedOptions* options) {
   command->add_flag("--coarse-correction",
                     options->dgs.coarse_correction,
                     "DGS: before each sweep, move every block's rotations (stage 1) or "
-                    "translations (stage 2) by what lowers the stage's cost most (a coarse "
-                    "correction; not the paper's DGS)");
+                    "translations (the translation stage, stage 2) by what lowers the stage's "
+                    "cost most (a coarse correction; not the paper's DGS)");
   command->add_flag("--translation-stage",
                     options->dgs.translation_stage,
                     "DGS: solve for the translations between the two stages and start stage 2 "

@@ -133,6 +133,8 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
   const std::vector<std::string> kWorkBalance = {
       "--fennel-max-work", "1.05", "--work-tolerance", "0.02"};
   const std::vector<std::string> kFactorBalance = {"--factor-tolerance", "0.03"};
+  std::vector<std::string> combined = kFactorBalance;
+  combined.insert(combined.end(), {"--translation-stage", "--coarse-correction"});
   std::vector<PaperStage> stages = {
       BenchStage("central", "the central reference solver", options, true),
       BenchStage("partition", "Table I, partitioning", options, true),
@@ -146,6 +148,8 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
                     "Table II with DGS's coarse correction",
                     {"--coarse-correction"},
                     options),
+      BalancedStage(
+          "dgs", "combined", "Table II with all of bdpgo's additions to DGS", combined, options),
       BalancedStage(
           "asapp", "work", "Table III on work-balanced partitions", kWorkBalance, options),
   };

@@ -76,6 +76,14 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "factor (stage 1), its translations by a shift (stage 2) (`solvers.md`). Not the "
         "paper's DGS; its row entries and right-hand sides are in *comm*, as doubles to every "
         "other robot."}},
+      {"dgs_combined",
+       {"DGS with all of bdpgo's additions",
+        "Table II's protocol with the factor-balanced partitions above and DGS with both "
+        "options beyond the paper: `--factor-tolerance 0.03 --translation-stage "
+        "--coarse-correction`. Between the two stages DGS solves for the translations at the "
+        "projected rotations, so that stage 2 starts from them with every separator and every "
+        "robot factors its matrix once; the coarse correction moves the blocks in all three "
+        "stages (`solvers.md`). The same fixed point as the paper's DGS."}},
       {"asapp",
        {"ASAPP (Table III)",
         "The same protocol on one scenario (seed 1), fewer solves per run, each a budget of "

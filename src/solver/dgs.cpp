@@ -237,14 +237,11 @@ class DgsRun {
         iterations,
         converged,
         [&](int sweep) {
-          // After the first sweep every block has values of its own to move.
-          if (options_.coarse_correction && sweep >= 1) {
-            CoarseCorrection(sweep == 1,
-                             &rotation_level_,
-                             std::span<const detail::RotationBlock<D>>(rotations_),
-                             rotations_,
-                             [&](detail::DgsRobot<D>& robot) { robot.ReadRotations(rotations_); });
-          }
+          CoarseCorrection(sweep,
+                           &rotation_level_,
+                           std::span<const detail::RotationBlock<D>>(rotations_),
+                           rotations_,
+                           [&](detail::DgsRobot<D>& robot) { robot.ReadRotations(rotations_); });
         },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.RotationStep(updated, rotations_, options_.relaxation);
@@ -259,18 +256,20 @@ class DgsRun {
     std::optional<detail::CoarseSystem<D>> system;
   };
 
-  // A stage's coarse correction (solver/coarse_rotation.hpp, solver/coarse_translation.hpp). At
-  // the stage's first one every block sends its row of the coarse matrix, from the terms'
-  // BeginStage(source), to every robot, and each factors the same matrix; then, every time, each
-  // block sends its right-hand side, each robot solves the same system and moves its own blocks'
-  // values in `shared` (and its copies of its neighbours', by the same moves), and `read(robot)`
-  // takes the robot's own values back. The identical solves are timed once and charged to every
-  // robot.
+  // A stage's coarse correction (solver/coarse_rotation.hpp, solver/coarse_translation.hpp)
+  // before its sweep `sweep`, with the option on and from the second sweep on (after the first,
+  // every block has values of its own to move). At the stage's first one every block sends its
+  // row of the coarse matrix, from the terms' BeginStage(source), to every robot, and each factors
+  // the same matrix; then, every time, each block sends its right-hand side, each robot solves the
+  // same system and moves its own blocks' values in `shared` (and its copies of its neighbours',
+  // by the same moves), and `read(robot)` takes the robot's own values back. The identical solves
+  // are timed once and charged to every robot.
   template <typename Terms, typename Source, typename Value, typename Read>
   void CoarseCorrection(
-      bool first, CoarseLevel<Terms>* level, Source source, std::vector<Value>& shared, Read read) {
+      int sweep, CoarseLevel<Terms>* level, Source source, std::vector<Value>& shared, Read read) {
     using Move = typename Terms::Move;
-    if (first) BeginCoarseLevel(level, source);
+    if (!options_.coarse_correction || sweep < 1) return;
+    if (sweep == 1) BeginCoarseLevel(level, source);
     std::vector<Move> rhs(blocks_.size());
     Round([&](detail::DgsRobot<D>& robot) {
       rhs[robot.block()] = level->terms[robot.block()].RightHandSide(shared);
@@ -352,7 +351,14 @@ class DgsRun {
         options_.flagged_initialization,
         iterations,
         &converged,
-        [](int) {},
+        [&](int sweep) {
+          CoarseCorrection(
+              sweep,
+              &translation_stage_level_,
+              std::span<const Pose<D>>(poses_),
+              translations_,
+              [&](detail::DgsRobot<D>& robot) { robot.ReadTranslations(translations_); });
+        },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.TranslationStep(updated, translations_, options_.relaxation);
         },
@@ -372,14 +378,11 @@ class DgsRun {
         iterations,
         converged,
         [&](int sweep) {
-          if (options_.coarse_correction && sweep >= 1) {
-            CoarseCorrection(
-                sweep == 1,
-                &translation_level_,
-                std::span<const Pose<D>>(poses_),
-                increments_,
-                [&](detail::DgsRobot<D>& robot) { robot.ReadIncrements(increments_); });
-          }
+          CoarseCorrection(sweep,
+                           &translation_level_,
+                           std::span<const Pose<D>>(poses_),
+                           increments_,
+                           [&](detail::DgsRobot<D>& robot) { robot.ReadIncrements(increments_); });
         },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.PoseStep(updated, increments_, options_.relaxation);
@@ -411,7 +414,8 @@ class DgsRun {
   std::size_t bytes_ = 0;
   // With the coarse correction.
   CoarseLevel<detail::CoarseRotationTerms<D>> rotation_level_;
-  CoarseLevel<detail::CoarseTranslationTerms<D>> translation_level_;
+  CoarseLevel<detail::CoarseTranslationTerms<D>> translation_level_;  // the pose stage's shifts
+  CoarseLevel<detail::CoarseTranslationTerms<D, D>> translation_stage_level_;
 };
 
 }  // namespace

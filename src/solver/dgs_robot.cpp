@@ -363,6 +363,11 @@ void DgsRobot<D>::PublishTranslations(std::span<Vector<D>> shared) const {
 }
 
 template <int D>
+void DgsRobot<D>::ReadTranslations(std::span<const Vector<D>> shared) {
+  Read<D>(shared);
+}
+
+template <int D>
 void DgsRobot<D>::WriteTranslations(std::span<Pose<D>> poses) const {
   for (std::size_t k = 0; k < problem_.own.size(); ++k) {
     if (slot_[k] < 0) continue;

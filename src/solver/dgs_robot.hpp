@@ -87,6 +87,8 @@ class DgsRobot {
                                  std::span<const Vector<D>> shared,
                                  double relaxation);
   void PublishTranslations(std::span<Vector<D>> shared) const;
+  // Takes the own translations from `shared`, where the coarse correction moved them.
+  void ReadTranslations(std::span<const Vector<D>> shared);
   // Writes the own translations into `poses` (rotations kept).
   void WriteTranslations(std::span<Pose<D>> poses) const;
 

@@ -577,6 +577,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## DGS on work-balanced partitions",
                               "## DGS on factor-balanced partitions",
                               "## DGS with the coarse correction",
+                              "## DGS with all of bdpgo's additions",
                               "## ASAPP on work-balanced partitions",
                               "## The network-split experiment",
                               "## Pictures"})
@@ -596,7 +597,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
   const auto dgs_time = std::filesystem::last_write_time(out / "results/dgs.csv");
   const CliRun again = Run(command + " --grid-side 4");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(Occurrences(again.err, "done earlier"), 14u) << again.err;
+  EXPECT_EQ(Occurrences(again.err, "done earlier"), 15u) << again.err;
   EXPECT_EQ(std::filesystem::last_write_time(out / "results/dgs.csv"), dgs_time);
   // Another Grid: the benchmarks that include the Grid run again, the rest is kept.
   const CliRun changed = Run(command + " --grid-side 5");

@@ -155,15 +155,21 @@ std::vector<Pose<3>> TruePoses(const Swarm& swarm) {
   return poses;
 }
 
+// One random translation for each of the swarm's four blocks.
+std::vector<Eigen::Vector3d> RandomShifts(std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Eigen::Vector3d> shift;
+  for (int b = 0; b < 4; ++b)
+    shift.emplace_back(rng.Normal(0, 1.0), rng.Normal(0, 1.0), rng.Normal(0, 1.0));
+  return shift;
+}
+
 TEST(CoarseTranslationTest, OneCorrectionUndoesAShiftOfEachBlock) {
   // Noise-free measurements linearized at the truth: a zero step costs nothing, and each block's
   // free increments shifted by a translation of their own is what the correction can undo.
   const Swarm swarm = SlabSwarm(0.0);
   const std::vector<Pose<3>> truth = TruePoses(swarm);
-  Rng rng(3);
-  std::vector<Eigen::Vector3d> shift;
-  for (int b = 0; b < 4; ++b)
-    shift.emplace_back(rng.Normal(0, 1.0), rng.Normal(0, 1.0), rng.Normal(0, 1.0));
+  const std::vector<Eigen::Vector3d> shift = RandomShifts(3);
   std::vector<Tangent<3>> delta(truth.size(), Tangent<3>::Zero());
   for (VertexIndex v = 0; v < truth.size(); ++v) {
     if (!swarm.anchors[v]) delta[v].head<3>() = shift[swarm.owner[v]];
@@ -199,6 +205,68 @@ TEST(CoarseTranslationTest, NeverRaisesTheModelsCost) {
     const double after = ModelCost(swarm.graph, linearization, delta);
     EXPECT_LT(after, before) << "trial " << trial;
     EXPECT_GT(after, 0.0);
+  }
+}
+
+// The translation stage's cost Σ ‖t_j − t_i − R_i t̃‖² at the rotations of `poses` (unit weights).
+double TranslationStageCost(const PoseGraph<3>& graph,
+                            const std::vector<Pose<3>>& poses,
+                            const std::vector<Eigen::Vector3d>& t) {
+  double cost = 0.0;
+  for (const Edge<3>& e : graph.edges()) {
+    const Eigen::Vector3d a = poses[e.from].rotation() * e.measurement.translation();
+    cost += (t[e.to] - t[e.from] - a).squaredNorm();
+  }
+  return cost;
+}
+
+void CorrectStageTranslations(const Swarm& swarm,
+                              const std::vector<Pose<3>>& poses,
+                              std::vector<Eigen::Vector3d>* t) {
+  Correct<CoarseTranslationTerms<3, 3>>(swarm, std::span<const Pose<3>>(poses), t);
+}
+
+TEST(CoarseTranslationStageTest, OneCorrectionUndoesAShiftOfEachBlock) {
+  // Noise-free measurements at the true rotations: the true translations cost nothing, and each
+  // block's free translations shifted by one of their own is what the correction can undo.
+  const Swarm swarm = SlabSwarm(0.0);
+  const std::vector<Pose<3>> truth = TruePoses(swarm);
+  const std::vector<Eigen::Vector3d> shift = RandomShifts(7);
+  std::vector<Eigen::Vector3d> t;
+  for (VertexIndex v = 0; v < truth.size(); ++v) {
+    t.push_back(truth[v].translation());
+    if (!swarm.anchors[v]) t.back() += shift[swarm.owner[v]];
+  }
+  const double before = TranslationStageCost(swarm.graph, truth, t);
+  ASSERT_GT(before, 1.0);
+  CorrectStageTranslations(swarm, truth, &t);
+  EXPECT_LT(TranslationStageCost(swarm.graph, truth, t), 1e-18 * before);
+  for (VertexIndex v = 0; v < truth.size(); ++v)
+    EXPECT_LT((t[v] - truth[v].translation()).norm(), 1e-9) << v;
+}
+
+TEST(CoarseTranslationStageTest, FindsTheBestShiftsAtOnce) {
+  // Noisy measurements and scattered translations: the correction lowers the cost, and since it
+  // is the exact minimum over the blocks' shifts, a second one right after moves nothing.
+  const Swarm swarm = SlabSwarm(0.05);
+  const std::vector<Pose<3>> truth = TruePoses(swarm);
+  Rng rng(13);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<Eigen::Vector3d> t;
+    for (VertexIndex v = 0; v < truth.size(); ++v) {
+      t.push_back(truth[v].translation());
+      if (!swarm.anchors[v])
+        t.back() += Eigen::Vector3d(rng.Normal(0, 0.5), rng.Normal(0, 0.5), rng.Normal(0, 0.5));
+    }
+    const double before = TranslationStageCost(swarm.graph, truth, t);
+    CorrectStageTranslations(swarm, truth, &t);
+    const double once = TranslationStageCost(swarm.graph, truth, t);
+    const std::vector<Eigen::Vector3d> corrected = t;
+    CorrectStageTranslations(swarm, truth, &t);
+    EXPECT_LT(once, before) << "trial " << trial;
+    EXPECT_GT(once, 0.0);
+    for (VertexIndex v = 0; v < truth.size(); ++v)
+      EXPECT_LT((t[v] - corrected[v]).norm(), 1e-9) << "trial " << trial << ", vertex " << v;
   }
 }
 

@@ -277,6 +277,26 @@ TEST(DgsTest, TheTranslationStageLeavesStageTwoLittleToDo) {
               1e-4 * plain.summary.final.chordal);
 }
 
+TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerTranslationSweeps) {
+  // The translation stage's cost is a Laplacian in the translations, whose slow error (the
+  // blocks shifted against each other) is what the correction removes.
+  const PoseGraph<3> graph = StiffRotationGrid();
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
+  DgsOptions options = StiffRotationOptions();
+  options.translation_stage = true;
+  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  options.coarse_correction = true;
+  const DgsResult<3> coarse = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  const int plain_sweeps = plain.summary.distributed.translation_iterations;
+  const int coarse_sweeps = coarse.summary.distributed.translation_iterations;
+  EXPECT_LT(2 * coarse_sweeps, plain_sweeps)
+      << "plain " << plain_sweeps << ", coarse " << coarse_sweeps;
+  EXPECT_EQ(coarse.summary.termination, TerminationType::kConverged);
+  EXPECT_NEAR(coarse.summary.final.chordal,
+              plain.summary.final.chordal,
+              1e-4 * plain.summary.final.chordal);
+}
+
 TEST(DgsTest, ReportsTheDistributedStatistics) {
   const PoseGraph<3> graph = SmallGrid(0.05, 0.01);
   const DgsResult<3> r = testing::ValueOrDie(SolveDgs(graph, Blocks(graph.num_vertices(), 4), 4));
@@ -344,6 +364,23 @@ TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {
   EXPECT_GE(t.summary.distributed.translation_iterations, 1);
   EXPECT_EQ(t.summary.distributed.comm_bytes,
             static_cast<std::size_t>(32 * 2 * (t.summary.iterations + 2)));
+  // With both, the translation stage's correction sends rows and right-hand sides of the same
+  // sizes as the pose stage's.
+  options.coarse_correction = true;
+  const DgsResult<3> b =
+      testing::ValueOrDie(SolveDgs(graph, std::vector<RobotId>{0, 0, 1, 1}, 2, options));
+  const DistributedStatistics& sb = b.summary.distributed;
+  ASSERT_GE(sb.translation_iterations, 2);
+  // A stage of `stage_sweeps` corrects before each sweep after its first, its rows sent at the
+  // first.
+  const auto corrections = [](int stage_sweeps, int row_bytes, int rhs_bytes) {
+    return stage_sweeps < 2 ? 0 : 2 * row_bytes + 2 * rhs_bytes * (stage_sweeps - 1);
+  };
+  EXPECT_EQ(sb.comm_bytes,
+            static_cast<std::size_t>(32 * 2 * (b.summary.iterations + 2) +
+                                     corrections(sb.rotation_iterations, 2 * 72, 72) +
+                                     corrections(sb.translation_iterations, 2 * 8, 24) +
+                                     corrections(sb.pose_iterations, 2 * 8, 24)));
 }
 
 // A chain owned 0..29 by robot 0 (which holds the anchor, pose 0), 30..39 and 60..69 by robot 1,

@@ -48,9 +48,10 @@ struct DgsOptions {
   // Before every sweep after a stage's first, move each block by the few unknowns of its own
   // that lower the stage's cost most (a coarse correction over the blocks, solved by every
   // robot): its relaxed rotations by a right factor in stage 1 (solver/coarse_rotation.hpp), its
-  // increments by a translation in stage 2 (solver/coarse_translation.hpp). Not the paper's DGS;
-  // the same solution in fewer sweeps where the parts cut the robots' trajectories. Costs D²
-  // values per block and sweep in stage 1, D in stage 2.
+  // increments by a translation in stage 2 and its translations by one in the translation stage
+  // (solver/coarse_translation.hpp). Not the paper's DGS; the same solution in fewer sweeps where
+  // the parts cut the robots' trajectories. Costs D² values per block and sweep in stage 1, D in
+  // the others.
   bool coarse_correction = false;
   // Between the two stages, solve for the translations at the projected rotations (a linear
   // least-squares problem, by the same block Gauss–Seidel, flagged), and start stage 2 from them
