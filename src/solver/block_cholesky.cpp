@@ -151,6 +151,8 @@ void BlockCholeskyOf<B>::SolveColumns(const Eigen::MatrixXd& rhs,
 
 std::unique_ptr<BlockCholesky> BlockCholesky::Analyze(const BlockSparseMatrix& a) {
   switch (a.block()) {
+    case 1:
+      return std::make_unique<BlockCholeskyOf<1>>(a);
     case 2:
       return std::make_unique<BlockCholeskyOf<2>>(a);
     case 3:
@@ -158,7 +160,7 @@ std::unique_ptr<BlockCholesky> BlockCholesky::Analyze(const BlockSparseMatrix& a
     case 6:
       return std::make_unique<BlockCholeskyOf<6>>(a);
   }
-  BDPGO_ASSERT(false, "pose blocks are 2, 3 or 6 wide");
+  BDPGO_ASSERT(false, "blocks are 1 (the translation stage's scalar Laplacian), 2, 3 or 6 wide");
   return nullptr;
 }
 

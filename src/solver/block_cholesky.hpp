@@ -1,5 +1,6 @@
 // Private to solver: a sparse Cholesky factorization LLᵀ over the dense B×B blocks of a pose
-// graph's matrix (B = 2 or 3 for the rotations, 3 or 6 for the poses). Every update is a
+// graph's matrix (B = 2 or 3 for the rotations, 3 or 6 for the poses, 1 for the translation
+// stage's scalar Laplacian, whose D coordinates are right-hand sides). Every update is a
 // fixed-size block product, so the factorization runs at the speed of small dense kernels with
 // one index operation per block instead of one per entry, which is what makes it faster than a
 // scalar simplicial factorization on pose graphs (docs/solvers.md). The unknowns must be in a
@@ -16,7 +17,7 @@ namespace bdpgo::solver::detail {
 
 class BlockCholesky {
  public:
-  // The block pattern of L for matrices of `a`'s pattern (its block size 2, 3 or 6).
+  // The block pattern of L for matrices of `a`'s pattern (its block size 1, 2, 3 or 6).
   static std::unique_ptr<BlockCholesky> Analyze(const BlockSparseMatrix& a);
 
   virtual ~BlockCholesky() = default;

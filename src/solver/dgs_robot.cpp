@@ -310,40 +310,44 @@ void DgsRobot<D>::ProjectRotations(std::span<Pose<D>> poses) const {
 }
 
 // --- The translation stage ----------------------------------------------------------------------
+// Every weight τ is a scalar, so the stage's matrix is a scalar τ-weighted Laplacian times I_D:
+// one unknown per pose, and the D coordinates are D right-hand sides (x_ row v is t_vᵀ). That
+// factor has D³ times fewer flops than one on D×D blocks.
 template <int D>
 void DgsRobot<D>::BeginTranslationStage(std::span<const Pose<D>> poses) {
-  const RotationBlock<D> identity = RotationBlock<D>::Identity();
-  ResetMatrices(D);
-  internal_rhs_ = Eigen::MatrixXd::Zero(D * num_unknowns_, 1);
+  using Weight = Eigen::Matrix<double, 1, 1>;
+  ResetMatrices(1);
+  internal_rhs_ = Eigen::MatrixXd::Zero(num_unknowns_, D);
   for (std::size_t k = 0; k < problem_.internal.size(); ++k) {
     const Edge<D>& edge = graph_.edge(problem_.internal[k]);
     const double tau = EdgeWeight(edge, weighting_).tau;
-    const Vector<D> a = poses[edge.from].rotation() * edge.measurement.translation();
+    const Eigen::Matrix<double, 1, D> a =
+        (poses[edge.from].rotation() * edge.measurement.translation()).transpose();
     const int si = slot_[internal_ends_[k].first];
     const int sj = slot_[internal_ends_[k].second];
-    if (si >= 0) internal_matrix_->Add(si, si, tau * identity);
-    if (sj >= 0) internal_matrix_->Add(sj, sj, tau * identity);
+    if (si >= 0) internal_matrix_->Add(si, si, Weight(tau));
+    if (sj >= 0) internal_matrix_->Add(sj, sj, Weight(tau));
     if (si >= 0 && sj >= 0) {
-      if (si != sj) internal_matrix_->Add(si, sj, -tau * identity);
-      internal_rhs_.middleRows<D>(D * si) -= tau * a;
-      internal_rhs_.middleRows<D>(D * sj) += tau * a;
+      if (si != sj) internal_matrix_->Add(si, sj, Weight(-tau));
+      internal_rhs_.row(si) -= tau * a;
+      internal_rhs_.row(sj) += tau * a;
     } else if (si >= 0) {
-      internal_rhs_.middleRows<D>(D * si) += tau * (poses[edge.to].translation() - a);
+      internal_rhs_.row(si) += tau * (poses[edge.to].translation().transpose() - a);
     } else if (sj >= 0) {
-      internal_rhs_.middleRows<D>(D * sj) += tau * (poses[edge.from].translation() + a);
+      internal_rhs_.row(sj) += tau * (poses[edge.from].translation().transpose() + a);
     }
   }
   for (Coupling& c : couplings_) {
     const Edge<D>& edge = graph_.edge(c.edge);
     const double tau = EdgeWeight(edge, weighting_).tau;
     const Vector<D> a = poses[edge.from].rotation() * edge.measurement.translation();
-    c.diagonal = tau * identity;
-    c.coupling = tau * identity;
+    c.diagonal.setConstant(1, 1, tau);
+    c.coupling.setConstant(1, 1, tau);
     c.constant = edge.from == c.own ? Vector<D>(-tau * a) : Vector<D>(tau * a);
   }
-  x_.resize(D * num_unknowns_, 1);
+  x_.resize(num_unknowns_, D);
   for (std::size_t k = 0; k < problem_.own.size(); ++k) {
-    if (slot_[k] >= 0) x_.middleRows<D>(D * slot_[k]) = poses[problem_.own[k]].translation();
+    if (slot_[k] >= 0) x_.row(slot_[k]) = poses[problem_.own[k]].translation().transpose();
   }
   factorization_.reset();
 }
@@ -352,19 +356,23 @@ template <int D>
 Result<double> DgsRobot<D>::TranslationStep(const std::vector<bool>& updated,
                                             std::span<const Vector<D>> shared,
                                             double relaxation) {
-  return Step<D>(updated, relaxation, [&](const Coupling& c) -> Vector<D> {
-    return c.constant + c.coupling * shared[c.borrowed];
+  return Step<1>(updated, relaxation, [&](const Coupling& c) -> Eigen::Matrix<double, 1, D> {
+    return (c.constant + c.coupling(0, 0) * shared[c.borrowed]).transpose();
   });
 }
 
 template <int D>
 void DgsRobot<D>::PublishTranslations(std::span<Vector<D>> shared) const {
-  Publish<D>(shared);
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) shared[problem_.own[k]] = x_.row(slot_[k]).transpose();
+  }
 }
 
 template <int D>
 void DgsRobot<D>::ReadTranslations(std::span<const Vector<D>> shared) {
-  Read<D>(shared);
+  for (std::size_t k = 0; k < problem_.own.size(); ++k) {
+    if (slot_[k] >= 0) x_.row(slot_[k]) = shared[problem_.own[k]].transpose();
+  }
 }
 
 template <int D>
@@ -372,7 +380,7 @@ void DgsRobot<D>::WriteTranslations(std::span<Pose<D>> poses) const {
   for (std::size_t k = 0; k < problem_.own.size(); ++k) {
     if (slot_[k] < 0) continue;
     const VertexIndex v = problem_.own[k];
-    poses[v] = Pose<D>(poses[v].rotation(), x_.middleRows<D>(D * slot_[k]));
+    poses[v] = Pose<D>(poses[v].rotation(), x_.row(slot_[k]).transpose());
   }
 }
 

@@ -81,7 +81,8 @@ class DgsRobot {
 
   // --- The translation stage (DgsOptions::translation_stage) ---
   // Unknowns t_v at the rotations of `poses` (the whole graph's), from its translations; the
-  // residual is t_j − t_i − R_i t̃.
+  // residual is t_j − t_i − R_i t̃. The matrix is a scalar Laplacian, the D coordinates its
+  // right-hand sides.
   void BeginTranslationStage(std::span<const Pose<D>> poses);
   Result<double> TranslationStep(const std::vector<bool>& updated,
                                  std::span<const Vector<D>> shared,
@@ -174,7 +175,8 @@ class DgsRobot {
   std::vector<Coupling> couplings_;
   std::unique_ptr<LocalCholesky> factorization_;
   std::vector<bool> factored_mask_;
-  Eigen::MatrixXd x_;  // stage 1: D·m × D;  stage 2: kTangentDim·m × 1
+  // stage 1: D·m × D; the translation stage: m × D (row v is t_vᵀ); stage 2: kTangentDim·m × 1
+  Eigen::MatrixXd x_;
   // A sweep's right-hand side, active separators and solution, kept for their storage: a sweep
   // of a small part is a few microseconds, and allocating these took a tenth of it.
   Eigen::MatrixXd rhs_;

@@ -112,9 +112,9 @@ TEST(BlockSparseMatrixTest, ReadsBackEachStoredBlock) {
 }
 
 TEST(BlockCholeskyTest, SolvesEveryBlockSizeWithFill) {
-  // Three right-hand sides, as the rotation stage has; the couplings 3–30 and 0–39 fill the
-  // chain's factor.
-  for (int block : {2, 3, 6}) {
+  // Three right-hand sides, as the rotation stage has (and the translation stage, on its scalar
+  // matrix); the couplings 3–30 and 0–39 fill the chain's factor.
+  for (int block : {1, 2, 3, 6}) {
     const TestSystem system(6, block);
     std::mt19937 rng(7);
     const Eigen::MatrixXd rhs = RandomBlock(block * TestSystem::kBlocks, &rng).leftCols(3);
