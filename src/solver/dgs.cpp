@@ -164,33 +164,49 @@ class DgsRun {
   template <typename Work>
   void Round(Work work) {
     timer_.BeginRound();
+    RecordEach(work);
+    timer_.EndRound();
+  }
+  // Each robot does `first`, then each does `work`, both timed in one round: what every robot
+  // must have done before any robot's `work` reads it, without a round of its own.
+  template <typename First, typename Work>
+  void Round(First first, Work work) {
+    timer_.BeginRound();
+    RecordEach(first);
+    RecordEach(work);
+    timer_.EndRound();
+  }
+  // Each robot does `work` in turn, timed into the current round.
+  template <typename Work>
+  void RecordEach(Work& work) {
     for (std::size_t k : turns_) {
       const ThreadCpuStopwatch watch;
       work(robots_[k]);
       timer_.Record(robots_[k].robot(), watch.ElapsedSeconds());
     }
-    timer_.EndRound();
   }
 
-  // Sweeps of one stage: `prepare(sweep)` runs before each, `step(robot, updated)` solves a
-  // robot's block and returns its change, `publish(robot)` makes its values visible to the
-  // others.
-  template <typename Prepare, typename Step, typename Publish>
+  // Sweeps of one stage: `correct(sweep)` runs before each and returns whether it left a coarse
+  // move for every block, which `apply(robot)` then makes in the sweep's round before any robot
+  // steps; `step(robot, updated)` solves a robot's block and returns its change,
+  // `publish(robot)` makes its values visible to the others.
+  template <typename Correct, typename Apply, typename Step, typename Publish>
   Status Sweeps(double threshold,
                 bool flagged,
                 int* iterations,
                 bool* converged,
-                Prepare prepare,
+                Correct correct,
+                Apply apply,
                 Step step,
                 Publish publish) {
     std::vector<bool> updated(blocks_.size(), !flagged);
     const bool gauss_seidel = options_.update == DgsUpdate::kGaussSeidel;
     Status failure = Status::Ok();
     for (int sweep = 0; sweep < options_.max_iterations; ++sweep) {
-      prepare(sweep);
+      const bool corrected = correct(sweep);
       // A robot's change is the norm over all its blocks.
       std::vector<double> squared_change(num_robots_, 0.0);
-      Round([&](detail::DgsRobot<D>& robot) {
+      const auto turn = [&](detail::DgsRobot<D>& robot) {
         if (!failure.ok()) return;
         bytes_ += kBytesPerPose * robot.ActiveBorrowed(updated);
         Result<double> change = step(robot, updated);
@@ -209,7 +225,12 @@ class DgsRun {
         squared_change[robot.robot()] += *change * *change;
         if (gauss_seidel) publish(robot);
         updated[robot.block()] = true;
-      });
+      };
+      if (corrected) {
+        Round(apply, turn);
+      } else {
+        Round(turn);
+      }
       BDPGO_RETURN_IF_ERROR(failure);
       if (!gauss_seidel) {
         for (const auto& robot : robots_) publish(robot);
@@ -237,11 +258,14 @@ class DgsRun {
         iterations,
         converged,
         [&](int sweep) {
-          CoarseCorrection(sweep,
-                           &rotation_level_,
-                           std::span<const detail::RotationBlock<D>>(rotations_),
-                           rotations_,
-                           [&](detail::DgsRobot<D>& robot) { robot.ReadRotations(rotations_); });
+          return CoarseCorrection(sweep,
+                                  &rotation_level_,
+                                  std::span<const detail::RotationBlock<D>>(rotations_),
+                                  rotations_);
+        },
+        [&](detail::DgsRobot<D>& robot) {
+          ApplyCoarseMove(rotation_level_, robot, rotations_);
+          robot.ReadRotations(rotations_);
         },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.RotationStep(updated, rotations_, options_.relaxation);
@@ -249,38 +273,47 @@ class DgsRun {
         [&](const detail::DgsRobot<D>& robot) { robot.PublishRotations(rotations_); });
   }
 
-  // Every block's coarse terms of a stage, and the system they make.
+  // Every block's coarse terms of a stage, the system they make, and the blocks' last moves.
   template <typename Terms>
   struct CoarseLevel {
     std::vector<Terms> terms;  // by block
     std::optional<detail::CoarseSystem<D>> system;
+    std::vector<typename Terms::Move> moves;  // by block
   };
 
   // A stage's coarse correction (solver/coarse_rotation.hpp, solver/coarse_translation.hpp)
   // before its sweep `sweep`, with the option on and from the second sweep on (after the first,
-  // every block has values of its own to move). At the stage's first one every block sends its
-  // row of the coarse matrix, from the terms' BeginStage(source), to every robot, and each factors
-  // the same matrix; then, every time, each block sends its right-hand side, each robot solves the
-  // same system and moves its own blocks' values in `shared` (and its copies of its neighbours',
-  // by the same moves), and `read(robot)` takes the robot's own values back. The identical solves
-  // are timed once and charged to every robot.
-  template <typename Terms, typename Source, typename Value, typename Read>
-  void CoarseCorrection(
-      int sweep, CoarseLevel<Terms>* level, Source source, std::vector<Value>& shared, Read read) {
+  // every block has values of its own to move); false when there is none. At the stage's first
+  // one every block sends its row of the coarse matrix, from the terms' BeginStage(source), to
+  // every robot, and each factors the same matrix; then, every time, each block sends its
+  // right-hand side from `shared` and each robot solves the same system for every block's move,
+  // into level->moves. The identical solves are timed once and charged to every robot.
+  template <typename Terms, typename Source, typename Value>
+  bool CoarseCorrection(int sweep,
+                        CoarseLevel<Terms>* level,
+                        Source source,
+                        const std::vector<Value>& shared) {
     using Move = typename Terms::Move;
-    if (!options_.coarse_correction || sweep < 1) return;
+    if (!options_.coarse_correction || sweep < 1) return false;
     if (sweep == 1) BeginCoarseLevel(level, source);
     std::vector<Move> rhs(blocks_.size());
     Round([&](detail::DgsRobot<D>& robot) {
       rhs[robot.block()] = level->terms[robot.block()].RightHandSide(shared);
     });
     bytes_ += CoarseBytes(Terms::ValuesPerRightHandSide()) * blocks_.size();
-    std::vector<Move> moves;
-    ChargeEveryRobot([&] { moves = level->system->template Solve<Move::ColsAtCompileTime>(rhs); });
-    Round([&](detail::DgsRobot<D>& robot) {
-      level->terms[robot.block()].Apply(moves[robot.block()], shared);
-      read(robot);
-    });
+    ChargeEveryRobot(
+        [&] { level->moves = level->system->template Solve<Move::ColsAtCompileTime>(rhs); });
+    return true;
+  }
+
+  // The robot's block moved by its coarse move, in `shared`. Each robot knows every block's move
+  // (it solved the same system), so it moves its copies of its neighbours' values too, which in
+  // this one process are the same shared values: every robot applies before any robot steps.
+  template <typename Terms, typename Value>
+  void ApplyCoarseMove(const CoarseLevel<Terms>& level,
+                       const detail::DgsRobot<D>& robot,
+                       std::vector<Value>& shared) const {
+    level.terms[robot.block()].Apply(level.moves[robot.block()], shared);
   }
 
   // Every block's row of a stage's coarse matrix, sent to every robot, and the factorization each
@@ -352,12 +385,12 @@ class DgsRun {
         iterations,
         &converged,
         [&](int sweep) {
-          CoarseCorrection(
-              sweep,
-              &translation_stage_level_,
-              std::span<const Pose<D>>(poses_),
-              translations_,
-              [&](detail::DgsRobot<D>& robot) { robot.ReadTranslations(translations_); });
+          return CoarseCorrection(
+              sweep, &translation_stage_level_, std::span<const Pose<D>>(poses_), translations_);
+        },
+        [&](detail::DgsRobot<D>& robot) {
+          ApplyCoarseMove(translation_stage_level_, robot, translations_);
+          robot.ReadTranslations(translations_);
         },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.TranslationStep(updated, translations_, options_.relaxation);
@@ -378,11 +411,12 @@ class DgsRun {
         iterations,
         converged,
         [&](int sweep) {
-          CoarseCorrection(sweep,
-                           &translation_level_,
-                           std::span<const Pose<D>>(poses_),
-                           increments_,
-                           [&](detail::DgsRobot<D>& robot) { robot.ReadIncrements(increments_); });
+          return CoarseCorrection(
+              sweep, &translation_level_, std::span<const Pose<D>>(poses_), increments_);
+        },
+        [&](detail::DgsRobot<D>& robot) {
+          ApplyCoarseMove(translation_level_, robot, increments_);
+          robot.ReadIncrements(increments_);
         },
         [&](detail::DgsRobot<D>& robot, const std::vector<bool>& updated) {
           return robot.PoseStep(updated, increments_, options_.relaxation);
