@@ -107,7 +107,8 @@ class DgsRobot {
 
  private:
   // A separator's coupling to its borrowed pose: rhs[slot] += coupling · copy(borrowed)
-  // (stage 1), or −= constant + coupling · δ(borrowed) (stage 2).
+  // (stage 1), += (constant + coupling · t(borrowed))ᵀ (the translation stage), or
+  // −= constant + coupling · δ(borrowed) (stage 2).
   struct Coupling {
     EdgeIndex edge = 0;
     VertexIndex own = kInvalidVertex;
@@ -117,7 +118,7 @@ class DgsRobot {
     int slot = -1;                // of `own`; −1 for an anchor: the separator changes nothing
     Eigen::MatrixXd diagonal;     // its term of the local matrix, at `slot` (when active)
     Eigen::MatrixXd coupling;
-    Eigen::VectorXd constant;  // stage 2 only
+    Eigen::VectorXd constant;  // the translation stage and stage 2
   };
 
   // Which separators are active: those whose neighbour has updated.
