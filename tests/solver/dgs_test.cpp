@@ -234,67 +234,66 @@ DgsOptions StiffRotationOptions() {
   return options;
 }
 
-TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerPoseSweeps) {
-  // The correction of stage 2 removes the blocks' shifts.
+// The stiff-rotation grid over 8 robots solved with `base` and with `variant` of it, each result
+// checked to converge to the same chordal cost.
+struct StiffGridPair {
+  DgsResult<3> plain;
+  DgsResult<3> variant;
+};
+template <typename Variant>
+StiffGridPair SolveStiffGrid(const DgsOptions& base, Variant variant) {
   const PoseGraph<3> graph = StiffRotationGrid();
   const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
-  DgsOptions options = StiffRotationOptions();
-  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
-  options.coarse_correction = true;
-  const DgsResult<3> coarse = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
-  EXPECT_EQ(plain.summary.termination, TerminationType::kConverged);
-  EXPECT_EQ(coarse.summary.termination, TerminationType::kConverged);
-  EXPECT_LT(2 * coarse.summary.distributed.pose_iterations,
-            plain.summary.distributed.pose_iterations)
-      << "plain " << plain.summary.distributed.pose_iterations << ", coarse "
-      << coarse.summary.distributed.pose_iterations;
-  EXPECT_NEAR(coarse.summary.final.chordal,
-              plain.summary.final.chordal,
-              1e-4 * plain.summary.final.chordal);
+  DgsOptions options = base;
+  StiffGridPair pair{testing::ValueOrDie(SolveDgs(graph, owner, 8, options)), {}};
+  variant(&options);
+  pair.variant = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
+  EXPECT_EQ(pair.plain.summary.termination, TerminationType::kConverged);
+  EXPECT_EQ(pair.variant.summary.termination, TerminationType::kConverged);
+  EXPECT_NEAR(pair.variant.summary.final.chordal,
+              pair.plain.summary.final.chordal,
+              1e-4 * pair.plain.summary.final.chordal);
+  return pair;
+}
+
+TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerPoseSweeps) {
+  // The correction of stage 2 removes the blocks' shifts.
+  const StiffGridPair r =
+      SolveStiffGrid(StiffRotationOptions(), [](DgsOptions* o) { o->coarse_correction = true; });
+  const int plain_sweeps = r.plain.summary.distributed.pose_iterations;
+  const int coarse_sweeps = r.variant.summary.distributed.pose_iterations;
+  EXPECT_LT(2 * coarse_sweeps, plain_sweeps)
+      << "plain " << plain_sweeps << ", coarse " << coarse_sweeps;
 }
 
 TEST(DgsTest, TheTranslationStageLeavesStageTwoLittleToDo) {
   // Stage 2 starts from the translations fitted to the projected rotations, with every separator
   // active, and converges to the same solution in a fraction of the sweeps: the translations'
   // slow error (StiffRotationGrid) is the translation stage's now.
-  const PoseGraph<3> graph = StiffRotationGrid();
-  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
-  DgsOptions options = StiffRotationOptions();
-  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
-  options.translation_stage = true;
-  const DgsResult<3> staged = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
-  const DistributedStatistics& p = plain.summary.distributed;
-  const DistributedStatistics& s = staged.summary.distributed;
+  const StiffGridPair r =
+      SolveStiffGrid(StiffRotationOptions(), [](DgsOptions* o) { o->translation_stage = true; });
+  const DistributedStatistics& p = r.plain.summary.distributed;
+  const DistributedStatistics& s = r.variant.summary.distributed;
   EXPECT_EQ(p.translation_iterations, 0);
   EXPECT_GE(s.translation_iterations, 2);
   EXPECT_EQ(s.rotation_iterations, p.rotation_iterations);
   EXPECT_LT(2 * s.pose_iterations, p.pose_iterations)
       << "plain " << p.pose_iterations << ", staged " << s.pose_iterations;
-  EXPECT_EQ(staged.summary.iterations,
+  EXPECT_EQ(r.variant.summary.iterations,
             s.rotation_iterations + s.translation_iterations + s.pose_iterations);
-  EXPECT_NEAR(staged.summary.final.chordal,
-              plain.summary.final.chordal,
-              1e-4 * plain.summary.final.chordal);
 }
 
 TEST(DgsTest, CoarseCorrectionShiftsTheBlocksInFewerTranslationSweeps) {
   // The translation stage's cost is a Laplacian in the translations, whose slow error (the
   // blocks shifted against each other) is what the correction removes.
-  const PoseGraph<3> graph = StiffRotationGrid();
-  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 8);
-  DgsOptions options = StiffRotationOptions();
-  options.translation_stage = true;
-  const DgsResult<3> plain = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
-  options.coarse_correction = true;
-  const DgsResult<3> coarse = testing::ValueOrDie(SolveDgs(graph, owner, 8, options));
-  const int plain_sweeps = plain.summary.distributed.translation_iterations;
-  const int coarse_sweeps = coarse.summary.distributed.translation_iterations;
+  DgsOptions staged = StiffRotationOptions();
+  staged.translation_stage = true;
+  const StiffGridPair r =
+      SolveStiffGrid(staged, [](DgsOptions* o) { o->coarse_correction = true; });
+  const int plain_sweeps = r.plain.summary.distributed.translation_iterations;
+  const int coarse_sweeps = r.variant.summary.distributed.translation_iterations;
   EXPECT_LT(2 * coarse_sweeps, plain_sweeps)
       << "plain " << plain_sweeps << ", coarse " << coarse_sweeps;
-  EXPECT_EQ(coarse.summary.termination, TerminationType::kConverged);
-  EXPECT_NEAR(coarse.summary.final.chordal,
-              plain.summary.final.chordal,
-              1e-4 * plain.summary.final.chordal);
 }
 
 TEST(DgsTest, ReportsTheDistributedStatistics) {
