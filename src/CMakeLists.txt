@@ -22,7 +22,7 @@ bdpgo_add_module(partition
 target_link_libraries(bdpgo_partition PRIVATE METIS::METIS SCOTCH::SCOTCH)
 
 bdpgo_add_module(solver
-  SOURCES solver/asapp.cpp solver/asapp_local.cpp solver/asapp_robot.cpp solver/block_cholesky.cpp solver/block_sparse_matrix.cpp solver/central.cpp
+  SOURCES solver/asapp.cpp solver/asapp_local.cpp solver/asapp_robot.cpp solver/block_cholesky.cpp solver/block_pattern.cpp solver/block_sparse_matrix.cpp solver/central.cpp
           solver/chordal_initialization.cpp solver/coarse_rotation.cpp solver/coarse_system.cpp solver/coarse_translation.cpp solver/dgs.cpp solver/dgs_local.cpp solver/dgs_robot.cpp
           solver/fill_reducing_ordering.cpp solver/local_cholesky.cpp solver/pose_problem.cpp solver/riemannian.cpp
           solver/robot_problem.cpp solver/round_timer.cpp solver/summary.cpp

@@ -29,16 +29,17 @@ double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& or
   const std::size_t n = adjacency.num_vertices();
   std::vector<int> position(n);
   for (std::size_t k = 0; k < n; ++k) position[order[k]] = static_cast<int>(k);
-  std::vector<std::vector<int>> lower_columns(n);
+  LowerRowPattern lower;
   for (std::size_t i = 0; i < n; ++i) {
     const VertexIndex v = order[i];
     for (std::uint32_t e = adjacency.offsets[v]; e < adjacency.offsets[v + 1]; ++e) {
       const int k = position[adjacency.targets[e]];
-      if (k < static_cast<int>(i)) lower_columns[i].push_back(k);
+      if (k < static_cast<int>(i)) lower.columns.push_back(k);
     }
+    lower.EndRow();
   }
   std::vector<double> count(n, 1.0);  // the diagonal
-  ForEachFactorEntry(lower_columns, [&](int column, int) { count[column] += 1.0; });
+  ForEachFactorEntry(lower, [&](int column, int) { count[column] += 1.0; });
   double flops = 0.0;
   for (double c : count) flops += c * c;
   return flops;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/pose_graph.hpp>
 
 namespace bdpgo {
@@ -96,21 +97,44 @@ int Dimension(const AnyPoseGraph& graph) { return graph.index() == 0 ? 2 : 3; }
 
 template <int D>
 Adjacency BuildAdjacency(const PoseGraph<D>& graph) {
-  const std::size_t n = graph.num_vertices();
-  std::vector<std::vector<VertexIndex>> lists(n);
-  for (const Edge<D>& e : graph.edges()) {
-    lists[e.from].push_back(e.to);
-    lists[e.to].push_back(e.from);
-  }
+  std::vector<std::pair<VertexIndex, VertexIndex>> ends;
+  ends.reserve(graph.num_edges());
+  for (const Edge<D>& e : graph.edges()) ends.emplace_back(e.from, e.to);
+  return AdjacencyFromEdges(graph.num_vertices(), ends);
+}
+
+Adjacency AdjacencyFromEdges(std::size_t n,
+                             const std::vector<std::pair<VertexIndex, VertexIndex>>& edges) {
+  // Both ends of every edge placed by a counting sort on the vertex, then each vertex's list
+  // sorted and its repeats dropped in place: three allocations, not one per vertex.
   Adjacency adjacency;
-  adjacency.offsets.reserve(n + 1);
-  adjacency.offsets.push_back(0);
-  for (auto& list : lists) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    adjacency.targets.insert(adjacency.targets.end(), list.begin(), list.end());
-    adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
+  adjacency.offsets.assign(n + 1, 0);
+  for (auto [a, b] : edges) {
+    BDPGO_ASSERT(a != b && a < n && b < n, "an edge between two vertices of the graph");
+    ++adjacency.offsets[a + 1];
+    ++adjacency.offsets[b + 1];
   }
+  for (std::size_t v = 0; v < n; ++v) adjacency.offsets[v + 1] += adjacency.offsets[v];
+  adjacency.targets.resize(adjacency.offsets[n]);
+  std::vector<std::uint32_t> next(adjacency.offsets.begin(), adjacency.offsets.end() - 1);
+  for (auto [a, b] : edges) {
+    adjacency.targets[next[a]++] = b;
+    adjacency.targets[next[b]++] = a;
+  }
+  // Compacting never writes past what it has read (kept ≤ p).
+  std::uint32_t kept = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::uint32_t first = adjacency.offsets[v];
+    const std::uint32_t last = adjacency.offsets[v + 1];
+    std::sort(adjacency.targets.begin() + first, adjacency.targets.begin() + last);
+    adjacency.offsets[v] = kept;
+    for (std::uint32_t p = first; p < last; ++p) {
+      if (p == first || adjacency.targets[p] != adjacency.targets[p - 1])
+        adjacency.targets[kept++] = adjacency.targets[p];
+    }
+  }
+  adjacency.offsets[n] = kept;
+  adjacency.targets.resize(kept);
   return adjacency;
 }
 

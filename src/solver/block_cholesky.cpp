@@ -5,28 +5,15 @@
 
 #include <Eigen/Cholesky>
 
-#include <bdpgo/core/elimination.hpp>
-
 namespace bdpgo::solver::detail {
 namespace {
-
-// For each block row i, the block columns k < i where the lower triangle of `a` stores (i, k).
-std::vector<std::vector<int>> LowerRows(const BlockSparseMatrix& a) {
-  const std::vector<int>& offsets = a.column_offsets();
-  const std::vector<int>& rows = a.rows_of_column();
-  std::vector<std::vector<int>> columns_of_row(static_cast<std::size_t>(a.num_blocks()));
-  for (int k = 0; k < a.num_blocks(); ++k) {
-    for (int p = offsets[k] + 1; p < offsets[k + 1]; ++p) columns_of_row[rows[p]].push_back(k);
-  }
-  return columns_of_row;
-}
 
 template <int B>
 class BlockCholeskyOf final : public BlockCholesky {
  public:
   using Block = Eigen::Matrix<double, B, B>;
 
-  // The rows of each column of L (elimination_tree.hpp).
+  // On the pattern of L (BlockPattern::Factor) for matrices of `a`'s pattern.
   explicit BlockCholeskyOf(const BlockSparseMatrix& a);
   bool Factorize(const BlockSparseMatrix& a) override;
   void Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd* x) const override;
@@ -36,11 +23,12 @@ class BlockCholeskyOf final : public BlockCholesky {
   template <int R>
   void SolveColumns(const Eigen::MatrixXd& rhs, Eigen::Index first, Eigen::MatrixXd* x) const;
 
-  // Block column j's blocks are those of rows_[offsets_[j] .. offsets_[j + 1]), ascending, the
-  // diagonal first.
-  std::vector<int> offsets_;
-  std::vector<int> rows_;
-  std::vector<int> slot_of_stored_;  // where in L each stored block of the matrix goes
+  std::shared_ptr<const BlockPattern> pattern_;  // the matrices'; it owns L's
+  // L's (FactorPattern): block column j's blocks are those of rows_[offsets_[j] ..
+  // offsets_[j + 1]), ascending, the diagonal first; slot_of_stored_ places the matrix's blocks.
+  const std::vector<int>& offsets_;
+  const std::vector<int>& rows_;
+  const std::vector<int>& slot_of_stored_;
   // One block per entry of rows_: L_ij below the diagonal, and L_jj⁻ᵀ in place of L_jj (the
   // solves need only its inverse, which turns their triangular solves into products).
   std::vector<Block> factor_;
@@ -49,36 +37,25 @@ class BlockCholeskyOf final : public BlockCholesky {
 };
 
 template <int B>
-BlockCholeskyOf<B>::BlockCholeskyOf(const BlockSparseMatrix& a) {
+BlockCholeskyOf<B>::BlockCholeskyOf(const BlockSparseMatrix& a)
+    : pattern_(a.shared_pattern()),
+      offsets_(pattern_->Factor().offsets),
+      rows_(pattern_->Factor().rows),
+      slot_of_stored_(pattern_->Factor().slot_of_stored),
+      factor_(rows_.size()) {
   BDPGO_ASSERT(a.block() == B, "a matrix of the factorization's block size");
-  const int n = a.num_blocks();
-  std::vector<std::vector<int>> rows_of(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) rows_of[j].push_back(j);
-  ForEachFactorEntry(LowerRows(a), [&](int column, int row) { rows_of[column].push_back(row); });
-  offsets_.push_back(0);
-  for (const std::vector<int>& column : rows_of) {
-    rows_.insert(rows_.end(), column.begin(), column.end());
-    offsets_.push_back(static_cast<int>(rows_.size()));
-  }
-  for (int j = 0; j < n; ++j) {
-    const auto first = rows_.begin() + offsets_[j];
-    const auto last = rows_.begin() + offsets_[j + 1];
-    for (int p = a.column_offsets()[j]; p < a.column_offsets()[j + 1]; ++p) {
-      const auto it = std::lower_bound(first, last, a.rows_of_column()[p]);
-      slot_of_stored_.push_back(static_cast<int>(it - rows_.begin()));
-    }
-  }
-  factor_.resize(rows_.size());
 }
 
 template <int B>
 bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
+  BDPGO_ASSERT(&a.pattern() == pattern_.get() || a.pattern() == *pattern_,
+               "a matrix of the analyzed pattern");
   for (Block& block : factor_) block.setZero();
-  std::size_t stored = 0;
+  const std::vector<int>& stored_offsets = a.pattern().column_offsets();
   const int n = static_cast<int>(offsets_.size()) - 1;
   for (int j = 0; j < n; ++j) {
-    for (int p = a.column_offsets()[j]; p < a.column_offsets()[j + 1]; ++p)
-      factor_[slot_of_stored_[stored++]] = a.template StoredBlock<B>(j, p);
+    for (int p = stored_offsets[j]; p < stored_offsets[j + 1]; ++p)
+      factor_[slot_of_stored_[p]] = a.template StoredBlock<B>(j, p);
   }
   // Right-looking: column j is finished, then its outer product updates the columns it reaches.
   for (int j = 0; j < n; ++j) {

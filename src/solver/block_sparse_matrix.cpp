@@ -4,63 +4,50 @@
 
 namespace bdpgo::solver::detail {
 
+BlockSparseMatrix::BlockSparseMatrix(int block, std::shared_ptr<const BlockPattern> pattern)
+    : block_(block), pattern_(std::move(pattern)) {
+  BDPGO_ASSERT(block > 0 && pattern_ != nullptr, "a positive block size, on a pattern");
+  const int n = pattern_->num_blocks();
+  const int off_diagonal = static_cast<int>(pattern_->rows_of_column().size()) - n;
+  values_.assign(
+      static_cast<std::size_t>(n * (block * (block + 1) / 2) + block * block * off_diagonal), 0.0);
+}
+
 BlockSparseMatrix::BlockSparseMatrix(int block,
                                      int num_blocks,
                                      const std::vector<std::pair<int, int>>& off_diagonal)
-    : block_(block) {
-  BDPGO_ASSERT(block > 0 && num_blocks >= 0, "a positive block size");
-  std::vector<std::vector<int>> rows(static_cast<std::size_t>(num_blocks));
-  for (int j = 0; j < num_blocks; ++j) rows[static_cast<std::size_t>(j)].push_back(j);
-  for (auto [i, j] : off_diagonal) {
-    BDPGO_ASSERT(i != j && std::max(i, j) < num_blocks && std::min(i, j) >= 0,
-                 "an off-diagonal block inside the matrix");
-    rows[static_cast<std::size_t>(std::min(i, j))].push_back(std::max(i, j));
-  }
-  column_offsets_.push_back(0);
-  for (auto& list : rows) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    rows_of_column_.insert(rows_of_column_.end(), list.begin(), list.end());
-    column_offsets_.push_back(static_cast<int>(rows_of_column_.size()));
-  }
-  const int size = block * num_blocks;
-  matrix_.resize(size, size);
-  // The compressed arrays are written directly, in column order and ascending rows, as the value
-  // layout of Add assumes (an insert per entry searched and shifted its column every time).
-  int entries = 0;
-  for (int j = 0; j < num_blocks; ++j) {
-    const int stored_blocks = column_offsets_[j + 1] - column_offsets_[j];
-    entries += block * (block + 1) / 2 + block * block * (stored_blocks - 1);
-  }
-  matrix_.resizeNonZeros(entries);
-  int* outer = matrix_.outerIndexPtr();
-  int* inner = matrix_.innerIndexPtr();
+    : BlockSparseMatrix(block, std::make_shared<const BlockPattern>(num_blocks, off_diagonal)) {}
+
+BlockSparseMatrix::Matrix BlockSparseMatrix::ToSparse() const {
+  const int n = pattern_->num_blocks();
+  const int size = block_ * n;
+  Matrix matrix(size, size);
+  matrix.resizeNonZeros(static_cast<Eigen::Index>(values_.size()));
+  // The values are in the compressed layout already: only the indices are written.
+  int* outer = matrix.outerIndexPtr();
+  int* inner = matrix.innerIndexPtr();
+  const std::vector<int>& offsets = pattern_->column_offsets();
+  const std::vector<int>& rows = pattern_->rows_of_column();
   int next = 0;
-  for (int j = 0; j < num_blocks; ++j) {
-    for (int k = 0; k < block; ++k) {
-      outer[j * block + k] = next;
-      for (int r = k; r < block; ++r) inner[next++] = j * block + r;
-      for (int p = column_offsets_[j] + 1; p < column_offsets_[j + 1]; ++p) {
-        for (int r = 0; r < block; ++r) inner[next++] = rows_of_column_[p] * block + r;
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < block_; ++k) {
+      outer[j * block_ + k] = next;
+      for (int r = k; r < block_; ++r) inner[next++] = j * block_ + r;
+      for (int p = offsets[j] + 1; p < offsets[j + 1]; ++p) {
+        for (int r = 0; r < block_; ++r) inner[next++] = rows[p] * block_ + r;
       }
     }
   }
   outer[size] = next;
-  std::fill_n(matrix_.valuePtr(), entries, 0.0);
-}
-
-int BlockSparseMatrix::PositionInColumn(int i, int j) const {
-  const auto first = rows_of_column_.begin() + column_offsets_[j];
-  const auto last = rows_of_column_.begin() + column_offsets_[j + 1];
-  const auto it = std::lower_bound(first, last, i);
-  BDPGO_ASSERT(it != last && *it == i, "a block in the matrix's pattern");
-  return static_cast<int>(it - first);
+  std::copy(values_.begin(), values_.end(), matrix.valuePtr());
+  return matrix;
 }
 
 void BlockSparseMatrix::CopyValuesFrom(const BlockSparseMatrix& other) {
-  BDPGO_ASSERT(other.matrix_.nonZeros() == matrix_.nonZeros() && other.block_ == block_,
-               "values copied between matrices of one pattern");
-  std::copy_n(other.matrix_.valuePtr(), matrix_.nonZeros(), matrix_.valuePtr());
+  BDPGO_ASSERT(
+      (other.pattern_ == pattern_ || *other.pattern_ == *pattern_) && other.block_ == block_,
+      "values copied between matrices of one pattern and block size");
+  std::copy(other.values_.begin(), other.values_.end(), values_.begin());
 }
 
 }  // namespace bdpgo::solver::detail

@@ -1,8 +1,10 @@
 // Private to solver: the lower triangle of a symmetric matrix made of dense square blocks, on a
-// block pattern fixed at construction. Values are added straight into the compressed storage,
-// so a matrix refilled every stage or every factorization costs a copy, not a sort of triplets.
+// shared block pattern (block_pattern.hpp). The values are one array in the column-major layout
+// of Eigen's compressed storage, addressed in closed form from the pattern, so a matrix of a
+// robot's next stage costs one allocation and a matrix refilled for a factorization a copy.
 #pragma once
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -11,55 +13,60 @@
 
 #include <bdpgo/core/assert.hpp>
 
+#include "solver/block_pattern.hpp"
+
 namespace bdpgo::solver::detail {
 
 class BlockSparseMatrix {
  public:
   using Matrix = Eigen::SparseMatrix<double>;
 
-  // num_blocks × num_blocks blocks of block × block entries. `off_diagonal` lists the blocks
-  // (i, j), i ≠ j, that may hold values (either triangle, repeats allowed); every diagonal block
-  // is always there. The diagonal blocks store their lower triangle only.
+  // Zero, with blocks of block × block entries on `pattern`. The diagonal blocks store their
+  // lower triangle only.
+  BlockSparseMatrix(int block, std::shared_ptr<const BlockPattern> pattern);
+  // The same on a pattern of its own (BlockPattern's constructor).
   BlockSparseMatrix(int block,
                     int num_blocks,
                     const std::vector<std::pair<int, int>>& off_diagonal);
 
   [[nodiscard]] int block() const { return block_; }
-  [[nodiscard]] const Matrix& matrix() const { return matrix_; }
+  [[nodiscard]] const BlockPattern& pattern() const { return *pattern_; }
+  [[nodiscard]] const std::shared_ptr<const BlockPattern>& shared_pattern() const {
+    return pattern_;
+  }
+  [[nodiscard]] int num_blocks() const { return pattern_->num_blocks(); }
+  // The lower triangle as Eigen's compressed matrix, built on each call (for CHOLMOD).
+  [[nodiscard]] Matrix ToSparse() const;
 
   // Adds m (block × block) at block (i, j) of the symmetric matrix; for i < j its transpose is
   // stored at (j, i). (i, j) must be in the pattern.
   template <typename Dense>
   void Add(int i, int j, const Dense& m);
-  // Sets every value to that of `other`, a matrix with the same pattern.
+  // Sets every value to that of `other`, a matrix on the same pattern at the same block size.
   void CopyValuesFrom(const BlockSparseMatrix& other);
 
-  // The block pattern of the lower triangle: block column j stores the block rows
-  // rows_of_column()[column_offsets()[j] .. column_offsets()[j + 1]), ascending, the diagonal
-  // first.
-  [[nodiscard]] int num_blocks() const { return static_cast<int>(column_offsets_.size()) - 1; }
-  [[nodiscard]] const std::vector<int>& column_offsets() const { return column_offsets_; }
-  [[nodiscard]] const std::vector<int>& rows_of_column() const { return rows_of_column_; }
-  // The values of stored block p (an index into rows_of_column()) of block column j; a diagonal
-  // block comes whole, its upper triangle mirrored from the lower. B must be block().
+  // The values of stored block p (an index into pattern().rows_of_column()) of block column j; a
+  // diagonal block comes whole, its upper triangle mirrored from the lower. B must be block().
   template <int B>
   [[nodiscard]] Eigen::Matrix<double, B, B> StoredBlock(int j, int p) const;
 
  private:
-  // The index in the value array of the entry (block row i, column k of block column j).
+  // The index in the value array of the entry (block row i, column k of block column j): the
+  // block columns before j, then the columns k' < k of j, each with rows k'.. of the diagonal
+  // block and whole off-diagonal blocks.
   [[nodiscard]] int ColumnStart(int j, int k) const {
-    return matrix_.outerIndexPtr()[j * block_ + k];
+    const int before = pattern_->column_offsets()[j];
+    const int off_diagonal = pattern_->StoredBlocks(j) - 1;
+    return j * (block_ * (block_ + 1) / 2) + block_ * block_ * (before - j) + k * block_ -
+           k * (k - 1) / 2 + k * block_ * off_diagonal;
   }
   // Adds entry(r, k) at row r, column k of the stored block (i, j), i ≥ j.
   template <typename Entry>
   void AddStored(int i, int j, Entry entry);
-  // The position of block row i among the stored blocks of block column j (0 is the diagonal).
-  [[nodiscard]] int PositionInColumn(int i, int j) const;
 
   int block_;
-  std::vector<int> column_offsets_;  // CSC over blocks: rows_of_column_[offsets[j] .. offsets[j+1])
-  std::vector<int> rows_of_column_;  // sorted, the diagonal first
-  Matrix matrix_;
+  std::shared_ptr<const BlockPattern> pattern_;
+  std::vector<double> values_;
 };
 
 template <typename Dense>
@@ -76,13 +83,13 @@ void BlockSparseMatrix::Add(int i, int j, const Dense& block_values) {
 
 template <int B>
 Eigen::Matrix<double, B, B> BlockSparseMatrix::StoredBlock(int j, int p) const {
-  BDPGO_ASSERT(B == block_ && p >= column_offsets_[j] && p < column_offsets_[j + 1],
-               "a stored block of the column, at the matrix's block size");
-  const double* values = matrix_.valuePtr();
+  BDPGO_ASSERT(
+      B == block_ && p >= pattern_->column_offsets()[j] && p < pattern_->column_offsets()[j + 1],
+      "a stored block of the column, at the matrix's block size");
   Eigen::Matrix<double, B, B> m;
-  const int position = p - column_offsets_[j];
+  const int position = p - pattern_->column_offsets()[j];
   for (int k = 0; k < B; ++k) {
-    const double* column = values + ColumnStart(j, k);
+    const double* column = values_.data() + ColumnStart(j, k);
     if (position == 0) {
       for (int r = k; r < B; ++r) m(r, k) = m(k, r) = column[r - k];
     } else {
@@ -94,18 +101,17 @@ Eigen::Matrix<double, B, B> BlockSparseMatrix::StoredBlock(int j, int p) const {
 
 template <typename Entry>
 void BlockSparseMatrix::AddStored(int i, int j, Entry entry) {
-  double* values = matrix_.valuePtr();
   if (i == j) {
     for (int k = 0; k < block_; ++k) {
-      double* column = values + ColumnStart(j, k);
+      double* column = values_.data() + ColumnStart(j, k);
       for (int r = k; r < block_; ++r) column[r - k] += entry(r, k);
     }
     return;
   }
-  const int position = PositionInColumn(i, j);
+  const int position = pattern_->PositionInColumn(i, j);
   for (int k = 0; k < block_; ++k) {
     // Column k of block column j: the rows k.. of the diagonal block, then whole blocks.
-    double* column = values + ColumnStart(j, k) + (block_ - k) + block_ * (position - 1);
+    double* column = values_.data() + ColumnStart(j, k) + (block_ - k) + block_ * (position - 1);
     for (int r = 0; r < block_; ++r) column[r] += entry(r, k);
   }
 }

@@ -8,9 +8,11 @@ CoarseRow<D> CoarseRotationTerms<D>::BeginStage(std::span<const CoarseEntry<D>> 
     return context_.anchors[v] ? CoarseEntry<D>::Zero().eval() : shared[v];
   };
   own_basis_.clear();
+  own_basis_.reserve(context_.problem.own.size());
   for (VertexIndex v : context_.problem.own) own_basis_.push_back(basis(v));
   // Residual X_j − R̃ᵀX_i: its Jacobians in the factors are −R̃ᵀP_i (E_b(i)) and P_j (E_b(j)).
   edges_.clear();
+  edges_.reserve(context_.problem.internal.size() + context_.problem.separators.size());
   CoarseRow<D> row;
   for (const auto* list : {&context_.problem.internal, &context_.problem.separators}) {
     for (EdgeIndex e : *list) {

@@ -32,6 +32,8 @@ auto CoarseTranslationTerms<D, Unknowns>::TranslationRows(const Edge<D>& edge,
 template <int D, int Unknowns>
 CoarseRow<D> CoarseTranslationTerms<D, Unknowns>::BeginStage(std::span<const Pose<D>> poses) {
   edges_.clear();
+  // Mostly separators: an internal edge between free poses never moves.
+  edges_.reserve(context_.problem.separators.size());
   CoarseRow<D> row;
   for (const auto* list : {&context_.problem.internal, &context_.problem.separators}) {
     for (EdgeIndex e : *list) {

@@ -85,22 +85,14 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
     local[k] = static_cast<int>(position_of_local.size());
     position_of_local.push_back(k);
   }
-  std::vector<std::vector<VertexIndex>> neighbours(position_of_local.size());
+  std::vector<std::pair<VertexIndex, VertexIndex>> coupled;
   for (const auto& [from, to] : internal_ends_) {
     const int a = local[from];
     const int b = local[to];
     if (a < 0 || b < 0 || a == b) continue;
-    neighbours[static_cast<std::size_t>(a)].push_back(static_cast<VertexIndex>(b));
-    neighbours[static_cast<std::size_t>(b)].push_back(static_cast<VertexIndex>(a));
+    coupled.emplace_back(static_cast<VertexIndex>(a), static_cast<VertexIndex>(b));
   }
-  Adjacency adjacency;
-  adjacency.offsets.push_back(0);
-  for (auto& list : neighbours) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    adjacency.targets.insert(adjacency.targets.end(), list.begin(), list.end());
-    adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
-  }
+  const Adjacency adjacency = AdjacencyFromEdges(position_of_local.size(), coupled);
   // A fill-reducing order of the pose blocks (6–9 times smaller than the scalar matrix, so cheap
   // to compute); the unknowns are numbered in it and factored without reordering.
   const ScoredOrder scored = ScoreEliminationOrders(adjacency);
@@ -110,17 +102,19 @@ void DgsRobot<D>::NumberUnknownsInEliminationOrder() {
   for (std::size_t k = 0; k < order.size(); ++k)
     slot_[position_of_local[order[k]]] = static_cast<int>(k);
   num_unknowns_ = static_cast<int>(order.size());
+  std::vector<std::pair<int, int>> coupled_slots;  // the internal edges between unknowns
   for (const auto& [from, to] : internal_ends_) {
     const int a = slot_[from];
     const int b = slot_[to];
-    if (a >= 0 && b >= 0 && a != b) coupled_slots_.emplace_back(a, b);
+    if (a >= 0 && b >= 0 && a != b) coupled_slots.emplace_back(a, b);
   }
+  pattern_ = std::make_shared<const BlockPattern>(num_unknowns_, coupled_slots);
 }
 
 template <int D>
 void DgsRobot<D>::ResetMatrices(int block) {
-  internal_matrix_.emplace(block, num_unknowns_, coupled_slots_);
-  local_matrix_ = internal_matrix_;
+  internal_matrix_.emplace(block, pattern_);
+  local_matrix_.emplace(block, pattern_);
   factorization_.reset();
 }
 
@@ -256,6 +250,7 @@ void DgsRobot<D>::BeginRotationStage(std::span<const Pose<D>> poses) {
     }
   }
   couplings_.clear();
+  couplings_.reserve(problem_.separators.size());
   for (EdgeIndex e : problem_.separators) {
     const Edge<D>& edge = graph_.edge(e);
     const double kappa = EdgeWeight(edge, weighting_).kappa;

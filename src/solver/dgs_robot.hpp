@@ -106,6 +106,11 @@ class DgsRobot {
   void Retract(std::span<const Pose<D>> linearization, std::span<Pose<D>> poses) const;
 
  private:
+  // A stage's block, at most kTangentDim × kTangentDim, stored in place: a stage begins with new
+  // terms for every separator, and heap blocks cost three allocations per separator and stage.
+  using StageBlock =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kTangentDim<D>, kTangentDim<D>>;
+  using StageVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kTangentDim<D>, 1>;
   // A separator's coupling to its borrowed pose: rhs[slot] += coupling · copy(borrowed)
   // (stage 1), += (constant + coupling · t(borrowed))ᵀ (the translation stage), or
   // −= constant + coupling · δ(borrowed) (stage 2).
@@ -116,16 +121,16 @@ class DgsRobot {
     std::uint32_t neighbour = 0;  // block of `borrowed`
     std::size_t position = 0;     // of `own` in problem_.own
     int slot = -1;                // of `own`; −1 for an anchor: the separator changes nothing
-    Eigen::MatrixXd diagonal;     // its term of the local matrix, at `slot` (when active)
-    Eigen::MatrixXd coupling;
-    Eigen::VectorXd constant;  // the translation stage and stage 2
+    StageBlock diagonal;          // its term of the local matrix, at `slot` (when active)
+    StageBlock coupling;
+    StageVector constant;  // the translation stage and stage 2
   };
 
   // Which separators are active: those whose neighbour has updated.
   void FillActiveMask(const std::vector<bool>& updated, std::vector<bool>* active) const;
   // OK, or which own poses no anchor or active separator ties down.
   [[nodiscard]] Status CheckAnchored(const std::vector<bool>& active) const;
-  // Starts a stage's matrices, zero, with blocks of `block` rows per unknown pose.
+  // Starts a stage's matrices, zero, on pattern_ with blocks of `block` rows per unknown pose.
   void ResetMatrices(int block);
   // Factors the local matrix for the active set, unless the current factorization is for that
   // set already.
@@ -165,8 +170,9 @@ class DgsRobot {
   std::vector<bool> component_anchored_;   // by component: holds an anchor
   std::vector<int> slot_;                  // by own position; −1 for anchors
   int num_unknowns_ = 0;
-  std::vector<std::pair<int, int>> coupled_slots_;  // the internal edges between unknowns
-  double block_factor_flops_ = 0.0;                 // of the factor with one entry per pose block
+  // The block pattern of every stage's local matrix: the internal edges between unknowns.
+  std::shared_ptr<const BlockPattern> pattern_;
+  double block_factor_flops_ = 0.0;  // of the factor with one entry per pose block
 
   // The current stage.
   // H of the internal edges, and the local matrix factored: H plus the active separators' terms.

@@ -23,7 +23,7 @@ LocalCholesky::LocalCholesky(CholeskyMethod method) {
 
 void LocalCholesky::Analyze(const BlockSparseMatrix& h) {
   if (supernodal_) {
-    supernodal_->analyzePattern(h.matrix());
+    supernodal_->analyzePattern(h.ToSparse());
   } else {
     block_ = BlockCholesky::Analyze(h);
   }
@@ -34,7 +34,7 @@ bool LocalCholesky::Factorize(const BlockSparseMatrix& h) {
     BDPGO_ASSERT(block_ != nullptr, "Analyze before Factorize");
     return block_->Factorize(h);
   }
-  supernodal_->factorize(h.matrix());
+  supernodal_->factorize(h.ToSparse());
   return supernodal_->info() == Eigen::Success;
 }
 

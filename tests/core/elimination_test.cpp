@@ -18,7 +18,7 @@ Adjacency Lattice(VertexIndex side) {
       if (r + 1 < side) edges.emplace_back(r * side + c, (r + 1) * side + c);
     }
   }
-  return testing::AdjacencyFromEdges(side * side, edges);
+  return AdjacencyFromEdges(side * side, edges);
 }
 
 TEST(EliminationTest, AmdGivesAPermutation) {
@@ -31,7 +31,7 @@ TEST(EliminationTest, AmdGivesAPermutation) {
 TEST(EliminationTest, AmdFillsAPathWithNothing) {
   std::vector<std::pair<VertexIndex, VertexIndex>> edges;
   for (VertexIndex v = 0; v + 1 < 300; ++v) edges.emplace_back(v, v + 1);
-  const Adjacency path = testing::AdjacencyFromEdges(300, edges);
+  const Adjacency path = AdjacencyFromEdges(300, edges);
   // Eliminated from its ends inwards, a path has columns of at most 2 entries.
   EXPECT_LE(FactorizationFlops(path, ApproximateMinimumDegreeOrder(path)), 4.0 * 300);
 }
@@ -47,7 +47,7 @@ TEST(EliminationTest, AmdBeatsTheNaturalOrderOnALattice) {
 // A star of n vertices: eliminating the hub first fills the leaves' whole clique (columns of
 // n, n−1, …, 1 entries); eliminating it last fills nothing (n − 1 columns of 2, then 1).
 TEST(EliminationTest, FlopsCountTheFillOfTheOrder) {
-  const Adjacency star = testing::AdjacencyFromEdges(6, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}});
+  const Adjacency star = AdjacencyFromEdges(6, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}});
   EXPECT_DOUBLE_EQ(FactorizationFlops(star, {0, 1, 2, 3, 4, 5}), 36 + 25 + 16 + 9 + 4 + 1);
   EXPECT_DOUBLE_EQ(FactorizationFlops(star, {1, 2, 3, 4, 5, 0}), 5 * 4 + 1);
 }
@@ -55,16 +55,15 @@ TEST(EliminationTest, FlopsCountTheFillOfTheOrder) {
 TEST(EliminationTest, FactorEntriesOfACycle) {
   // A 4-cycle 0-1-2-3-0 in natural order: eliminating 0 fills (3, 1); every entry is visited
   // once, rows ascending.
-  const std::vector<std::vector<int>> lower_columns = {{}, {0}, {1}, {0, 2}};
+  const LowerRowPattern lower{.offsets = {0, 0, 1, 2, 4}, .columns = {0, 1, 0, 2}};
   std::vector<std::pair<int, int>> entries;
-  ForEachFactorEntry(lower_columns,
-                     [&](int column, int row) { entries.emplace_back(column, row); });
+  ForEachFactorEntry(lower, [&](int column, int row) { entries.emplace_back(column, row); });
   const std::vector<std::pair<int, int>> expected = {{0, 1}, {1, 2}, {0, 3}, {1, 3}, {2, 3}};
   EXPECT_EQ(entries, expected);
 }
 
 TEST(EliminationTest, EmptyGraph) {
-  const Adjacency empty = testing::AdjacencyFromEdges(0, {});
+  const Adjacency empty = AdjacencyFromEdges(0, {});
   EXPECT_TRUE(ApproximateMinimumDegreeOrder(empty).empty());
   EXPECT_DOUBLE_EQ(FactorizationFlops(empty, {}), 0.0);
 }

@@ -93,6 +93,13 @@ TEST(ConnectedComponentsTest, LabelsComponentsInOrderOfFirstVertex) {
   EXPECT_EQ(c.label, (std::vector<std::uint32_t>{0, 1, 0, 1, 0, 2}));
 }
 
+TEST(AdjacencyTest, ListsEachNeighbourOnceAscendingWhateverTheEdgesDirection) {
+  const Adjacency adjacency = AdjacencyFromEdges(4, {{2, 0}, {0, 1}, {1, 0}, {3, 0}, {0, 2}});
+  EXPECT_EQ(adjacency.offsets, (std::vector<std::uint32_t>{0, 3, 4, 5, 6}));
+  EXPECT_EQ(adjacency.targets, (std::vector<VertexIndex>{1, 2, 3, 0, 0, 0}));
+  EXPECT_EQ(AdjacencyFromEdges(2, {}).offsets, (std::vector<std::uint32_t>{0, 0, 0}));
+}
+
 TEST(ConnectedComponentsTest, EmptyGraphHasNoComponents) {
   EXPECT_EQ(ConnectedComponents(BuildAdjacency(PoseGraph<3>())).count, 0u);
 }

@@ -30,7 +30,7 @@ Adjacency LatticeThenPath(VertexIndex side, VertexIndex path, EdgeList* edges) {
   }
   const VertexIndex lattice = side * side * side;
   for (VertexIndex v = lattice - 1; v + 1 < lattice + path; ++v) edges->emplace_back(v, v + 1);
-  return testing::AdjacencyFromEdges(lattice + path, *edges);
+  return AdjacencyFromEdges(lattice + path, *edges);
 }
 
 // Components of each part's induced graph.
@@ -44,7 +44,7 @@ std::vector<std::uint32_t> ComponentsByPart(std::size_t n,
     for (auto [a, b] : edges) {
       if (labels[a] == p && labels[b] == p) inside.emplace_back(a, b);
     }
-    const Components components = ConnectedComponents(testing::AdjacencyFromEdges(n, inside));
+    const Components components = ConnectedComponents(AdjacencyFromEdges(n, inside));
     std::uint32_t count = 0;
     std::vector<bool> seen(components.count, false);
     for (VertexIndex v = 0; v < n; ++v) {
@@ -60,7 +60,7 @@ std::vector<std::uint32_t> ComponentsByPart(std::size_t n,
 
 TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
   // A triangle 0-1-2 (part 0) joined by one edge to the pair 3-4 (part 1).
-  const Adjacency graph = testing::AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
+  const Adjacency graph = AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
   const std::vector<PartId> labels = {0, 0, 0, 1, 1};
   const std::vector<double> work = PartFactorWork(graph, labels, 2);
   ASSERT_EQ(work.size(), 2U);
@@ -72,7 +72,7 @@ TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
 }
 
 TEST(FactorWorkTest, UnlabelledVerticesCountInNoPart) {
-  const Adjacency graph = testing::AdjacencyFromEdges(3, {{0, 1}, {1, 2}});
+  const Adjacency graph = AdjacencyFromEdges(3, {{0, 1}, {1, 2}});
   const std::vector<PartId> labels = {0, kNoPart, 0};
   const std::vector<double> work = PartFactorWork(graph, labels, 1);
   EXPECT_DOUBLE_EQ(work[0], 2 + 2 * kFactorWorkPerVertexWork * VertexWork(1));
@@ -121,7 +121,7 @@ TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
   // Two equal paths joined in the middle: their work is equal already.
   EdgeList edges;
   for (VertexIndex v = 0; v + 1 < 200; ++v) edges.emplace_back(v, v + 1);
-  const Adjacency graph = testing::AdjacencyFromEdges(200, edges);
+  const Adjacency graph = AdjacencyFromEdges(200, edges);
   std::vector<PartId> labels(200, 0);
   std::fill(labels.begin() + 100, labels.end(), 1);
   const std::vector<PartId> before = labels;

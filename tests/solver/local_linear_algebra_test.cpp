@@ -1,4 +1,6 @@
 // White-box tests of the solver's private block matrix and local Cholesky factorization.
+#include <algorithm>
+#include <memory>
 #include <random>
 
 #include <Eigen/Cholesky>
@@ -29,7 +31,8 @@ Eigen::MatrixXd SolveWith(const Factorization& factorization, const Eigen::Matri
 }
 
 // A chain of `block`×`block` blocks with a few long-range couplings (which make fill), assembled
-// both in the block matrix and densely; diagonally dominant, so positive definite.
+// both in the block matrix and densely; diagonally dominant, so positive definite. Every system
+// is on one shared pattern, as a DGS robot's stages are.
 struct TestSystem {
   static constexpr int kBlocks = 40;
   int block;
@@ -45,9 +48,14 @@ struct TestSystem {
     return pairs;
   }
 
+  static const std::shared_ptr<const BlockPattern>& SharedPattern() {
+    static const auto pattern = std::make_shared<const BlockPattern>(kBlocks, Couplings());
+    return pattern;
+  }
+
   explicit TestSystem(unsigned seed, int block_size = 6)
       : block(block_size),
-        sparse(block_size, kBlocks, Couplings()),
+        sparse(block_size, SharedPattern()),
         dense(Eigen::MatrixXd::Zero(block_size * kBlocks, block_size * kBlocks)) {
     std::mt19937 rng(seed);
     for (auto [i, j] : Couplings()) {
@@ -66,24 +74,67 @@ struct TestSystem {
   }
 };
 
+TEST(BlockPatternTest, StoresEachBlockOnceInTheLowerTriangle) {
+  // (0, 2) given in both triangles and twice: one block of column 0.
+  const BlockPattern pattern(3, {{2, 0}, {0, 2}, {1, 2}, {2, 0}});
+  EXPECT_EQ(pattern.column_offsets(), (std::vector<int>{0, 2, 4, 5}));
+  EXPECT_EQ(pattern.rows_of_column(), (std::vector<int>{0, 2, 1, 2, 2}));
+  EXPECT_EQ(pattern.PositionInColumn(2, 1), 1);
+}
+
+TEST(BlockPatternTest, TheFactorsPatternIsTheFillOfGaussianElimination) {
+  // The fill by definition: eliminating column k joins every pair of its rows below k.
+  constexpr int n = TestSystem::kBlocks;
+  std::vector<std::vector<bool>> filled(n, std::vector<bool>(n, false));
+  for (int i = 0; i < n; ++i) filled[i][i] = true;
+  for (auto [i, j] : TestSystem::Couplings()) filled[std::max(i, j)][std::min(i, j)] = true;
+  for (int k = 0; k < n; ++k) {
+    for (int i = k + 1; i < n; ++i) {
+      for (int j = k + 1; j <= i; ++j) {
+        if (filled[i][k] && filled[j][k]) filled[i][j] = true;
+      }
+    }
+  }
+  const FactorPattern& factor = TestSystem::SharedPattern()->Factor();
+  for (int j = 0; j < n; ++j) {
+    std::vector<int> rows;
+    for (int i = j; i < n; ++i) {
+      if (filled[i][j]) rows.push_back(i);
+    }
+    const std::vector<int> stored(factor.rows.begin() + factor.offsets[j],
+                                  factor.rows.begin() + factor.offsets[j + 1]);
+    EXPECT_EQ(stored, rows) << "column " << j;
+  }
+  // Every stored block of the matrix sits at its own row in its column of L.
+  const BlockPattern& pattern = *TestSystem::SharedPattern();
+  for (int j = 0; j < pattern.num_blocks(); ++j) {
+    for (int p = pattern.column_offsets()[j]; p < pattern.column_offsets()[j + 1]; ++p)
+      EXPECT_EQ(factor.rows[factor.slot_of_stored[p]], pattern.rows_of_column()[p]);
+  }
+}
+
 TEST(BlockSparseMatrixTest, HoldsTheLowerTriangleOfTheAssembledMatrix) {
   const TestSystem system(1);
   const Eigen::MatrixXd lower = system.dense.triangularView<Eigen::Lower>();
-  const Eigen::MatrixXd stored = Eigen::MatrixXd(system.sparse.matrix());
+  const Eigen::MatrixXd stored = Eigen::MatrixXd(system.sparse.ToSparse());
   EXPECT_LT((stored - lower).norm(), 1e-12 * lower.norm());
 }
 
 TEST(BlockSparseMatrixTest, MayBeEmpty) {
   const BlockSparseMatrix empty(6, 0, {});
-  EXPECT_EQ(empty.matrix().rows(), 0);
-  EXPECT_EQ(empty.matrix().nonZeros(), 0);
+  EXPECT_EQ(empty.ToSparse().rows(), 0);
+  EXPECT_EQ(empty.ToSparse().nonZeros(), 0);
 }
 
 TEST(BlockSparseMatrixTest, CopiesValuesBetweenMatricesOfOnePattern) {
   const TestSystem a(1);
   TestSystem b(2);
   b.sparse.CopyValuesFrom(a.sparse);
-  EXPECT_EQ(Eigen::MatrixXd(b.sparse.matrix()), Eigen::MatrixXd(a.sparse.matrix()));
+  EXPECT_EQ(Eigen::MatrixXd(b.sparse.ToSparse()), Eigen::MatrixXd(a.sparse.ToSparse()));
+  // An equal pattern of its own will do too.
+  BlockSparseMatrix c(6, TestSystem::kBlocks, TestSystem::Couplings());
+  c.CopyValuesFrom(a.sparse);
+  EXPECT_EQ(Eigen::MatrixXd(c.ToSparse()), Eigen::MatrixXd(a.sparse.ToSparse()));
 }
 
 TEST(LocalCholeskyTest, EveryMethodSolvesTheSystem) {
@@ -101,8 +152,8 @@ TEST(LocalCholeskyTest, EveryMethodSolvesTheSystem) {
 
 TEST(BlockSparseMatrixTest, ReadsBackEachStoredBlock) {
   const TestSystem system(5, 3);
-  const std::vector<int>& offsets = system.sparse.column_offsets();
-  const std::vector<int>& rows = system.sparse.rows_of_column();
+  const std::vector<int>& offsets = system.sparse.pattern().column_offsets();
+  const std::vector<int>& rows = system.sparse.pattern().rows_of_column();
   for (int j = 0; j < system.sparse.num_blocks(); ++j) {
     for (int p = offsets[j]; p < offsets[j + 1]; ++p) {
       const Eigen::Matrix3d expected = system.dense.block<3, 3>(3 * rows[p], 3 * j);
@@ -113,7 +164,7 @@ TEST(BlockSparseMatrixTest, ReadsBackEachStoredBlock) {
 
 TEST(BlockCholeskyTest, SolvesEveryBlockSizeWithFill) {
   // Three right-hand sides, as the rotation stage has (and the translation stage, on its scalar
-  // matrix); the couplings 3–30 and 0–39 fill the chain's factor.
+  // matrix); the couplings 3–30 and 0–39 fill the chain's factor. Every size is on one pattern.
   for (int block : {1, 2, 3, 6}) {
     const TestSystem system(6, block);
     std::mt19937 rng(7);

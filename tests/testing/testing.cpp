@@ -10,23 +10,6 @@ std::filesystem::path TestDataPath(const std::string& name) {
   return std::filesystem::path(BDPGO_TEST_DATA_DIR) / name;
 }
 
-Adjacency AdjacencyFromEdges(std::size_t n,
-                             const std::vector<std::pair<VertexIndex, VertexIndex>>& edges) {
-  std::vector<std::vector<VertexIndex>> neighbours(n);
-  for (auto [a, b] : edges) {
-    neighbours[a].push_back(b);
-    neighbours[b].push_back(a);
-  }
-  Adjacency adjacency;
-  adjacency.offsets.push_back(0);
-  for (std::vector<VertexIndex>& list : neighbours) {
-    std::sort(list.begin(), list.end());
-    adjacency.targets.insert(adjacency.targets.end(), list.begin(), list.end());
-    adjacency.offsets.push_back(static_cast<std::uint32_t>(adjacency.targets.size()));
-  }
-  return adjacency;
-}
-
 std::optional<std::filesystem::path> SharedDatasetsDir() {
   const std::filesystem::path dir(BDPGO_SHARED_DATASETS_DIR);
   std::error_code ec;

@@ -26,10 +26,6 @@ std::optional<std::filesystem::path> SharedDatasetsDir();
   if (!dir_variable##_optional) GTEST_SKIP() << "../shared/datasets is not present"; \
   const std::filesystem::path dir_variable = *dir_variable##_optional
 
-// A symmetric adjacency over `n` vertices from undirected edges (each listed once).
-Adjacency AdjacencyFromEdges(std::size_t n,
-                             const std::vector<std::pair<VertexIndex, VertexIndex>>& edges);
-
 // A pose with every coordinate drawn at random (rotation uniform, translation in [−5, 5]).
 template <int D>
 Pose<D> RandomPose(Rng* rng);

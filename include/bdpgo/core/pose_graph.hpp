@@ -5,6 +5,7 @@
 #include <optional>
 #include <span>
 #include <unordered_map>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -85,6 +86,10 @@ struct Adjacency {
 };
 template <int D>
 Adjacency BuildAdjacency(const PoseGraph<D>& graph);
+// The adjacency of n vertices joined by `edges` (pairs of distinct vertices below n; direction
+// and repeats ignored), each vertex's neighbours ascending.
+Adjacency AdjacencyFromEdges(std::size_t n,
+                             const std::vector<std::pair<VertexIndex, VertexIndex>>& edges);
 
 // Connected components: a label in [0, count) per vertex, labelled in order of first vertex.
 struct Components {
