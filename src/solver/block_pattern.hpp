@@ -3,7 +3,7 @@
 // of one block pattern at three block sizes (D, 1 and the tangent dimension), so the robot builds
 // the pattern once, at set-up, and every stage's matrices and factorizations share it: on the
 // protocol's small parts, building the patterns and the symbolic factor again in every stage
-// was a fifth of a robot's work.
+// was about a fifth of the robots' timed work in a profile of Intel's runs (docs/solvers.md).
 #pragma once
 
 #include <memory>
