@@ -48,13 +48,12 @@ int BlockPattern::PositionInColumn(int i, int j) const {
   return static_cast<int>(it - first);
 }
 
-const FactorPattern& BlockPattern::Factor() const {
-  if (factor_) return *factor_;
+LowerRowPattern BlockPattern::StrictLowerRows() const {
+  // Column j's rows below the diagonal, transposed: walking the columns in order appends each
+  // row's columns ascending.
   const int n = num_blocks();
-  // The matrix's strict lower triangle by rows: column j's rows below the diagonal, transposed.
-  // Walking the columns in order appends each row's columns ascending.
   std::vector<int> row_count(static_cast<std::size_t>(n), 0);
-  for (int p = 0; p < static_cast<int>(rows_of_column_.size()); ++p) ++row_count[rows_of_column_[p]];
+  for (int row : rows_of_column_) ++row_count[row];
   LowerRowPattern lower;
   lower.offsets = OffsetsOf(row_count);
   for (int i = 0; i < n; ++i) lower.offsets[i + 1] -= i + 1;  // less the diagonals
@@ -64,9 +63,16 @@ const FactorPattern& BlockPattern::Factor() const {
     for (int p = column_offsets_[j] + 1; p < column_offsets_[j + 1]; ++p)
       lower.columns[next[rows_of_column_[p]]++] = j;
   }
+  return lower;
+}
+
+const FactorPattern& BlockPattern::Factor() const {
+  if (factor_) return *factor_;
+  const int n = num_blocks();
   // L's entries come row by row; a counting pass lays them out by column, rows ascending.
-  std::vector<std::pair<int, int>> entries;  // (column, row), rows ascending
-  ForEachFactorEntry(lower, [&](int column, int row) { entries.emplace_back(column, row); });
+  std::vector<std::pair<int, int>> entries;  // (column, row)
+  ForEachFactorEntry(StrictLowerRows(),
+                     [&](int column, int row) { entries.emplace_back(column, row); });
   std::vector<int> column_count(static_cast<std::size_t>(n), 1);  // the diagonal
   for (const auto& entry : entries) ++column_count[entry.first];
   auto factor = std::make_unique<FactorPattern>();
@@ -75,18 +81,24 @@ const FactorPattern& BlockPattern::Factor() const {
   std::vector<int> fill(factor->offsets.begin(), factor->offsets.end() - 1);
   for (int j = 0; j < n; ++j) factor->rows[fill[j]++] = j;
   for (auto [column, row] : entries) factor->rows[fill[column]++] = row;
-  // Every stored block of the matrix is a block of L (L's pattern contains A's).
-  factor->slot_of_stored.reserve(rows_of_column_.size());
-  for (int j = 0; j < n; ++j) {
-    const auto first = factor->rows.begin() + factor->offsets[j];
-    const auto last = factor->rows.begin() + factor->offsets[j + 1];
-    for (int p = column_offsets_[j]; p < column_offsets_[j + 1]; ++p) {
-      const auto it = std::lower_bound(first, last, rows_of_column_[p]);
-      factor->slot_of_stored.push_back(static_cast<int>(it - factor->rows.begin()));
-    }
-  }
+  factor->slot_of_stored = SlotsInFactor(*factor);
   factor_ = std::move(factor);
   return *factor_;
+}
+
+std::vector<int> BlockPattern::SlotsInFactor(const FactorPattern& factor) const {
+  // L's pattern contains the matrix's: each stored block is found in its column of L.
+  std::vector<int> slots;
+  slots.reserve(rows_of_column_.size());
+  for (int j = 0; j < num_blocks(); ++j) {
+    const auto first = factor.rows.begin() + factor.offsets[j];
+    const auto last = factor.rows.begin() + factor.offsets[j + 1];
+    for (int p = column_offsets_[j]; p < column_offsets_[j + 1]; ++p) {
+      const auto it = std::lower_bound(first, last, rows_of_column_[p]);
+      slots.push_back(static_cast<int>(it - factor.rows.begin()));
+    }
+  }
+  return slots;
 }
 
 }  // namespace bdpgo::solver::detail

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include <bdpgo/core/elimination.hpp>
+
 namespace bdpgo::solver::detail {
 
 // The pattern of a factor L: block column j holds the block rows
@@ -47,6 +49,11 @@ class BlockPattern {
   [[nodiscard]] const FactorPattern& Factor() const;
 
  private:
+  // The strict lower triangle by rows, the symbolic factorization's input.
+  [[nodiscard]] LowerRowPattern StrictLowerRows() const;
+  // Where each stored block of the matrix lies among `factor`'s rows.
+  [[nodiscard]] std::vector<int> SlotsInFactor(const FactorPattern& factor) const;
+
   std::vector<int> column_offsets_;
   std::vector<int> rows_of_column_;
   mutable std::unique_ptr<const FactorPattern> factor_;
