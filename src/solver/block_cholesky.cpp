@@ -48,8 +48,7 @@ BlockCholeskyOf<B>::BlockCholeskyOf(const BlockSparseMatrix& a)
 
 template <int B>
 bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
-  BDPGO_ASSERT(&a.pattern() == pattern_.get() || a.pattern() == *pattern_,
-               "a matrix of the analyzed pattern");
+  BDPGO_ASSERT(a.pattern().SameAs(*pattern_), "a matrix of the analyzed pattern");
   for (Block& block : factor_) block.setZero();
   const std::vector<int>& stored_offsets = a.pattern().column_offsets();
   const int n = static_cast<int>(offsets_.size()) - 1;

@@ -37,9 +37,10 @@ class BlockPattern {
   [[nodiscard]] int StoredBlocks(int j) const {
     return column_offsets_[j + 1] - column_offsets_[j];
   }
-  // Whether `other` stores the same blocks.
-  [[nodiscard]] bool operator==(const BlockPattern& other) const {
-    return column_offsets_ == other.column_offsets_ && rows_of_column_ == other.rows_of_column_;
+  // Whether `other` stores the same blocks: the same pattern object at once, another by value.
+  [[nodiscard]] bool SameAs(const BlockPattern& other) const {
+    return this == &other ||
+           (column_offsets_ == other.column_offsets_ && rows_of_column_ == other.rows_of_column_);
   }
   // The position of block row i among the stored blocks of block column j (0 is the diagonal).
   [[nodiscard]] int PositionInColumn(int i, int j) const;

@@ -44,9 +44,8 @@ BlockSparseMatrix::Matrix BlockSparseMatrix::ToSparse() const {
 }
 
 void BlockSparseMatrix::CopyValuesFrom(const BlockSparseMatrix& other) {
-  BDPGO_ASSERT(
-      (other.pattern_ == pattern_ || *other.pattern_ == *pattern_) && other.block_ == block_,
-      "values copied between matrices of one pattern and block size");
+  BDPGO_ASSERT(other.pattern_->SameAs(*pattern_) && other.block_ == block_,
+               "values copied between matrices of one pattern and block size");
   std::copy(other.values_.begin(), other.values_.end(), values_.begin());
 }
 
