@@ -11,9 +11,17 @@
 
 namespace bdpgo::partition::detail {
 
-// A library call. Inputs satisfy the contract: n > k ≥ 2, old labels < k or kNoPart. `work` is
-// one WorkWeights entry per vertex when the options balance work too, else empty. Returns nullopt
-// when the library fails; the labels it returns are checked by the caller.
+// What one repartition must balance: the vertex count of every part within count_tolerance of
+// n/k, and with `work` (one weight per vertex, else empty) every part's work within
+// work_tolerance of the mean as well.
+struct BalanceTarget {
+  std::span<const std::uint32_t> work;
+  double count_tolerance = 0.03;
+  double work_tolerance = 0.0;
+};
+
+// A library call. Inputs satisfy the contract: n > k ≥ 2, old labels < k or kNoPart. Returns
+// nullopt when the library fails; the labels it returns are checked by the caller.
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -21,7 +29,7 @@ class Backend {
   virtual std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                                      std::span<const PartId> old_labels,
                                                      std::size_t num_parts,
-                                                     std::span<const std::uint32_t> work) = 0;
+                                                     const BalanceTarget& target) = 0;
 };
 
 std::unique_ptr<Backend> CreateScotchBackend(const RepartitionOptions& options);
@@ -32,13 +40,12 @@ std::unique_ptr<Backend> CreateUraPickBackend(const RepartitionOptions& options)
 // Old labels with everything ≥ k mapped to kNoPart.
 std::vector<PartId> SanitizeLabels(std::span<const PartId> labels, std::size_t num_parts);
 
-// labels < k, no part above ⌈(1 + imbalance_tolerance)·n/k⌉, no empty part (n ≥ k here), and
-// with `work`, no part's work above (1 + work_tolerance) times the mean, or the mean plus the
-// heaviest pose where one pose outweighs that margin (a small graph).
+// labels < k, no part above ⌈(1 + count_tolerance)·n/k⌉, no empty part (n ≥ k here), and with
+// work, no part's work above (1 + work_tolerance) times the mean, or the mean plus the heaviest
+// pose where one pose outweighs that margin (a small graph).
 bool IsAcceptable(std::span<const PartId> labels,
                   std::size_t num_parts,
-                  const RepartitionOptions& options,
-                  std::span<const std::uint32_t> work);
+                  const BalanceTarget& target);
 
 // Cut pairs and migrations of `labels` against `old_labels`, by the definitions of metrics.hpp
 // and Partition::CountMigrations.

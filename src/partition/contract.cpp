@@ -35,8 +35,8 @@ bool WorkIsBalanced(std::span<const PartId> labels,
 
 bool IsAcceptable(std::span<const PartId> labels,
                   std::size_t num_parts,
-                  const RepartitionOptions& options,
-                  std::span<const std::uint32_t> work) {
+                  const BalanceTarget& target) {
+  const std::span<const std::uint32_t> work = target.work;
   BDPGO_ASSERT(work.empty() || work.size() == labels.size(), "one work weight per vertex");
   std::vector<std::size_t> sizes(num_parts, 0);
   for (PartId p : labels) {
@@ -45,11 +45,11 @@ bool IsAcceptable(std::span<const PartId> labels,
   }
   const double average = static_cast<double>(labels.size()) / static_cast<double>(num_parts);
   const auto limit =
-      static_cast<std::size_t>(std::ceil((1.0 + options.imbalance_tolerance) * average - 1e-9));
+      static_cast<std::size_t>(std::ceil((1.0 + target.count_tolerance) * average - 1e-9));
   for (std::size_t size : sizes) {
     if (size == 0 || size > limit) return false;
   }
-  return work.empty() || WorkIsBalanced(labels, num_parts, options.work_tolerance, work);
+  return work.empty() || WorkIsBalanced(labels, num_parts, target.work_tolerance, work);
 }
 
 LabelCosts EvaluateLabels(const Adjacency& graph,

@@ -19,6 +19,15 @@ constexpr EnumNames<PartitionMethod, 4> kMethodNames = {{
     {PartitionMethod::kMetis, "metis"},
 }};
 
+// A pose's weight in a density-weighted repartition when its part's predicted work per pose is
+// the graph's mean; integers for METIS and Scotch, fine enough that densities 2 % apart differ.
+constexpr double kDensityWeightScale = 64.0;
+// The density-weighted repartition waits until parts average this many poses: in smaller parts a
+// part's work density says more about its shape (its pieces, its boundary) than about the fill
+// of its region, and on Intel (parts under 125 poses) those repartitions left more pieces per
+// part and a slower DGS (docs/partition.md).
+constexpr std::size_t kDensityRepartitionMinPartSize = 200;
+
 RepartitionOptions RepartitionOptionsFor(const IncrementalOptions& options) {
   RepartitionOptions repartition = options.repartition;
   if (options.method == PartitionMethod::kMetis) repartition.backend = RepartitionBackend::kMetis;
@@ -124,8 +133,7 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
 void IncrementalPartitioner::Repartition() {
   const Stopwatch watch;
   const Adjacency adjacency = CurrentAdjacency();
-  RepartitionResult result =
-      repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
+  RepartitionResult result = RepartitionGraph(adjacency);
   std::vector<double> predicted_work;  // by part, with the factor balance
   if (options_.factor_balance.tolerance > 0.0) {
     predicted_work =
@@ -142,6 +150,41 @@ void IncrementalPartitioner::Repartition() {
   ++statistics_.repartitions;
   since_repartition_ = 0;
   repartitioned_ = true;
+}
+
+RepartitionResult IncrementalPartitioner::RepartitionGraph(const Adjacency& adjacency) {
+  const bool parts_large_enough =
+      adjacency.num_vertices() >= kDensityRepartitionMinPartSize * options_.num_parts;
+  if (!work_density_.empty() && parts_large_enough) {
+    const std::vector<std::uint32_t> weights = DensityWeights();
+    const WeightedBalance balance{.weights = weights,
+                                  .tolerance = options_.factor_balance.tolerance,
+                                  .count_tolerance = DensityCountTolerance()};
+    std::optional<RepartitionResult> weighted =
+        repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts, balance);
+    if (weighted) {
+      ++statistics_.density_weighted_repartitions;
+      return *std::move(weighted);
+    }
+  }
+  return repartitioner_->Repartition(adjacency, partition_.labels(), options_.num_parts);
+}
+
+double IncrementalPartitioner::DensityCountTolerance() const {
+  const double lightest = *std::min_element(work_density_.begin(), work_density_.end());
+  const double needed = options_.repartition.imbalance_tolerance + 1.0 / lightest - 1.0;
+  return std::min(needed, options_.factor_balance.max_size_imbalance - 1.0);
+}
+
+std::vector<std::uint32_t> IncrementalPartitioner::DensityWeights() const {
+  std::vector<std::uint32_t> weights(partition_.labels().size());
+  for (VertexIndex v = 0; v < weights.size(); ++v) {
+    const PartId p = partition_.part(v);
+    const double density = p < options_.num_parts ? work_density_[p] : 1.0;
+    weights[v] =
+        static_cast<std::uint32_t>(std::max(1L, std::lround(kDensityWeightScale * density)));
+  }
+  return weights;
 }
 
 void IncrementalPartitioner::UpdateWorkDensity(std::span<const double> part_work) {

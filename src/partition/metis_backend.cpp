@@ -54,7 +54,8 @@ class MetisBackend final : public Backend {
   std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                              std::span<const PartId> old_labels,
                                              std::size_t num_parts,
-                                             std::span<const std::uint32_t> work) override {
+                                             const BalanceTarget& target) override {
+    const std::span<const std::uint32_t> work = target.work;
     idx_t n = static_cast<idx_t>(graph.num_vertices());
     // With work, two constraints per vertex: its count (1) and its work.
     idx_t constraints = work.empty() ? 1 : 2;
@@ -74,10 +75,10 @@ class MetisBackend final : public Backend {
     // METIS 5.1 thrashes when 1.03·n/k < ⌈n/k⌉ on small graphs; widen its own tolerance there.
     const double average = static_cast<double>(n) / static_cast<double>(num_parts);
     const double granularity = std::ceil(average) / average - 1.0;
-    const double count_tolerance = std::max(options_.imbalance_tolerance, granularity + 0.01);
+    const double count_tolerance = std::max(target.count_tolerance, granularity + 0.01);
     options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(1000.0 * count_tolerance);
     std::vector<real_t> tolerances = {static_cast<real_t>(1.0 + count_tolerance),
-                                      static_cast<real_t>(1.0 + options_.work_tolerance)};
+                                      static_cast<real_t>(1.0 + target.work_tolerance)};
     idx_t cut = 0;
     const int status = METIS_PartGraphKway(&n,
                                            &constraints,

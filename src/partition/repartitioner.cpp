@@ -66,6 +66,41 @@ class CheckedRepartitioner final : public Repartitioner {
   RepartitionResult Repartition(const Adjacency& graph,
                                 std::span<const PartId> old_labels,
                                 std::size_t num_parts) override {
+    const std::vector<std::uint32_t> work =
+        options_.work_tolerance > 0.0 ? WorkWeights(graph) : std::vector<std::uint32_t>{};
+    const detail::BalanceTarget target{work, options_.imbalance_tolerance, options_.work_tolerance};
+    std::optional<RepartitionResult> result = Checked(graph, old_labels, num_parts, target);
+    if (!result) {
+      const std::vector<PartId> old = detail::SanitizeLabels(old_labels, num_parts);
+      result.emplace();
+      result->labels = KeepOldLabels(old, num_parts);
+      result->backend = "kept";
+      Evaluate(graph, old, num_parts, &*result);
+    }
+    return *std::move(result);
+  }
+
+  std::optional<RepartitionResult> Repartition(const Adjacency& graph,
+                                               std::span<const PartId> old_labels,
+                                               std::size_t num_parts,
+                                               const WeightedBalance& balance) override {
+    BDPGO_ASSERT(balance.weights.size() == graph.num_vertices(), "one weight per vertex");
+    BDPGO_ASSERT(balance.tolerance >= 0.0 && balance.tolerance <= 1.0 &&
+                     balance.count_tolerance >= 0.0 && balance.count_tolerance <= 1.0,
+                 "balance tolerances in [0, 1]");
+    return Checked(graph,
+                   old_labels,
+                   num_parts,
+                   {balance.weights, balance.count_tolerance, balance.tolerance});
+  }
+
+ private:
+  // The first backend's labels that meet `target` (or the trivial ones of k = 1 and n ≤ k),
+  // with their costs; nullopt when none does.
+  std::optional<RepartitionResult> Checked(const Adjacency& graph,
+                                           std::span<const PartId> old_labels,
+                                           std::size_t num_parts,
+                                           const detail::BalanceTarget& target) {
     BDPGO_ASSERT(num_parts >= 1, "at least one part");
     const std::size_t n = graph.num_vertices();
     BDPGO_ASSERT(old_labels.size() == n, "one old label per vertex");
@@ -74,32 +109,37 @@ class CheckedRepartitioner final : public Repartitioner {
     if (num_parts == 1 || n <= num_parts) {
       result.labels = num_parts == 1 ? std::vector<PartId>(n, 0) : OneVertexPerPart(old, num_parts);
       result.backend = "trivial";
-    } else {
-      Solve(graph, old, num_parts, &result);
+    } else if (!Solve(graph, old, num_parts, target, &result)) {
+      return std::nullopt;
     }
-    const detail::LabelCosts costs = detail::EvaluateLabels(graph, old, result.labels, num_parts);
-    result.migrated = costs.migrated;
-    result.cut_pairs = costs.cut_pairs;
+    Evaluate(graph, old, num_parts, &result);
     return result;
   }
 
- private:
-  void Solve(const Adjacency& graph,
+  bool Solve(const Adjacency& graph,
              const std::vector<PartId>& old,
              std::size_t num_parts,
+             const detail::BalanceTarget& target,
              RepartitionResult* result) {
-    const std::vector<std::uint32_t> work =
-        options_.work_tolerance > 0.0 ? WorkWeights(graph) : std::vector<std::uint32_t>{};
     for (detail::Backend* backend : {primary_.get(), fallback_.get()}) {
-      std::optional<std::vector<PartId>> labels = backend->Compute(graph, old, num_parts, work);
-      if (labels && detail::IsAcceptable(*labels, num_parts, options_, work)) {
+      std::optional<std::vector<PartId>> labels = backend->Compute(graph, old, num_parts, target);
+      if (labels && detail::IsAcceptable(*labels, num_parts, target)) {
         result->labels = std::move(*labels);
         result->backend = backend->name();
-        return;
+        return true;
       }
     }
-    result->labels = KeepOldLabels(old, num_parts);
-    result->backend = "kept";
+    return false;
+  }
+
+  // The result's migrations against `old` (sanitized labels) and its cut.
+  static void Evaluate(const Adjacency& graph,
+                       std::span<const PartId> old,
+                       std::size_t num_parts,
+                       RepartitionResult* result) {
+    const detail::LabelCosts costs = detail::EvaluateLabels(graph, old, result->labels, num_parts);
+    result->migrated = costs.migrated;
+    result->cut_pairs = costs.cut_pairs;
   }
 
   RepartitionOptions options_;

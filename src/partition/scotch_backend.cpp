@@ -97,7 +97,8 @@ class ScotchBackend final : public Backend {
   std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                              std::span<const PartId> old_labels,
                                              std::size_t num_parts,
-                                             std::span<const std::uint32_t> work) override {
+                                             const BalanceTarget& target) override {
+    const std::span<const std::uint32_t> work = target.work;
     const auto n = static_cast<SCOTCH_Num>(graph.num_vertices());
     std::vector<SCOTCH_Num> xadj(graph.offsets.begin(), graph.offsets.end());
     std::vector<SCOTCH_Num> adjacency(graph.targets.begin(), graph.targets.end());
@@ -110,9 +111,8 @@ class ScotchBackend final : public Backend {
     std::vector<SCOTCH_Num> parts(static_cast<std::size_t>(n), 0);
     // Scotch balances one weight: the work when asked to (the count is checked afterwards).
     std::vector<SCOTCH_Num> vertex_work(work.begin(), work.end());
-    const double balance = work.empty()
-                               ? options_.imbalance_tolerance
-                               : std::min(options_.imbalance_tolerance, options_.work_tolerance);
+    const double balance = work.empty() ? target.count_tolerance
+                                        : std::min(target.count_tolerance, target.work_tolerance);
     SCOTCH_Graph plain;
     SCOTCH_Graph bound;
     SCOTCH_Strat strategy;

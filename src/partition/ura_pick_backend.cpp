@@ -15,13 +15,13 @@ class UraPickBackend final : public Backend {
   std::optional<std::vector<PartId>> Compute(const Adjacency& graph,
                                              std::span<const PartId> old_labels,
                                              std::size_t num_parts,
-                                             std::span<const std::uint32_t> work) override {
+                                             const BalanceTarget& target) override {
     std::optional<std::vector<PartId>> best;
     double best_score = 0.0;
     for (Backend* candidate : {scotch_.get(), metis_.get()}) {
       std::optional<std::vector<PartId>> labels =
-          candidate->Compute(graph, old_labels, num_parts, work);
-      if (!labels || !IsAcceptable(*labels, num_parts, options_, work)) continue;
+          candidate->Compute(graph, old_labels, num_parts, target);
+      if (!labels || !IsAcceptable(*labels, num_parts, target)) continue;
       const LabelCosts costs = EvaluateLabels(graph, old_labels, *labels, num_parts);
       const double score = static_cast<double>(costs.cut_pairs) +
                            options_.migration_cost * static_cast<double>(costs.migrated);

@@ -152,6 +152,12 @@ TEST(IncrementalPartitionerTest, FactorBalanceEvensThePredictedDgsWork) {
   EXPECT_GT(FactorWorkImbalance(count), FactorWorkImbalance(factor) + 0.03)
       << FactorWorkImbalance(factor) << " " << FactorWorkImbalance(count);
   EXPECT_EQ(factor.statistics().repartitions, count.statistics().repartitions);
+  // Once the parts average 200 poses (the repartitions at 800, 850, …, 1000 keyframes), the
+  // repartitions balance each part's work density instead of the count.
+  EXPECT_EQ(factor.statistics().repartitions, 20u);
+  EXPECT_GE(factor.statistics().density_weighted_repartitions, 3u);
+  EXPECT_LE(factor.statistics().density_weighted_repartitions, 5u);
+  EXPECT_EQ(count.statistics().density_weighted_repartitions, 0u);
   // No part grew past the size cap, 1.15 × n/k.
   const std::span<const std::size_t> sizes = factor.partition().sizes();
   EXPECT_LE(static_cast<double>(*std::max_element(sizes.begin(), sizes.end())),

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -49,13 +50,20 @@ Adjacency SkewedGridAdjacency() {
   return BuildAdjacency(graph);
 }
 
-// The heaviest part's work over the mean: the quantity the work tolerance bounds.
+// The heaviest part's sum of `weights` over the mean: the quantity a weight tolerance bounds.
+double HeaviestWeightOverMean(const std::vector<std::uint32_t>& weights,
+                              const std::vector<PartId>& labels,
+                              std::size_t k) {
+  const std::vector<double> parts = PartWork(weights, labels, k);
+  const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
+  return *std::max_element(parts.begin(), parts.end()) / (total / static_cast<double>(k));
+}
+
+// The same for the solvers' work (work.hpp), which the work tolerance bounds.
 double HeaviestWorkOverMean(const Adjacency& graph,
                             const std::vector<PartId>& labels,
                             std::size_t k) {
-  const std::vector<double> parts = PartWork(WorkWeights(graph), labels, k);
-  const double total = std::accumulate(parts.begin(), parts.end(), 0.0);
-  return *std::max_element(parts.begin(), parts.end()) / (total / static_cast<double>(k));
+  return HeaviestWeightOverMean(WorkWeights(graph), labels, k);
 }
 
 double MaxPartOverAverage(const std::vector<PartId>& labels, std::size_t k) {
@@ -206,6 +214,34 @@ TEST_P(RepartitionerTest, WorkToleranceBalancesTheWorkAsWellAsTheCount) {
   EXPECT_LT(ComputeMetrics(graph, Partition(10, by_work.labels)).work_imbalance,
             ComputeMetrics(graph, Partition(10, by_count.labels)).work_imbalance);
   EXPECT_LE(MaxPartOverAverage(by_work.labels, 10), 1.03);
+}
+
+// Weights `heavy` on the first 300 vertices, `light` on the others.
+std::vector<std::uint32_t> SteppedWeights(std::size_t n, std::uint32_t heavy, std::uint32_t light) {
+  std::vector<std::uint32_t> weights(n, light);
+  std::fill(weights.begin(), weights.begin() + 300, heavy);
+  return weights;
+}
+
+TEST_P(RepartitionerTest, WeightedBalanceEvensTheCallersWeightsInsteadOfTheCount) {
+  const Adjacency graph = GridAdjacency(10);
+  const std::vector<PartId> old = StaleLabels(graph, 10);
+  const std::vector<std::uint32_t> weights = SteppedWeights(graph.num_vertices(), 5, 4);
+  RepartitionOptions options;
+  options.backend = GetParam();
+  const RepartitionResult by_count = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  EXPECT_GT(HeaviestWeightOverMean(weights, by_count.labels, 10), 1.05);
+  const std::optional<RepartitionResult> weighted = CreateRepartitioner(options)->Repartition(
+      graph, old, 10, {.weights = weights, .tolerance = 0.03, .count_tolerance = 0.15});
+  ASSERT_TRUE(weighted.has_value());
+  EXPECT_LE(HeaviestWeightOverMean(weights, weighted->labels, 10), 1.03 + 1e-9);
+  // The heavy vertices' parts are smaller: the counts differ by more than the options' 3 %, and
+  // by no more than the balance's 15 %.
+  const double largest = MaxPartOverAverage(weighted->labels, 10);
+  EXPECT_GT(largest, 1.03);
+  EXPECT_LE(largest, 1.15 + 1e-9);
+  EXPECT_EQ(weighted->migrated,
+            Partition(10, weighted->labels).CountMigrations(Partition(10, old)));
 }
 
 TEST(WorkTest, APoseWeighsThreePlusTwoPerNeighbour) {

@@ -47,7 +47,10 @@ struct IncrementalOptions {
   FennelOptions fennel = {.nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   RepartitionOptions repartition = {.backend = RepartitionBackend::kUraPick};  // metis: ignored
   // After each repartition, even the parts' predicted DGS work (factor_work.hpp); off unless its
-  // tolerance is set.
+  // tolerance is set. Once parts average 200 poses, the repartition itself then balances each
+  // pose's share of its part's predicted work at the last balance (to the same tolerance, the
+  // pose counts within what that needs, at most max_size_imbalance) instead of the count;
+  // repartition.work_tolerance is not used there.
   FactorBalanceOptions factor_balance;
 
   // The paper's rule: a repartition every dn = 100 keyframes only, FENNEL's load limit
@@ -61,6 +64,8 @@ struct IncrementalStatistics {
   std::size_t keyframes = 0;
   std::size_t edges = 0;
   std::size_t repartitions = 0;
+  // Of those, the ones that balanced the factor balance's work density instead of the count.
+  std::size_t density_weighted_repartitions = 0;
   std::size_t migrations = 0;       // summed over repartitions
   double placement_time_s = 0.0;    // FENNEL (or the baseline rule), all keyframes
   double repartition_time_s = 0.0;  // all repartitions
@@ -84,6 +89,17 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
+  // With the factor balance (after its first run, on parts of 200 poses or more), a repartition
+  // that balances each pose's share of its part's predicted work, DensityWeights(), within the
+  // factor tolerance rather than the pose count, so that the refinement starts nearer a balance
+  // of the predicted work (Cubicle's repartitions left it at 1.29 × the mean on average); the
+  // count-balanced repartition where that fails or the parts are smaller.
+  RepartitionResult RepartitionGraph(const Adjacency& adjacency);
+  // Each pose's weight: its part's work density, scaled to an integer.
+  [[nodiscard]] std::vector<std::uint32_t> DensityWeights() const;
+  // The pose-count tolerance of that repartition: what a part of the lightest density needs to
+  // reach the mean work (beyond the count's own tolerance), at most the factor balance's cap.
+  [[nodiscard]] double DensityCountTolerance() const;
   // work_density_ from each part's predicted work under the current partition.
   void UpdateWorkDensity(std::span<const double> part_work);
   // Each part's size times its work density; empty without the factor balance.

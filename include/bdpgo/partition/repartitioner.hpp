@@ -15,6 +15,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -45,6 +46,15 @@ struct RepartitionOptions {
   [[nodiscard]] Status Validate() const;
 };
 
+// A balance the caller sets for one repartition: every part's sum of `weights` (one per vertex)
+// within `tolerance` of the mean instead of its vertex count, which may then differ from n/k by
+// `count_tolerance`. Both tolerances in [0, 1].
+struct WeightedBalance {
+  std::span<const std::uint32_t> weights;
+  double tolerance = 0.03;
+  double count_tolerance = 0.15;
+};
+
 struct RepartitionResult {
   std::vector<PartId> labels;
   std::string backend;        // the backend whose labels these are ("scotch", "metis", "kept")
@@ -64,6 +74,12 @@ class Repartitioner {
   virtual RepartitionResult Repartition(const Adjacency& graph,
                                         std::span<const PartId> old_labels,
                                         std::size_t num_parts) = 0;
+  // The same with the caller's balance in place of the options' (their work_tolerance is not
+  // used), or nullopt when no backend meets it: the caller then decides what to fall back to.
+  virtual std::optional<RepartitionResult> Repartition(const Adjacency& graph,
+                                                       std::span<const PartId> old_labels,
+                                                       std::size_t num_parts,
+                                                       const WeightedBalance& balance) = 0;
 };
 
 // Options must be valid.
