@@ -116,6 +116,7 @@ class CheckedRepartitioner final : public Repartitioner {
     return result;
   }
 
+  // The primary backend, then METIS: true with the first labels that meet `target` in *result.
   bool Solve(const Adjacency& graph,
              const std::vector<PartId>& old,
              std::size_t num_parts,
