@@ -177,12 +177,12 @@ double IncrementalPartitioner::DensityCountTolerance() const {
 }
 
 std::vector<std::uint32_t> IncrementalPartitioner::DensityWeights() const {
-  std::vector<std::uint32_t> weights(partition_.labels().size());
-  for (VertexIndex v = 0; v < weights.size(); ++v) {
-    const PartId p = partition_.part(v);
-    const double density = p < options_.num_parts ? work_density_[p] : 1.0;
-    weights[v] =
-        static_cast<std::uint32_t>(std::max(1L, std::lround(kDensityWeightScale * density)));
+  std::vector<std::uint32_t> weights;
+  weights.reserve(partition_.labels().size());
+  for (PartId p : partition_.labels()) {
+    BDPGO_ASSERT(p < options_.num_parts, "every keyframe has its part from the moment it arrives");
+    weights.push_back(static_cast<std::uint32_t>(
+        std::max(1L, std::lround(kDensityWeightScale * work_density_[p]))));
   }
   return weights;
 }
