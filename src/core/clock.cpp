@@ -19,24 +19,20 @@ double ThreadCpuStopwatch::ThreadCpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-namespace {
-
-double MedianEmptyReading() {
+double MedianEmptyReading(double (*read)()) {
   constexpr std::size_t kReadings = 1001;
   std::vector<double> readings(kReadings);
   for (double& reading : readings) {
-    const double start = ThreadCpuStopwatch::ThreadCpuSeconds();
-    reading = ThreadCpuStopwatch::ThreadCpuSeconds() - start;
+    const double start = read();
+    reading = read() - start;
   }
   const auto median = readings.begin() + kReadings / 2;
   std::nth_element(readings.begin(), median, readings.end());
   return *median;
 }
 
-}  // namespace
-
 double ThreadCpuStopwatch::ReadingCostSeconds() {
-  static const double cost = MedianEmptyReading();
+  static const double cost = MedianEmptyReading(&ThreadCpuSeconds);
   return cost;
 }
 

@@ -4,6 +4,7 @@
 #include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/clock_noise.hpp>
+#include <bdpgo/core/split_cpu_timer.hpp>
 
 namespace bdpgo {
 namespace {
@@ -21,12 +22,16 @@ double FixedSlice(double seed) {
 
 ClockNoise MeasureClockNoise(int slices) {
   BDPGO_ASSERT(slices >= 100, "enough timings for a 99th percentile");
-  std::vector<double> seconds(static_cast<std::size_t>(slices));
+  // Timed as DGS times a round of ten robots' steps.
+  constexpr int kPiecesPerRun = 10;
+  std::vector<double> seconds;
+  seconds.reserve(static_cast<std::size_t>(slices));
   double chain = 1.0;
-  for (double& s : seconds) {
-    const ThreadCpuStopwatch watch;
-    chain = FixedSlice(chain);
-    s = watch.ElapsedSeconds();
+  while (std::ssize(seconds) < slices) {
+    const int pieces = std::min<int>(kPiecesPerRun, slices - static_cast<int>(seconds.size()));
+    SplitCpuTimer timer(static_cast<std::size_t>(pieces));
+    for (int k = 0; k < pieces; ++k) timer.Time([&] { chain = FixedSlice(chain); });
+    for (double s : timer.Finish()) seconds.push_back(s);
   }
   // Each slice feeds the next and the last is stored, so none can be optimized away.
   volatile double sink = chain;
@@ -40,6 +45,7 @@ ClockNoise MeasureClockNoise(int slices) {
       seconds.begin(), seconds.end(), [&](double s) { return s > 1.5 * noise.median_s; });
   noise.interrupted_fraction = static_cast<double>(interrupted) / static_cast<double>(slices);
   noise.reading_cost_s = ThreadCpuStopwatch::ReadingCostSeconds();
+  noise.wall_reading_cost_s = SplitCpuTimer::WallReadingCostSeconds();
   return noise;
 }
 

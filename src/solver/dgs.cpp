@@ -7,6 +7,7 @@
 
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/enum_names.hpp>
+#include <bdpgo/core/split_cpu_timer.hpp>
 #include <bdpgo/core/warm_heap.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 #include <bdpgo/solver/dgs.hpp>
@@ -109,14 +110,17 @@ class DgsRun {
       additional_edges_ += p.additional_edges;
     }
     index_ = detail::IndexBlocks(graph.num_vertices(), blocks_);
+    WarmUpSetup();
     // A robot's setup (its fill-reducing order) is work of the solve too: the first round.
     robots_.reserve(blocks_.size());
     timer_.BeginRound();
+    SplitCpuTimer split(blocks_.size());
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
-      const ThreadCpuStopwatch watch;
-      robots_.emplace_back(graph, blocks_[b], b, index_, anchors_, options.weighting);
-      timer_.Record(blocks_[b].robot, watch.ElapsedSeconds());
+      split.Time(
+          [&] { robots_.emplace_back(graph, blocks_[b], b, index_, anchors_, options.weighting); });
     }
+    const std::vector<double> seconds = split.Finish();
+    for (std::uint32_t b = 0; b < blocks_.size(); ++b) timer_.Record(blocks_[b].robot, seconds[b]);
     timer_.EndRound();
     turns_ = TurnOrder(blocks_, index_.block_of, anchors_);
     poses_.reserve(graph.num_vertices());
@@ -179,11 +183,22 @@ class DgsRun {
   // Each robot does `work` in turn, timed into the current round.
   template <typename Work>
   void RecordEach(Work& work) {
-    for (std::size_t k : turns_) {
-      const ThreadCpuStopwatch watch;
-      work(robots_[k]);
-      timer_.Record(robots_[k].robot(), watch.ElapsedSeconds());
-    }
+    SplitCpuTimer split(turns_.size());
+    for (std::size_t k : turns_) split.Time([&] { work(robots_[k]); });
+    const std::vector<double> seconds = split.Finish();
+    for (std::size_t t = 0; t < turns_.size(); ++t)
+      timer_.Record(robots_[turns_[t]].robot(), seconds[t]);
+  }
+
+  // Sets up the first block's robot once, untimed, before the setup round. In this one process
+  // the first robot set up after the untimed work between two solves (the swarm's partitioning,
+  // the scenario) paid for the setup's cold code alone: Intel's full graph, robot 0's setup took
+  // 131 µs against 48–74 µs for the others' (the least of three runs), every solve. Each robot of
+  // a real swarm runs its solver in its own long-running process, all alike.
+  void WarmUpSetup() const {
+    if (blocks_.empty()) return;
+    const detail::DgsRobot<D> warm(
+        graph_, blocks_.front(), 0, index_, anchors_, options_.weighting);
   }
 
   // Sweeps of one stage: `correct(sweep)` runs before each and returns whether it left a coarse
@@ -346,9 +361,9 @@ class DgsRun {
   // `work`, which every robot would do alike, done once and charged to every robot in a round.
   template <typename Work>
   void ChargeEveryRobot(Work work) {
-    const ThreadCpuStopwatch watch;
-    work();
-    const double seconds = watch.ElapsedSeconds();
+    SplitCpuTimer split(1);
+    split.Time(work);
+    const double seconds = split.Finish().front();
     timer_.BeginRound();
     std::vector<bool> charged(num_robots_, false);
     for (const auto& robot : robots_) {

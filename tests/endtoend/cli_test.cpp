@@ -462,6 +462,7 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_EQ(d["clock_noise"]["slices"], 10000);
   EXPECT_GE(d["clock_noise"]["p99_us"].get<double>(), d["clock_noise"]["median_us"].get<double>());
   EXPECT_GT(d["clock_noise"]["reading_cost_us"].get<double>(), 0.0);
+  EXPECT_GT(d["clock_noise"]["wall_reading_cost_us"].get<double>(), 0.0);
 
   const CliRun asapp =
       Run("bench asapp --grid-side 6 --max-solves 2 --time-budget 0.01 --json "

@@ -47,6 +47,11 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
+// What an empty timed scope reads on a clock: the median of 1001 differences between two
+// back-to-back calls of `read` (seconds), where the clock's code is warm, so the least a reading
+// costs.
+[[nodiscard]] double MedianEmptyReading(double (*read)());
+
 // Measures the CPU time the calling thread spends in a scope of work: what a robot's processor
 // would spend on it, unaffected by other threads and processes sharing the machine.
 class ThreadCpuStopwatch {

@@ -1,7 +1,7 @@
-// How steadily this machine's thread CPU clock counts a fixed piece of work. The runners time
-// each robot's step with that clock (ThreadCpuStopwatch), and a step of a few microseconds (a
-// sweep of a small part) is as long as one interruption of the thread, so the benchmarks print
-// this beside the machine: it bounds how balanced such steps can measure.
+// How steadily this machine's clocks count a fixed piece of work, timed as DGS times the robots'
+// steps (SplitCpuTimer: the wall clock per step inside a round's thread CPU time). A step of a few
+// microseconds (a sweep of a small part) is as long as one interruption of the thread, so the
+// benchmarks print this beside the machine: it bounds how balanced such steps can measure.
 #pragma once
 
 namespace bdpgo {
@@ -11,11 +11,12 @@ struct ClockNoise {
   double median_s = 0.0;              // the slice's median CPU time
   double p99_s = 0.0;                 // its 99th percentile
   double interrupted_fraction = 0.0;  // of the timings that took over 1.5× the median
-  double reading_cost_s = 0.0;        // taken off every timing (ThreadCpuStopwatch)
+  double reading_cost_s = 0.0;        // of the thread CPU clock (ThreadCpuStopwatch)
+  double wall_reading_cost_s = 0.0;   // of the wall clock, taken off every step (SplitCpuTimer)
 };
 
 // Times a fixed slice of arithmetic (about 4.5 µs on this project's machine) `slices` times, back
-// to back, on the calling thread's CPU clock.
+// to back, in runs of ten pieces of a SplitCpuTimer on the calling thread.
 [[nodiscard]] ClockNoise MeasureClockNoise(int slices);
 
 }  // namespace bdpgo
