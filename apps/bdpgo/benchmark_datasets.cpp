@@ -75,11 +75,12 @@ std::string DescribeMachine() {
 
 std::string DescribeClockNoise(const ClockNoise& noise) {
   return fmt::format(
-      "DGS times each robot's step on the wall clock (a reading costs {:.3f} µs, taken off) inside "
-      "its round's thread CPU time (a reading costs {:.2f} µs, once per round; ASAPP reads it "
-      "around each step and takes it off); a fixed slice of work, {:.1f} µs at the median, timed "
-      "{} times as DGS times a step, took over 1.5× the median in {:.1f} % of the timings (99th "
-      "percentile {:.1f} µs): a robot's step that short measures as unevenly",
+      "DGS times each robot's step on the wall clock (a reading costs {:.3f} µs, taken off), "
+      "scaled by the thread's share of the CPU over the solve (the thread CPU clock, read at its "
+      "two ends: a reading costs {:.2f} µs; ASAPP reads it around each step and takes that off); "
+      "a fixed slice of work, {:.1f} µs at the median, timed {} times as DGS times a step, took "
+      "over 1.5× the median in {:.1f} % of the timings (99th percentile {:.1f} µs): a robot's "
+      "step that short measures as unevenly",
       noise.wall_reading_cost_s * 1e6,
       noise.reading_cost_s * 1e6,
       noise.median_s * 1e6,

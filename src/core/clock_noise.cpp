@@ -22,17 +22,13 @@ double FixedSlice(double seed) {
 
 ClockNoise MeasureClockNoise(int slices) {
   BDPGO_ASSERT(slices >= 100, "enough timings for a 99th percentile");
-  // Timed as DGS times a round of ten robots' steps.
-  constexpr int kPiecesPerRun = 10;
-  std::vector<double> seconds;
-  seconds.reserve(static_cast<std::size_t>(slices));
+  std::vector<double> seconds(static_cast<std::size_t>(slices));
   double chain = 1.0;
-  while (std::ssize(seconds) < slices) {
-    const int pieces = std::min<int>(kPiecesPerRun, slices - static_cast<int>(seconds.size()));
-    SplitCpuTimer timer(static_cast<std::size_t>(pieces));
-    for (int k = 0; k < pieces; ++k) timer.Time([&] { chain = FixedSlice(chain); });
-    for (double s : timer.Finish()) seconds.push_back(s);
-  }
+  // Timed as DGS times the robots' steps.
+  const SplitCpuTimer timer;
+  for (double& s : seconds) s = timer.Time([&] { chain = FixedSlice(chain); });
+  const double share = timer.CpuShare();
+  for (double& s : seconds) s *= share;
   // Each slice feeds the next and the last is stored, so none can be optimized away.
   volatile double sink = chain;
   static_cast<void>(sink);

@@ -114,13 +114,11 @@ class DgsRun {
     // A robot's setup (its fill-reducing order) is work of the solve too: the first round.
     robots_.reserve(blocks_.size());
     timer_.BeginRound();
-    SplitCpuTimer split(blocks_.size());
     for (std::uint32_t b = 0; b < blocks_.size(); ++b) {
-      split.Time(
-          [&] { robots_.emplace_back(graph, blocks_[b], b, index_, anchors_, options.weighting); });
+      timer_.Record(blocks_[b].robot, clock_.Time([&] {
+        robots_.emplace_back(graph, blocks_[b], b, index_, anchors_, options.weighting);
+      }));
     }
-    const std::vector<double> seconds = split.Finish();
-    for (std::uint32_t b = 0; b < blocks_.size(); ++b) timer_.Record(blocks_[b].robot, seconds[b]);
     timer_.EndRound();
     turns_ = TurnOrder(blocks_, index_.block_of, anchors_);
     poses_.reserve(graph.num_vertices());
@@ -139,6 +137,7 @@ class DgsRun {
       BDPGO_RETURN_IF_ERROR(RunTranslationStage(&statistics->translation_iterations));
     BDPGO_RETURN_IF_ERROR(RunPoseStage(&statistics->pose_iterations, &poses_converged));
     *converged = rotations_converged && poses_converged;
+    timer_.Scale(clock_.CpuShare());
     statistics->robots = robots_with_poses_;
     statistics->critical_path_s = timer_.critical_path_s();
     std::vector<bool> has_poses(num_robots_, false);
@@ -183,11 +182,8 @@ class DgsRun {
   // Each robot does `work` in turn, timed into the current round.
   template <typename Work>
   void RecordEach(Work& work) {
-    SplitCpuTimer split(turns_.size());
-    for (std::size_t k : turns_) split.Time([&] { work(robots_[k]); });
-    const std::vector<double> seconds = split.Finish();
-    for (std::size_t t = 0; t < turns_.size(); ++t)
-      timer_.Record(robots_[turns_[t]].robot(), seconds[t]);
+    for (std::size_t k : turns_)
+      timer_.Record(robots_[k].robot(), clock_.Time([&] { work(robots_[k]); }));
   }
 
   // Sets up the first block's robot once, untimed, before the setup round. In this one process
@@ -361,9 +357,7 @@ class DgsRun {
   // `work`, which every robot would do alike, done once and charged to every robot in a round.
   template <typename Work>
   void ChargeEveryRobot(Work work) {
-    SplitCpuTimer split(1);
-    split.Time(work);
-    const double seconds = split.Finish().front();
+    const double seconds = clock_.Time(work);
     timer_.BeginRound();
     std::vector<bool> charged(num_robots_, false);
     for (const auto& robot : robots_) {
@@ -452,6 +446,8 @@ class DgsRun {
   detail::BlockIndex index_;
   std::vector<detail::DgsRobot<D>> robots_;  // one per block
   std::vector<std::uint32_t> turns_;         // blocks, in turn order
+  // The robots' steps on the wall clock, in the run's thread CPU time (core/split_cpu_timer.hpp).
+  SplitCpuTimer clock_;
   RoundTimer timer_;
   std::vector<std::size_t> robot_poses_;      // by robot id
   std::vector<std::size_t> robot_edge_ends_;  // by robot id

@@ -25,4 +25,13 @@ void RoundTimer::EndRound() {
   in_round_ = false;
 }
 
+void RoundTimer::Scale(double factor) {
+  BDPGO_ASSERT(!in_round_ && factor >= 0.0, "scale between rounds, by a factor of at least 0");
+  critical_path_s_ *= factor;
+  for (double& t : total_) t *= factor;
+  for (auto& robot : trace_) {
+    for (double& t : robot) t *= factor;
+  }
+}
+
 }  // namespace bdpgo::solver

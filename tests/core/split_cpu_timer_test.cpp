@@ -1,5 +1,4 @@
 #include <chrono>
-#include <numeric>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -17,46 +16,39 @@ void Spin(double seconds) {
   while (ThreadCpuStopwatch::ThreadCpuSeconds() - start < seconds) x = x * 0.999999 + 1e-7;
 }
 
-double Sum(const std::vector<double>& seconds) {
-  return std::accumulate(seconds.begin(), seconds.end(), 0.0);
-}
-
-TEST(SplitCpuTimerTest, EachPieceReadsAsItsOwnWorkInTheOrderTimed) {
-  const double before = ThreadCpuStopwatch::ThreadCpuSeconds();
-  SplitCpuTimer timer(3);
-  timer.Time([] { Spin(2e-3); });
-  timer.Time([] {});
-  timer.Time([] { Spin(0.5e-3); });
-  const std::vector<double> seconds = timer.Finish();
-  const double run = ThreadCpuStopwatch::ThreadCpuSeconds() - before;
-  ASSERT_EQ(seconds.size(), 3U);
-  // The spun CPU time, less at most the clocks' reading costs (a piece scaled down for time off
-  // the CPU keeps its share of the run's CPU time, of which it is nearly all).
-  EXPECT_GE(seconds[0], 0.9 * 2e-3);
-  EXPECT_GE(seconds[2], 0.9 * 0.5e-3);
-  EXPECT_LT(seconds[1], seconds[2]);
-  EXPECT_GT(seconds[0], seconds[2]);
-  EXPECT_LE(Sum(seconds), run);
+TEST(SplitCpuTimerTest, EachPieceReadsAsItsOwnWork) {
+  const SplitCpuTimer timer;
+  const double long_piece = timer.Time([] { Spin(2e-3); });
+  const double empty_piece = timer.Time([] {});
+  const double short_piece = timer.Time([] { Spin(0.5e-3); });
+  // A spinning thread's wall time is at least its CPU time.
+  EXPECT_GE(long_piece, 2e-3 - SplitCpuTimer::WallReadingCostSeconds());
+  EXPECT_GE(short_piece, 0.5e-3 - SplitCpuTimer::WallReadingCostSeconds());
+  EXPECT_LT(empty_piece, short_piece);
+  EXPECT_LT(short_piece, long_piece);
+  const double share = timer.CpuShare();
+  EXPECT_GT(share, 0.0);
+  EXPECT_LE(share, 1.0);
 }
 
 TEST(SplitCpuTimerTest, TimeOffTheCpuIsNeverCharged) {
   const double before = ThreadCpuStopwatch::ThreadCpuSeconds();
-  SplitCpuTimer timer(2);
-  timer.Time([] { std::this_thread::sleep_for(std::chrono::milliseconds(20)); });
-  timer.Time([] { Spin(1e-3); });
-  const std::vector<double> seconds = timer.Finish();
-  const double run = ThreadCpuStopwatch::ThreadCpuSeconds() - before;
-  // The pieces' wall times sum to over 21 ms, the run's CPU time to about 1 ms: all of them are
-  // scaled to it.
-  EXPECT_LE(Sum(seconds), run);
-  EXPECT_GT(Sum(seconds), 0.0);
-  EXPECT_LT(Sum(seconds), 10e-3);
+  const SplitCpuTimer timer;
+  const double asleep =
+      timer.Time([] { std::this_thread::sleep_for(std::chrono::milliseconds(20)); });
+  const double spinning = timer.Time([] { Spin(1e-3); });
+  const double share = timer.CpuShare();
+  const double run_cpu = ThreadCpuStopwatch::ThreadCpuSeconds() - before;
+  EXPECT_GE(asleep, 20e-3 - SplitCpuTimer::WallReadingCostSeconds());
+  // Over 21 ms of wall time, about 1 ms of it on the CPU: scaled, the pieces sum to no more.
+  EXPECT_LE(share * (asleep + spinning), run_cpu);
+  EXPECT_GT(share * (asleep + spinning), 0.0);
+  EXPECT_LT(share, 0.5);
 }
 
 TEST(SplitCpuTimerTest, EmptyPiecesNeverReadNegative) {
-  SplitCpuTimer timer(100);
-  for (int i = 0; i < 100; ++i) timer.Time([] {});
-  for (double s : timer.Finish()) EXPECT_GE(s, 0.0);
+  const SplitCpuTimer timer;
+  for (int i = 0; i < 100; ++i) EXPECT_GE(timer.Time([] {}), 0.0);
   EXPECT_GT(SplitCpuTimer::WallReadingCostSeconds(), 0.0);  // two readings differ
   EXPECT_LT(SplitCpuTimer::WallReadingCostSeconds(), 1e-4);
 }

@@ -1,7 +1,7 @@
 // How steadily this machine's clocks count a fixed piece of work, timed as DGS times the robots'
-// steps (SplitCpuTimer: the wall clock per step inside a round's thread CPU time). A step of a few
-// microseconds (a sweep of a small part) is as long as one interruption of the thread, so the
-// benchmarks print this beside the machine: it bounds how balanced such steps can measure.
+// steps (SplitCpuTimer: the wall clock per step, scaled by the thread's share of the CPU). A step
+// of a few microseconds (a sweep of a small part) is as long as one interruption of the thread, so
+// the benchmarks print this beside the machine: it bounds how balanced such steps can measure.
 #pragma once
 
 namespace bdpgo {
@@ -16,7 +16,7 @@ struct ClockNoise {
 };
 
 // Times a fixed slice of arithmetic (about 4.5 µs on this project's machine) `slices` times, back
-// to back, in runs of ten pieces of a SplitCpuTimer on the calling thread.
+// to back, as pieces of one SplitCpuTimer run on the calling thread.
 [[nodiscard]] ClockNoise MeasureClockNoise(int slices);
 
 }  // namespace bdpgo

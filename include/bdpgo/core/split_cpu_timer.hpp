@@ -1,39 +1,41 @@
-// The thread CPU time of a run of consecutive pieces of work, split among the pieces.
+// The thread CPU time of a run of pieces of work, split among the pieces by the wall clock.
 //
 // The thread CPU clock is a system call on a virtual machine (1.35–1.6 µs a reading on this
-// project's, no vDSO fast path), and a reading right after real work costs 0.4–1.1 µs more than
-// two back to back, the cost ThreadCpuStopwatch takes off: its code and the kernel's are cold by
-// then. Timed once per piece, a robot whose part falls into ten pieces was charged that excess ten
-// times in every round (Manhattan's full graph: that robot +35 % in every sweep, the solve's
-// utilization 0.84; 0.94 with the timer below). So the timer reads the CPU clock once around the
-// whole run and the monotonic wall clock (a vDSO call, about 30 ns) around each piece, and gives
-// each piece its wall time, scaled down, all alike, when the pieces' wall times sum to more than
-// the CPU time of the run: time the thread spent off the CPU is never charged.
+// project's, no vDSO fast path), and the work right after a reading runs slower: the kernel's
+// page-table isolation switches address spaces on every system call, so caches and TLB are cold
+// again (a reading right after real work cost 0.4–1.1 µs more than two back to back, the cost
+// ThreadCpuStopwatch takes off). Timed once per piece, a robot whose part fell into ten pieces
+// paid that ten times in every round (Manhattan's full graph: 21 µs per sweep against 14–16 for
+// the others; docs/solvers.md). So the timer reads the CPU clock only at the run's two ends and the
+// monotonic wall clock (a vDSO call, about 30 ns, no system call) around each piece, and every
+// piece's wall time is to be scaled by the thread's share of the CPU over the run (CPU time over
+// wall time, at most 1): time the thread spent off the CPU is never charged, though it is shared
+// among all the pieces rather than given to the one it fell in.
 #pragma once
 
 #include <chrono>
-#include <cstddef>
-#include <vector>
 
 namespace bdpgo {
 
 class SplitCpuTimer {
  public:
-  // Reads the thread CPU clock: the run begins. `pieces` is how many will be timed, a hint.
-  explicit SplitCpuTimer(std::size_t pieces);
+  // The run begins: reads the thread CPU clock and the wall clock.
+  SplitCpuTimer();
 
-  // Does `work` as the run's next piece.
+  // Does `work` as a piece of the run; returns its wall seconds, less the wall clock's reading
+  // cost, never negative. Scale it by CpuShare().
   template <typename Work>
-  void Time(Work&& work) {
+  double Time(Work&& work) const {
     const auto start = std::chrono::steady_clock::now();
     work();
     const auto end = std::chrono::steady_clock::now();
-    wall_s_.push_back(std::chrono::duration<double>(end - start).count());
+    const double seconds = std::chrono::duration<double>(end - start).count();
+    return seconds > WallReadingCostSeconds() ? seconds - WallReadingCostSeconds() : 0.0;
   }
 
-  // Ends the run: each piece's CPU seconds, in the order they were timed, each less the wall
-  // clock's reading cost and never negative. Call once.
-  [[nodiscard]] std::vector<double> Finish();
+  // The thread's CPU time over the wall time since the run began, in [0, 1]: what every piece's
+  // wall time is to be multiplied by. Reads both clocks.
+  [[nodiscard]] double CpuShare() const;
 
   // What two back-to-back readings of the wall clock differ by, at the median: measured once per
   // process, on first use.
@@ -41,8 +43,7 @@ class SplitCpuTimer {
 
  private:
   double cpu_start_s_;
-  std::vector<double> wall_s_;
-  bool finished_ = false;
+  std::chrono::steady_clock::time_point wall_start_;
 };
 
 }  // namespace bdpgo

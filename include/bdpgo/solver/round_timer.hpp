@@ -1,6 +1,6 @@
 // The clock of a synchronous distributed run (DGS): robots compute in rounds, and a round lasts
 // as long as its slowest robot. In-process the robots run one after another on one thread; each
-// records the CPU time of its own work, and the round's length is the maximum of those.
+// records the time of its own work, and the round's length is the maximum of those.
 #pragma once
 
 #include <vector>
@@ -17,6 +17,9 @@ class RoundTimer {
   void BeginRound();
   void Record(RobotId robot, double seconds);
   void EndRound();
+  // Multiplies every time recorded so far by `factor` (≥ 0): a run timed on the wall clock, by
+  // the thread's share of the CPU over it (SplitCpuTimer).
+  void Scale(double factor);
 
   // Σ over rounds of the slowest robot.
   [[nodiscard]] double critical_path_s() const { return critical_path_s_; }
