@@ -13,9 +13,8 @@ double WallSeconds() {
 }  // namespace
 
 SplitCpuTimer::SplitCpuTimer() {
-  // Measure the reading costs before the run's clocks start, not inside the run.
+  // Measure the wall clock's reading cost before the run begins, not inside its first piece.
   static_cast<void>(WallReadingCostSeconds());
-  static_cast<void>(ThreadCpuStopwatch::ReadingCostSeconds());
   cpu_start_s_ = ThreadCpuStopwatch::ThreadCpuSeconds();
   wall_start_ = std::chrono::steady_clock::now();
 }
