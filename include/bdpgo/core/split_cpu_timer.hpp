@@ -1,10 +1,9 @@
 // The thread CPU time of a run of pieces of work, split among the pieces by the wall clock.
 //
 // The thread CPU clock is a system call on a virtual machine (1.35–1.6 µs a reading on this
-// project's, no vDSO fast path), and the work right after a reading runs slower: the kernel's
-// page-table isolation switches address spaces on every system call, so caches and TLB are cold
-// again (a reading right after real work cost 0.4–1.1 µs more than two back to back, the cost
-// ThreadCpuStopwatch takes off). Timed once per piece, a robot whose part fell into ten pieces
+// project's, no vDSO fast path, and its kernel's page-table isolation switches address spaces on
+// every one), and a reading right after real work cost 0.4–1.1 µs more than two back to back, the
+// cost ThreadCpuStopwatch takes off. Timed once per piece, a robot whose part fell into ten pieces
 // paid that ten times in every round (Manhattan's full graph: 21 µs per sweep against 14–16 for
 // the others; docs/solvers.md). So the timer reads the CPU clock only at the run's two ends and the
 // monotonic wall clock (a vDSO call, about 30 ns, no system call) around each piece, and every
