@@ -4,13 +4,6 @@
 #include <bdpgo/core/split_cpu_timer.hpp>
 
 namespace bdpgo {
-namespace {
-
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 SplitCpuTimer::SplitCpuTimer() {
   // Measure the wall clock's reading cost before the run begins, not inside its first piece.
@@ -28,7 +21,7 @@ double SplitCpuTimer::CpuShare() const {
 }
 
 double SplitCpuTimer::WallReadingCostSeconds() {
-  static const double cost = MedianEmptyReading(&WallSeconds);
+  static const double cost = MedianEmptyReading([] { return SteadyClock().Now(); });
   return cost;
 }
 

@@ -12,6 +12,7 @@
 // among all the pieces rather than given to the one it fell in.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 
 namespace bdpgo {
@@ -29,7 +30,7 @@ class SplitCpuTimer {
     work();
     const auto end = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(end - start).count();
-    return seconds > WallReadingCostSeconds() ? seconds - WallReadingCostSeconds() : 0.0;
+    return std::max(0.0, seconds - WallReadingCostSeconds());
   }
 
   // The thread's CPU time over the wall time since the run began, in [0, 1]: what every piece's
