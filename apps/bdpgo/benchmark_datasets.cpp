@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/core/split_cpu_timer.hpp>
 #include <bdpgo/io/dataset.hpp>
 #include <bdpgo/io/generators.hpp>
 
@@ -73,16 +74,27 @@ std::string DescribeMachine() {
   return fmt::format("{}, {} hardware threads", CpuModel(), std::thread::hardware_concurrency());
 }
 
-std::string DescribeClockNoise(const ClockNoise& noise) {
+std::string DescribeClockNoise(const ClockNoise& noise, std::string_view solver) {
+  const std::string timing =
+      solver == "asapp"
+          ? fmt::format(
+                "ASAPP times each robot's step on the wall clock (a reading costs {:.3f} µs, "
+                "taken off), less the time the thread spent off the CPU, found by reading the "
+                "thread CPU clock ({:.2f} µs a reading) after any step over {:.0f} µs",
+                noise.wall_reading_cost_s * 1e6,
+                noise.reading_cost_s * 1e6,
+                SplitCpuTimer::kOffCpuCheckSeconds * 1e6)
+          : fmt::format(
+                "DGS times each robot's step on the wall clock (a reading costs {:.3f} µs, "
+                "taken off), scaled by the thread's share of the CPU over the solve (the thread "
+                "CPU clock, read at its two ends: a reading costs {:.2f} µs)",
+                noise.wall_reading_cost_s * 1e6,
+                noise.reading_cost_s * 1e6);
   return fmt::format(
-      "DGS times each robot's step on the wall clock (a reading costs {:.3f} µs, taken off), "
-      "scaled by the thread's share of the CPU over the solve (the thread CPU clock, read at its "
-      "two ends: a reading costs {:.2f} µs; ASAPP reads it around each step and takes that off); "
-      "a fixed slice of work, {:.1f} µs at the median, timed {} times as DGS times a step, took "
+      "{}; a fixed slice of work, {:.1f} µs at the median, timed {} times the same way, took "
       "over 1.5× the median in {:.1f} % of the timings (99th percentile {:.1f} µs): a robot's "
       "step that short measures as unevenly",
-      noise.wall_reading_cost_s * 1e6,
-      noise.reading_cost_s * 1e6,
+      timing,
       noise.median_s * 1e6,
       noise.slices,
       100.0 * noise.interrupted_fraction,

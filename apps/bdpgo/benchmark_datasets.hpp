@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <bdpgo/core/clock_noise.hpp>
@@ -26,8 +27,8 @@ Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesyste
 // One line naming the machine, for the header of every benchmark table.
 std::string DescribeMachine();
 
-// One sentence on how evenly the machine's thread CPU clock times a fixed slice of work, for the
-// tables whose times are the robots' measured CPU times.
-std::string DescribeClockNoise(const ClockNoise& noise);
+// One sentence on how `solver` ("dgs" or "asapp") times the robots' steps and how evenly that
+// times a fixed slice of work, for the tables whose times are the robots' measured CPU times.
+std::string DescribeClockNoise(const ClockNoise& noise, std::string_view solver);
 
 }  // namespace bdpgo::cli

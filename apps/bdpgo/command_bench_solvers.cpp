@@ -435,7 +435,7 @@ int RunBenchSolver(BenchSolverOptions options) {
       options.partitioner.scenario.robots,
       DescribeSeeds(options),
       DescribeMachine(),
-      DescribeClockNoise(noise),
+      DescribeClockNoise(noise, options.solver),
       protocol.ToMarkdown());
   if (with_full) {
     fmt::print("\nThe full graphs (Proposed partition, seed {}):\n\n{}",

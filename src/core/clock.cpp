@@ -12,7 +12,7 @@ void ManualClock::AdvanceTo(double time) {
   now_ = time;
 }
 
-double ThreadCpuStopwatch::ThreadCpuSeconds() {
+double ThreadCpuClock::Seconds() {
   timespec now{};
   [[maybe_unused]] const int status = clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   BDPGO_ASSERT(status == 0, "CLOCK_THREAD_CPUTIME_ID is available on Linux");
@@ -31,15 +31,9 @@ double MedianEmptyReading(double (*read)()) {
   return *median;
 }
 
-double ThreadCpuStopwatch::ReadingCostSeconds() {
-  static const double cost = MedianEmptyReading(&ThreadCpuSeconds);
+double ThreadCpuClock::ReadingCostSeconds() {
+  static const double cost = MedianEmptyReading(&Seconds);
   return cost;
-}
-
-double ThreadCpuStopwatch::ElapsedSeconds() const {
-  // Read the clock before the first call of ReadingCostSeconds can spend time measuring it.
-  const double now = ThreadCpuSeconds();
-  return std::max(0.0, now - start_ - ReadingCostSeconds());
 }
 
 }  // namespace bdpgo

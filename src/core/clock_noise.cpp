@@ -40,7 +40,7 @@ ClockNoise MeasureClockNoise(int slices) {
   const auto interrupted = std::count_if(
       seconds.begin(), seconds.end(), [&](double s) { return s > 1.5 * noise.median_s; });
   noise.interrupted_fraction = static_cast<double>(interrupted) / static_cast<double>(slices);
-  noise.reading_cost_s = ThreadCpuStopwatch::ReadingCostSeconds();
+  noise.reading_cost_s = ThreadCpuClock::ReadingCostSeconds();
   noise.wall_reading_cost_s = SplitCpuTimer::WallReadingCostSeconds();
   return noise;
 }

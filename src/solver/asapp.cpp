@@ -8,6 +8,7 @@
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/core/event_queue.hpp>
+#include <bdpgo/core/split_cpu_timer.hpp>
 #include <bdpgo/solver/asapp.hpp>
 #include <bdpgo/solver/asapp_local.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
@@ -103,9 +104,8 @@ class AsappRun {
     last_robot_event_s_ = queue_.now();
     if (options_.max_iterations > 0 && iterations_[k] >= options_.max_iterations) return;
     detail::AsappRobot<D>& robot = robots_[k];
-    const ThreadCpuStopwatch watch;
-    const std::size_t terms = robot.Step(step_size_);
-    const double measured = watch.ElapsedSeconds();
+    std::size_t terms = 0;
+    const double measured = clock_.TimeOnCpu([&] { terms = robot.Step(step_size_); });
     const double duration =
         options_.timing == StepTiming::kMeasured
             ? measured
@@ -156,6 +156,9 @@ class AsappRun {
   std::vector<int> iterations_;
   std::vector<double> busy_s_;
   std::vector<std::vector<double>> step_time_s_;
+  // The robots' steps on the wall clock, less any time off the CPU (core/split_cpu_timer.hpp):
+  // the thread CPU clock read around each step had cost more than a small part's step.
+  SplitCpuTimer clock_;
   EventQueue queue_;
   std::vector<std::deque<InFlight>> links_;  // by sender · robots + receiver (positions)
   std::size_t bytes_ = 0;

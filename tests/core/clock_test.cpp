@@ -1,3 +1,6 @@
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include <bdpgo/core/clock.hpp>
@@ -5,27 +8,27 @@
 namespace bdpgo {
 namespace {
 
-TEST(ThreadCpuStopwatchTest, ReadingTheClockCostsSomethingSmall) {
-  const double cost = ThreadCpuStopwatch::ReadingCostSeconds();
+TEST(ThreadCpuClockTest, ReadingTheClockCostsSomethingSmall) {
+  const double cost = ThreadCpuClock::ReadingCostSeconds();
   EXPECT_GT(cost, 0.0);   // two readings of a running thread's clock differ
   EXPECT_LT(cost, 1e-3);  // a system call, not a sleep
-  EXPECT_EQ(ThreadCpuStopwatch::ReadingCostSeconds(), cost);  // measured once
+  EXPECT_EQ(ThreadCpuClock::ReadingCostSeconds(), cost);  // measured once
 }
 
-TEST(ThreadCpuStopwatchTest, AnEmptyScopeNeverReadsNegative) {
-  // Half of the empty scopes read below the median cost taken off them.
-  for (int i = 0; i < 1000; ++i) EXPECT_GE(ThreadCpuStopwatch().ElapsedSeconds(), 0.0);
+TEST(ThreadCpuClockTest, ASleepingThreadSpendsAlmostNoCpuTime) {
+  const double before = ThreadCpuClock::Seconds();
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_LT(ThreadCpuClock::Seconds() - before, 5e-3);
 }
 
-TEST(ThreadCpuStopwatchTest, WorkReadsAsItsCpuTime) {
-  const ThreadCpuStopwatch watch;
-  const double start = ThreadCpuStopwatch::ThreadCpuSeconds();
+TEST(ThreadCpuClockTest, SpinningCountsAndNeverRunsAheadOfTheWallClock) {
+  const Stopwatch wall;
+  const double before = ThreadCpuClock::Seconds();
   volatile double x = 1.0;
-  while (ThreadCpuStopwatch::ThreadCpuSeconds() - start < 2e-3) x = x * 0.999999 + 1e-7;
-  const double elapsed = watch.ElapsedSeconds();
-  // At least the 2 ms spun, less at most one reading's cost; and not far more.
-  EXPECT_GE(elapsed, 2e-3 - ThreadCpuStopwatch::ReadingCostSeconds());
-  EXPECT_LT(elapsed, 1.0);
+  while (ThreadCpuClock::Seconds() - before < 2e-3) x = x * 0.999999 + 1e-7;
+  const double cpu = ThreadCpuClock::Seconds() - before;
+  EXPECT_GE(cpu, 2e-3);
+  EXPECT_LE(cpu, wall.ElapsedSeconds());
 }
 
 }  // namespace

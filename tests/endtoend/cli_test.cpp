@@ -480,6 +480,21 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_NE(no_seeds.err.find("--seeds = 0 must be at least 1"), std::string::npos) << no_seeds.err;
 }
 
+TEST_F(CliTest, BenchTablesSayHowTheirSolverTimesTheSteps) {
+  const std::string small = " --grid-side 4 --max-solves 1 --data-dir " + dir_.string();
+  const CliRun dgs = Run("bench dgs --no-full-graph --seeds 1" + small);
+  ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
+  EXPECT_NE(dgs.out.find("Clock: DGS times each robot's step on the wall clock"), std::string::npos)
+      << dgs.out;
+  EXPECT_EQ(dgs.out.find("ASAPP"), std::string::npos) << dgs.out;
+  const CliRun asapp = Run("bench asapp --time-budget 0.01" + small);
+  ASSERT_EQ(asapp.exit_code, 0) << asapp.err;
+  EXPECT_NE(asapp.out.find("Clock: ASAPP times each robot's step on the wall clock"),
+            std::string::npos)
+      << asapp.out;
+  EXPECT_NE(asapp.out.find("after any step over 20 µs"), std::string::npos) << asapp.out;
+}
+
 TEST_F(CliTest, ScenarioFilesReplayTheSameStream) {
   const std::string graph = (dir_ / "city.g2o").string();
   const std::string scenario = (dir_ / "city.scen").string();

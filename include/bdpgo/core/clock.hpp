@@ -52,23 +52,16 @@ class Stopwatch {
 // costs.
 [[nodiscard]] double MedianEmptyReading(double (*read)());
 
-// Measures the CPU time the calling thread spends in a scope of work: what a robot's processor
-// would spend on it, unaffected by other threads and processes sharing the machine.
-class ThreadCpuStopwatch {
+// The CPU time the calling thread has spent: what a robot's processor would spend on its work,
+// unaffected by other threads and processes sharing the machine. A system call (no vDSO fast
+// path): on a virtual machine one reading is over a microsecond, a fifth of a small part's sweep,
+// so the solvers time their steps on the wall clock and read this one rarely
+// (core/split_cpu_timer.hpp).
+class ThreadCpuClock {
  public:
-  ThreadCpuStopwatch() : start_(ThreadCpuSeconds()) {}
-  // The CPU time since construction, less the clock's own reading cost: the thread CPU clock is
-  // a system call (no vDSO fast path), and on a virtual machine one reading is over a microsecond,
-  // a fifth of a small part's sweep, which no robot's work contains. Never negative.
-  [[nodiscard]] double ElapsedSeconds() const;
-  [[nodiscard]] static double ThreadCpuSeconds();
-  // What an empty scope reads, at the median: measured once per process, on first use. Back to
-  // back the clock's code is warm, so this is the least a reading costs, and taking it off a
-  // timing never takes off work.
+  [[nodiscard]] static double Seconds();
+  // What an empty scope reads, at the median: measured once per process, on first use.
   [[nodiscard]] static double ReadingCostSeconds();
-
- private:
-  double start_;
 };
 
 }  // namespace bdpgo

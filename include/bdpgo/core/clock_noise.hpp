@@ -11,7 +11,7 @@ struct ClockNoise {
   double median_s = 0.0;              // the slice's median CPU time
   double p99_s = 0.0;                 // its 99th percentile
   double interrupted_fraction = 0.0;  // of the timings that took over 1.5× the median
-  double reading_cost_s = 0.0;        // of the thread CPU clock (ThreadCpuStopwatch)
+  double reading_cost_s = 0.0;        // of the thread CPU clock (ThreadCpuClock)
   double wall_reading_cost_s = 0.0;   // of the wall clock, taken off every step (SplitCpuTimer)
 };
 
