@@ -157,7 +157,8 @@ class AsappRun {
   std::vector<double> busy_s_;
   std::vector<std::vector<double>> step_time_s_;
   // The robots' steps on the wall clock, less any time off the CPU (core/split_cpu_timer.hpp):
-  // the thread CPU clock read around each step had cost more than a small part's step.
+  // the thread CPU clock read around each step padded every step alike, by about a third of a
+  // step on Intel's protocol.
   SplitCpuTimer clock_;
   EventQueue queue_;
   std::vector<std::deque<InFlight>> links_;  // by sender · robots + receiver (positions)
