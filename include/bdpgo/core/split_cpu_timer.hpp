@@ -61,16 +61,24 @@ class SplitCpuTimer {
   [[nodiscard]] static double WallReadingCostSeconds();
 
  private:
+  // Both clocks, read one after the other.
+  struct Reading {
+    double cpu_s = 0.0;
+    std::chrono::steady_clock::time_point wall{};
+    [[nodiscard]] static Reading Now();
+    // Seconds of wall time and of CPU time from `earlier` to this reading.
+    [[nodiscard]] double WallSince(const Reading& earlier) const;
+    [[nodiscard]] double CpuSince(const Reading& earlier) const { return cpu_s - earlier.cpu_s; }
+  };
+
   // Reads both clocks into the checkpoint when its last reading is too old.
   void RenewStaleCheckpoint();
   // The wall time since the checkpoint less the CPU time since it, never negative; moves the
   // checkpoint to now.
   double TakeOffCpuSinceCheckpoint();
 
-  double cpu_start_s_;
-  std::chrono::steady_clock::time_point wall_start_;
-  double checkpoint_cpu_s_;
-  std::chrono::steady_clock::time_point checkpoint_wall_;
+  Reading start_;
+  Reading checkpoint_;
 };
 
 }  // namespace bdpgo
