@@ -75,21 +75,22 @@ std::string DescribeMachine() {
 }
 
 std::string DescribeClockNoise(const ClockNoise& noise, std::string_view solver) {
-  const std::string timing =
+  const std::string off_the_cpu =
       solver == "asapp"
           ? fmt::format(
-                "ASAPP times each robot's step on the wall clock (a reading costs {:.3f} µs, "
-                "taken off), less the time the thread spent off the CPU, found by reading the "
-                "thread CPU clock ({:.2f} µs a reading) after any step over {:.0f} µs",
-                noise.wall_reading_cost_s * 1e6,
+                "less the time the thread spent off the CPU, found by reading the thread CPU "
+                "clock ({:.2f} µs a reading) after any step over {:.0f} µs",
                 noise.reading_cost_s * 1e6,
                 SplitCpuTimer::kOffCpuCheckSeconds * 1e6)
           : fmt::format(
-                "DGS times each robot's step on the wall clock (a reading costs {:.3f} µs, "
-                "taken off), scaled by the thread's share of the CPU over the solve (the thread "
-                "CPU clock, read at its two ends: a reading costs {:.2f} µs)",
-                noise.wall_reading_cost_s * 1e6,
+                "scaled by the thread's share of the CPU over the solve (the thread CPU clock, "
+                "read at its two ends: a reading costs {:.2f} µs)",
                 noise.reading_cost_s * 1e6);
+  const std::string timing = fmt::format(
+      "{} times each robot's step on the wall clock (a reading costs {:.3f} µs, taken off), {}",
+      solver == "asapp" ? "ASAPP" : "DGS",
+      noise.wall_reading_cost_s * 1e6,
+      off_the_cpu);
   return fmt::format(
       "{}; a fixed slice of work, {:.1f} µs at the median, timed {} times the same way, took "
       "over 1.5× the median in {:.1f} % of the timings (99th percentile {:.1f} µs): a robot's "
