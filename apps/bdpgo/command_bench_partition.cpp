@@ -148,9 +148,11 @@ std::string DescribeRule(const BenchPartitionOptions& options) {
                                                        o.fennel.max_work_imbalance,
                                                        o.repartition.work_tolerance)
                                          : "";
+  const char* sized =
+      o.repartition.part_size == partition::PartSize::kWork ? ", parts sized by their work" : "";
   return fmt::format(
       "{}: dn = {}, growth trigger {:g}, FENNEL nu {:g} ({} count), max imbalance {:g}, backend "
-      "{}, tolerance {:g}, em {:g}{}",
+      "{}, tolerance {:g}, em {:g}{}{}",
       options.partitioner.paper_rule ? "the paper's rule" : "bdpgo's rule",
       o.repartition_interval,
       o.growth_trigger,
@@ -160,6 +162,7 @@ std::string DescribeRule(const BenchPartitionOptions& options) {
       BackendName(o),
       o.repartition.imbalance_tolerance,
       o.repartition.migration_cost,
+      sized,
       work);
 }
 

@@ -397,6 +397,7 @@ int RunBenchSolver(BenchSolverOptions options) {
     if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   const bool with_full = options.full_graph && options.solver == "dgs";
+  const partition::PartSize part_size = options.partitioner.incremental.repartition.part_size;
   constexpr int kClockNoiseSlices = 10000;
   const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
   if (options.common.json) {
@@ -413,6 +414,7 @@ int RunBenchSolver(BenchSolverOptions options) {
         {"coarse_correction", options.distributed.dgs.coarse_correction},
         {"translation_stage", options.distributed.dgs.translation_stage},
         {"robots", options.partitioner.scenario.robots},
+        {"part_size", partition::ToString(part_size)},
         {"seeds",
          {options.partitioner.scenario.seed,
           options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
@@ -423,7 +425,7 @@ int RunBenchSolver(BenchSolverOptions options) {
     return kExitOk;
   }
   fmt::print(
-      "Table {}: {}{} per solve, a solve every {} keyframes{}, {} robots, {}\nMachine: {} "
+      "Table {}: {}{} per solve, a solve every {} keyframes{}, {} robots{}, {}\nMachine: {} "
       "(robots' CPU time; time = the critical path)\nClock: {}\n\n{}",
       options.solver == "asapp" ? "III" : "II",
       options.solver,
@@ -433,6 +435,7 @@ int RunBenchSolver(BenchSolverOptions options) {
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
           : "",
       options.partitioner.scenario.robots,
+      part_size == partition::PartSize::kWork ? ", parts sized by their work" : "",
       DescribeSeeds(options),
       DescribeMachine(),
       DescribeClockNoise(noise, options.solver),
@@ -457,6 +460,8 @@ void AddBenchSolver(CLI::App* bench,
     options->max_solves = 5;
     options->seeds = 1;
     options->full_graph = false;
+    // Each robot steps as fast as its work allows: parts of even work even the steps.
+    options->partitioner.default_part_size = partition::PartSize::kWork;
   }
   CLI::App* command =
       bench->add_subcommand(solver,

@@ -61,10 +61,18 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                        "count [current]")
           ->check(CLI::IsMember({"current", "expected"})),
       command
+          ->add_option("--balance",
+                       options->balance,
+                       "What a part's size is: its poses (the paper's), or the solvers' work its "
+                       "poses bring (7 + 2 per edge end, per pose), which evens the robots' steps "
+                       "[poses; work when ASAPP solves, unless --work-tolerance or "
+                       "--factor-tolerance balances otherwise]")
+          ->check(CLI::IsMember(partition::PartSizeNames())),
+      command
           ->add_option("--work-tolerance",
                        o.repartition.work_tolerance,
-                       "Repartitions also balance the solvers' work (3 + 2 per edge end, per pose) "
-                       "to this fraction of the mean (0: the pose count only)")
+                       "Repartitions also balance the solvers' work (7 + 2 per edge end, per pose) "
+                       "to this fraction of the mean besides the pose count (0: off)")
           ->capture_default_str(),
       command
           ->add_option("--fennel-max-work",
@@ -86,7 +94,9 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       ->capture_default_str();
   command
       ->add_option(
-          "--tolerance", o.repartition.imbalance_tolerance, "Repartition imbalance tolerance")
+          "--tolerance",
+          o.repartition.imbalance_tolerance,
+          "Repartitions leave every part within this fraction of the mean size (see --balance)")
       ->capture_default_str();
 }
 
@@ -105,6 +115,13 @@ Status FinishPartitionerOptions(PartitionerOptions* options) {
   }
   if (!options->fennel_capacity.empty())
     o.fennel.capacity_from_current_size = options->fennel_capacity == "current";
+  if (!options->balance.empty()) {
+    const bool known = partition::FromString(options->balance, &o.repartition.part_size);
+    BDPGO_ASSERT(known, "the parser checks the choices");
+  } else if (!options->paper_rule && o.repartition.work_tolerance == 0.0 &&
+             o.factor_balance.tolerance == 0.0) {
+    o.repartition.part_size = options->default_part_size;
+  }
   o.num_parts = static_cast<std::size_t>(std::max(options->scenario.robots, 0));
   o.repartition.seed = options->scenario.seed;
   BDPGO_RETURN_IF_ERROR(options->scenario.Validate());

@@ -18,11 +18,16 @@ struct PartitionerOptions {
   bool paper_rule = false;      // start from IncrementalOptions::PaperRule
   std::string backend;          // empty: the default of the rule
   std::string fennel_capacity;  // "current", "expected" or empty: the default of the rule
+  std::string balance;          // "poses", "work" or empty: the default below
+  // What sizes a part when --balance is not given, on bdpgo's rule and when neither
+  // --work-tolerance nor --factor-tolerance asks for another balance: the commands that run
+  // ASAPP set kWork (its robots' steps cost their work, docs/partition.md).
+  partition::PartSize default_part_size = partition::PartSize::kPoses;
 };
 
 // --robots, --seed, --paper-rule, --backend, --interval, --growth-trigger, --fennel-nu,
-// --fennel-max-imbalance, --fennel-capacity, --migration-cost, --tolerance. --paper-rule
-// excludes the options that tune bdpgo's rule (interval, growth trigger, FENNEL).
+// --fennel-max-imbalance, --fennel-capacity, --balance, the work and factor balances,
+// --migration-cost, --tolerance. --paper-rule excludes the options that tune bdpgo's rule.
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 
 // --odometry chordal|initial, the source of the scenario's added odometry edges.

@@ -58,10 +58,10 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "central "
         "solver in the same run; the gap is (F − F*)/F* in the SE-Sync-weighted chordal cost."}},
       {"dgs_work",
-       {"DGS on work-balanced partitions",
-        "Table II's protocol and DGS, on partitions that balance the solvers' work (3 + 2 per "
-        "edge end of each pose) besides the pose count: `--fennel-max-work 1.05 --work-tolerance "
-        "0.02` (`partition.md` has the trade-off: a larger cut and a slower repartition)."}},
+       {"DGS on work-sized partitions",
+        "Table II's protocol and DGS, on partitions whose parts are sized by the solvers' work "
+        "(7 + 2 per edge end of each pose) instead of their pose count: `--balance work`, "
+        "ASAPP's default (`partition.md`: the pose counts then differ, the cut grows a little)."}},
       {"dgs_factor",
        {"DGS on factor-balanced partitions",
         "Table II's protocol and DGS, on partitions whose repartitions also even the robots' "
@@ -89,13 +89,14 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "The same protocol on one scenario (seed 1), fewer solves per run, each a budget of "
         "simulated seconds (the paper: "
         "5 s), initialized by DGS, automatic step size, 20 ms message latency, measured step "
-        "times. *iter. imbalance* is min/max of the robots' iterations; costs are the "
+        "times, the parts sized by their work (ASAPP's default, `partition.md`). *iter. "
+        "imbalance* is min/max of the robots' iterations; costs are the "
         "SE-Sync-weighted chordal F (the paper's unit is not stated; its numbers are not "
         "comparable)."}},
-      {"asapp_work",
-       {"ASAPP on work-balanced partitions",
-        "Table III's protocol and ASAPP, on the work-balanced partitions of the section on DGS "
-        "above."}},
+      {"asapp_poses",
+       {"ASAPP on pose-count-balanced partitions",
+        "Table III's protocol and ASAPP, on partitions balanced by pose count as the paper's "
+        "(`--balance poses`), beside Table III's parts sized by their work."}},
       {"split",
        {"The network-split experiment",
         "Intel, 10 robots. *split*: an ad hoc network (10 m radio range) that splits the swarm "

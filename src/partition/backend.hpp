@@ -13,11 +13,14 @@ namespace bdpgo::partition::detail {
 
 // What one repartition must balance: the vertex count of every part within count_tolerance of
 // n/k, and with `work` (one weight per vertex, else empty) every part's work within
-// work_tolerance of the mean as well.
+// work_tolerance of the mean as well. Without aim_at_count the backends balance the work alone
+// and the count is only checked: a loose bound, not a second constraint to meet (METIS's
+// two-constraint k-way cuts 25–45 % more edges and runs 8× slower).
 struct BalanceTarget {
   std::span<const std::uint32_t> work;
   double count_tolerance = 0.03;
   double work_tolerance = 0.0;
+  bool aim_at_count = true;
 };
 
 // A library call. Inputs satisfy the contract: n > k ≥ 2, old labels < k or kNoPart. Returns

@@ -8,7 +8,6 @@
 
 #include <bdpgo/core/elimination.hpp>
 #include <bdpgo/partition/factor_work.hpp>
-#include <bdpgo/partition/work.hpp>
 
 namespace bdpgo::partition {
 namespace {
@@ -40,7 +39,8 @@ class InducedGraphs {
   }
 
  private:
-  // The graph `members` induce, numbered in their order; adds their VertexWork to *vertex_work.
+  // The graph `members` induce, numbered in their order; adds their DgsVertexWork to
+  // *vertex_work.
   Adjacency Induce(std::span<const VertexIndex> members, double* vertex_work) {
     for (std::size_t k = 0; k < members.size(); ++k)
       local_[members[k]] = static_cast<std::uint32_t>(k);
@@ -50,7 +50,7 @@ class InducedGraphs {
     for (VertexIndex v : members) {
       const std::uint32_t first = graph_.offsets[v];
       const std::uint32_t last = graph_.offsets[v + 1];
-      *vertex_work += VertexWork(last - first);
+      *vertex_work += DgsVertexWork(last - first);
       for (std::uint32_t e = first; e < last; ++e) {
         const std::uint32_t w = local_[graph_.targets[e]];
         if (w != kOutside) induced.targets.push_back(w);

@@ -63,6 +63,10 @@ Status IncrementalOptions::Validate() const {
   }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
   BDPGO_RETURN_IF_ERROR(factor_balance.Validate());
+  if (factor_balance.tolerance > 0.0 && repartition.part_size == PartSize::kWork) {
+    return Status::InvalidArgument(
+        "the factor balance and part_size work both say what a part's size is; choose one");
+  }
   return repartition.Validate();
 }
 
@@ -122,7 +126,7 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
   std::vector<PartId> neighbour_parts;
   neighbour_parts.reserve(neighbours_[v].size());
   for (VertexIndex w : neighbours_[v]) neighbour_parts.push_back(partition_.part(w));
-  const std::vector<std::size_t> weighted = DensityWeightedSizes();
+  const std::vector<std::size_t> weighted = FennelSizes();
   return fennel_.Choose(
       neighbour_parts,
       weighted.empty() ? partition_.sizes() : std::span<const std::size_t>(weighted),
@@ -200,8 +204,25 @@ void IncrementalPartitioner::UpdateWorkDensity(std::span<const double> part_work
   }
 }
 
+std::vector<std::size_t> IncrementalPartitioner::FennelSizes() const {
+  if (!work_density_.empty()) return DensityWeightedSizes();
+  if (options_.repartition.part_size == PartSize::kWork) return WorkSizes();
+  return {};
+}
+
+std::vector<std::size_t> IncrementalPartitioner::WorkSizes() const {
+  const double total_work = std::accumulate(part_work_.begin(), part_work_.end(), 0.0);
+  const std::span<const std::size_t> counts = partition_.sizes();
+  const auto placed = static_cast<double>(std::accumulate(counts.begin(), counts.end(), 0UL));
+  if (total_work <= 0.0) return {counts.begin(), counts.end()};
+  std::vector<std::size_t> sizes(options_.num_parts);
+  for (std::size_t p = 0; p < options_.num_parts; ++p) {
+    sizes[p] = static_cast<std::size_t>(std::lround(part_work_[p] / total_work * placed));
+  }
+  return sizes;
+}
+
 std::vector<std::size_t> IncrementalPartitioner::DensityWeightedSizes() const {
-  if (work_density_.empty()) return {};
   std::vector<std::size_t> sizes(options_.num_parts);
   for (std::size_t p = 0; p < options_.num_parts; ++p) {
     sizes[p] = static_cast<std::size_t>(std::lround(

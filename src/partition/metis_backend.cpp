@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <metis.h>
+#include <numeric>
 
 #include "partition/backend.hpp"
 
@@ -45,6 +46,21 @@ std::vector<PartId> MatchToOldLabels(std::span<const PartId> fresh,
   return labels;
 }
 
+// METIS 5.1 thrashes when its tolerance is finer than one vertex, as when 1.03·n/k < ⌈n/k⌉ on
+// small graphs; widen its own tolerances there (the caller checks the result against its own).
+double CountTolerance(std::size_t n, std::size_t num_parts, double tolerance) {
+  const double average = static_cast<double>(n) / static_cast<double>(num_parts);
+  const double granularity = std::ceil(average) / average - 1.0;
+  return std::max(tolerance, granularity + 0.01);
+}
+
+double WorkTolerance(std::span<const std::uint32_t> work, std::size_t num_parts, double tolerance) {
+  const double mean = static_cast<double>(std::accumulate(work.begin(), work.end(), 0ULL)) /
+                      static_cast<double>(num_parts);
+  const double heaviest = *std::max_element(work.begin(), work.end());
+  return std::max(tolerance, heaviest / mean + 0.01);
+}
+
 class MetisBackend final : public Backend {
  public:
   explicit MetisBackend(const RepartitionOptions& options) : options_(options) {}
@@ -57,11 +73,12 @@ class MetisBackend final : public Backend {
                                              const BalanceTarget& target) override {
     const std::span<const std::uint32_t> work = target.work;
     idx_t n = static_cast<idx_t>(graph.num_vertices());
-    // With work, two constraints per vertex: its count (1) and its work.
-    idx_t constraints = work.empty() ? 1 : 2;
+    // With work, its constraint; the count's before it unless only checked afterwards.
+    const bool count_constraint = work.empty() || target.aim_at_count;
+    idx_t constraints = (count_constraint ? 1 : 0) + (work.empty() ? 0 : 1);
     std::vector<idx_t> weights;
     for (std::uint32_t w : work) {
-      weights.push_back(1);
+      if (count_constraint) weights.push_back(1);
       weights.push_back(static_cast<idx_t>(w));
     }
     idx_t parts = static_cast<idx_t>(num_parts);
@@ -72,24 +89,25 @@ class MetisBackend final : public Backend {
     METIS_SetDefaultOptions(options);
     options[METIS_OPTION_NUMBERING] = 0;
     options[METIS_OPTION_SEED] = static_cast<idx_t>(options_.seed);
-    // METIS 5.1 thrashes when 1.03·n/k < ⌈n/k⌉ on small graphs; widen its own tolerance there.
-    const double average = static_cast<double>(n) / static_cast<double>(num_parts);
-    const double granularity = std::ceil(average) / average - 1.0;
-    const double count_tolerance = std::max(target.count_tolerance, granularity + 0.01);
-    options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(1000.0 * count_tolerance);
-    std::vector<real_t> tolerances = {static_cast<real_t>(1.0 + count_tolerance),
-                                      static_cast<real_t>(1.0 + target.work_tolerance)};
+    std::vector<double> tolerances;
+    if (count_constraint) {
+      tolerances.push_back(CountTolerance(graph.num_vertices(), num_parts, target.count_tolerance));
+    }
+    if (!work.empty()) tolerances.push_back(WorkTolerance(work, num_parts, target.work_tolerance));
+    options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(1000.0 * tolerances.front());
+    std::vector<real_t> imbalances;
+    for (double t : tolerances) imbalances.push_back(static_cast<real_t>(1.0 + t));
     idx_t cut = 0;
     const int status = METIS_PartGraphKway(&n,
                                            &constraints,
                                            xadj.data(),
                                            adjacency.data(),
-                                           work.empty() ? nullptr : weights.data(),
+                                           weights.empty() ? nullptr : weights.data(),
                                            nullptr,
                                            nullptr,
                                            &parts,
                                            nullptr,
-                                           work.empty() ? nullptr : tolerances.data(),
+                                           weights.empty() ? nullptr : imbalances.data(),
                                            options,
                                            &cut,
                                            result.data());

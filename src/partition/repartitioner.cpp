@@ -18,6 +18,26 @@ constexpr EnumNames<RepartitionBackend, 3> kBackendNames = {{
     {RepartitionBackend::kUraPick, "ura-pick"},
 }};
 
+constexpr EnumNames<PartSize, 2> kPartSizeNames = {{
+    {PartSize::kPoses, "poses"},
+    {PartSize::kWork, "work"},
+}};
+
+// The balance the options ask of a repartition of `graph`; `work` holds its vertices' work when
+// the options balance it, in either role.
+detail::BalanceTarget OptionsTarget(const RepartitionOptions& options,
+                                    std::span<const std::uint32_t> work) {
+  if (options.part_size == PartSize::kWork) {
+    return {.work = work,
+            .count_tolerance = kWorkSizedCountTolerance,
+            .work_tolerance = options.imbalance_tolerance,
+            .aim_at_count = false};
+  }
+  return {.work = work,
+          .count_tolerance = options.imbalance_tolerance,
+          .work_tolerance = options.work_tolerance};
+}
+
 // n ≤ k: one vertex per part, keeping each vertex's old part when no other vertex claimed it.
 std::vector<PartId> OneVertexPerPart(std::span<const PartId> old_labels, std::size_t num_parts) {
   std::vector<PartId> labels(old_labels.size(), kNoPart);
@@ -66,9 +86,10 @@ class CheckedRepartitioner final : public Repartitioner {
   RepartitionResult Repartition(const Adjacency& graph,
                                 std::span<const PartId> old_labels,
                                 std::size_t num_parts) override {
+    const bool weigh_work = options_.part_size == PartSize::kWork || options_.work_tolerance > 0.0;
     const std::vector<std::uint32_t> work =
-        options_.work_tolerance > 0.0 ? WorkWeights(graph) : std::vector<std::uint32_t>{};
-    const detail::BalanceTarget target{work, options_.imbalance_tolerance, options_.work_tolerance};
+        weigh_work ? WorkWeights(graph) : std::vector<std::uint32_t>{};
+    const detail::BalanceTarget target = OptionsTarget(options_, work);
     std::optional<RepartitionResult> result = Checked(graph, old_labels, num_parts, target);
     if (!result) {
       const std::vector<PartId> old = detail::SanitizeLabels(old_labels, num_parts);
@@ -156,6 +177,12 @@ bool FromString(std::string_view name, RepartitionBackend* backend) {
 }
 std::vector<std::string> RepartitionBackendNames() { return AllNames(kBackendNames); }
 
+const char* ToString(PartSize size) { return NameOf(kPartSizeNames, size); }
+bool FromString(std::string_view name, PartSize* size) {
+  return ValueOf(kPartSizeNames, name, size);
+}
+std::vector<std::string> PartSizeNames() { return AllNames(kPartSizeNames); }
+
 Status RepartitionOptions::Validate() const {
   if (!(imbalance_tolerance >= 0.0 && imbalance_tolerance <= 1.0)) {
     return Status::InvalidArgument(
@@ -164,6 +191,12 @@ Status RepartitionOptions::Validate() const {
   if (!(work_tolerance >= 0.0 && work_tolerance <= 1.0)) {
     return Status::InvalidArgument(
         fmt::format("work_tolerance = {:g} must be in [0, 1]", work_tolerance));
+  }
+  if (part_size == PartSize::kWork && work_tolerance != 0.0) {
+    return Status::InvalidArgument(fmt::format(
+        "work_tolerance = {:g} adds the work to a pose-count balance; with part_size work, "
+        "imbalance_tolerance bounds the work",
+        work_tolerance));
   }
   if (!(migration_cost >= 0.01) || !std::isfinite(migration_cost)) {
     return Status::InvalidArgument(fmt::format(

@@ -63,6 +63,13 @@ Status AgentOptions::Validate() const {
         "work with repartition.work_tolerance");
   }
   BDPGO_RETURN_IF_ERROR(repartition.Validate());
+  if (repartition.part_size == partition::PartSize::kWork) {
+    // Its repartitions would size the parts by work and its placement by count, against each
+    // other.
+    return Status::InvalidArgument(
+        "repartition part_size work: an agent's FENNEL sizes parts by their poses; balance the "
+        "work with repartition.work_tolerance");
+  }
   return session.Validate();
 }
 

@@ -272,6 +272,16 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   const CliRun bad_work = Run("partition " + graph + " --work-tolerance 2");
   EXPECT_EQ(bad_work.exit_code, 2);
   EXPECT_NE(bad_work.err.find("work_tolerance = 2"), std::string::npos) << bad_work.err;
+  // Parts sized by their work: the work evens out, the pose counts spread.
+  const CliRun sized_run = Run("partition " + graph + " --balance work --json");
+  ASSERT_EQ(sized_run.exit_code, 0) << sized_run.err;
+  const auto sized = nlohmann::json::parse(sized_run.out);
+  EXPECT_LT(sized["final_work_imbalance"].get<double>(), p["final_work_imbalance"].get<double>());
+  EXPECT_GT(sized["final_imbalance"].get<double>(), p["final_imbalance"].get<double>());
+  EXPECT_EQ(Run("partition " + graph + " --balance edges").exit_code, 2);
+  const CliRun twice = Run("partition " + graph + " --balance work --work-tolerance 0.02");
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("part_size work"), std::string::npos) << twice.err;
   // The trace: a header and one line per keyframe, whose mean imbalance is the reported one.
   const std::string trace = (dir_ / "trace.csv").string();
   ASSERT_EQ(Run("partition " + graph + " --trace " + trace).exit_code, 0);
@@ -383,20 +393,28 @@ TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
   const std::string graph = (dir_ / "city.g2o").string();
   ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
   const std::string options = " --partition nofennel --robots 6 --no-reference --json";
-  const CliRun partition = Run("partition " + graph + " --method nofennel --robots 6 --json");
-  ASSERT_EQ(partition.exit_code, 0) << partition.err;
-  const auto fixed_edges = nlohmann::json::parse(partition.out)["additional_edges"].get<int>();
-  ASSERT_GT(fixed_edges, 0);  // the stream leaves a part in pieces
+  // The fix's edges for the stream's partition, its parts sized as `balance` says.
+  const auto fixed_edges = [&](const std::string& balance) {
+    const CliRun partition =
+        Run("partition " + graph + " --method nofennel --robots 6 --json --balance " + balance);
+    EXPECT_EQ(partition.exit_code, 0) << partition.err;
+    return nlohmann::json::parse(partition.out)["additional_edges"].get<int>();
+  };
+  ASSERT_GT(fixed_edges("poses"), 0);  // the stream leaves a part in pieces
   const CliRun as_is = Run("solve " + graph + " --solver dgs" + options);
   ASSERT_EQ(as_is.exit_code, 0) << as_is.err;
   const auto a = nlohmann::json::parse(as_is.out);
   EXPECT_EQ(a["additional_edges"], 0);
   EXPECT_EQ(a["termination"], "converged");
-  for (const char* solver : {"dgs", "asapp --time-budget 0.02 --timing modelled"}) {
+  // Each solver on its default parts: DGS's sized by their poses, ASAPP's by their work.
+  const std::vector<std::pair<std::string, std::string>> solvers = {
+      {"dgs", "poses"}, {"asapp --time-budget 0.02 --timing modelled", "work"}};
+  for (const auto& [solver, balance] : solvers) {
     const CliRun connected =
         Run("solve " + graph + " --solver " + solver + options + " --connect-parts");
     ASSERT_EQ(connected.exit_code, 0) << connected.err;
-    EXPECT_EQ(nlohmann::json::parse(connected.out)["additional_edges"], fixed_edges) << solver;
+    EXPECT_EQ(nlohmann::json::parse(connected.out)["additional_edges"], fixed_edges(balance))
+        << solver;
   }
 }
 
@@ -474,6 +492,16 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_GT(a["rows"][2]["iteration_imbalance_percent"].get<double>(), 0.0);
   EXPECT_FALSE(a.contains("full_graph"));
   EXPECT_EQ(a["seeds"], nlohmann::json::array({1, 1}));  // ASAPP's default: one scenario
+  // ASAPP's parts are sized by their work unless another balance is asked for; DGS's by poses.
+  EXPECT_EQ(a["part_size"], "work");
+  EXPECT_EQ(d["part_size"], "poses");
+  const std::string tiny =
+      " --grid-side 4 --max-solves 1 --time-budget 0.01 --json --data-dir " + dir_.string();
+  for (const std::string other : {"--balance poses", "--work-tolerance 0.02", "--paper-rule"}) {
+    const CliRun run = Run("bench asapp " + other + tiny);
+    ASSERT_EQ(run.exit_code, 0) << other << ": " << run.err;
+    EXPECT_EQ(nlohmann::json::parse(run.out)["part_size"], "poses") << other;
+  }
   EXPECT_EQ(Run("bench dgs --solve-every 0 --data-dir " + dir_.string()).exit_code, 2);
   const CliRun no_seeds = Run("bench dgs --seeds 0 --data-dir " + dir_.string());
   EXPECT_EQ(no_seeds.exit_code, 2);
@@ -590,11 +618,11 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## Partitioning (Table I)",
                               "## DGS (Table II)",
                               "## ASAPP (Table III)",
-                              "## DGS on work-balanced partitions",
+                              "## DGS on work-sized partitions",
                               "## DGS on factor-balanced partitions",
                               "## DGS with the coarse correction",
                               "## DGS with all of bdpgo's additions",
-                              "## ASAPP on work-balanced partitions",
+                              "## ASAPP on pose-count-balanced partitions",
                               "## The network-split experiment",
                               "## Pictures"})
     EXPECT_NE(page.find(heading), std::string::npos) << heading;

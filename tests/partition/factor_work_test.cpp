@@ -4,7 +4,6 @@
 
 #include <bdpgo/core/elimination.hpp>
 #include <bdpgo/partition/factor_work.hpp>
-#include <bdpgo/partition/work.hpp>
 
 #include "testing/testing.hpp"
 
@@ -65,9 +64,9 @@ TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
   const std::vector<double> work = PartFactorWork(graph, labels, 2);
   ASSERT_EQ(work.size(), 2U);
   // The triangle's factor has columns of 3, 2, 1 entries in any order; the pair's 2, 1.
-  const double triangle_work = VertexWork(2) + VertexWork(2) + VertexWork(3);
+  const double triangle_work = DgsVertexWork(2) + DgsVertexWork(2) + DgsVertexWork(3);
   EXPECT_DOUBLE_EQ(work[0], 9 + 4 + 1 + kFactorWorkPerVertexWork * triangle_work);
-  const double pair_work = VertexWork(2) + VertexWork(1);
+  const double pair_work = DgsVertexWork(2) + DgsVertexWork(1);
   EXPECT_DOUBLE_EQ(work[1], 4 + 1 + kFactorWorkPerVertexWork * pair_work);
 }
 
@@ -75,7 +74,7 @@ TEST(FactorWorkTest, UnlabelledVerticesCountInNoPart) {
   const Adjacency graph = AdjacencyFromEdges(3, {{0, 1}, {1, 2}});
   const std::vector<PartId> labels = {0, kNoPart, 0};
   const std::vector<double> work = PartFactorWork(graph, labels, 1);
-  EXPECT_DOUBLE_EQ(work[0], 2 + 2 * kFactorWorkPerVertexWork * VertexWork(1));
+  EXPECT_DOUBLE_EQ(work[0], 2 + 2 * kFactorWorkPerVertexWork * DgsVertexWork(1));
 }
 
 TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {

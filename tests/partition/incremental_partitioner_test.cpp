@@ -129,6 +129,23 @@ TEST(IncrementalPartitionerTest, WorkOptionsBalanceTheSolversWork) {
   EXPECT_LT(fennel_work, fennel_count - 0.02) << fennel_work << " " << fennel_count;
 }
 
+TEST(IncrementalPartitionerTest, WorkSizedPartsBalanceTheWork) {
+  // The grid stream, the first 300 keyframes with loop closures to four keyframes before.
+  Stream stream = GridStream();
+  for (VertexIndex v = 9; v < 300; ++v) {
+    for (VertexIndex back : {2, 3, 5, 9}) stream.neighbours[v].push_back(v - back);
+  }
+  IncrementalOptions by_count;
+  IncrementalOptions by_work;
+  by_work.repartition.part_size = PartSize::kWork;
+  const IncrementalPartitioner count = StreamThrough(stream, by_count);
+  const IncrementalPartitioner work = StreamThrough(stream, by_work);
+  EXPECT_GT(WorkImbalance(count), WorkImbalance(work) + 0.05) << WorkImbalance(work);
+  // The pose counts are what gives: the dense corner's parts hold fewer poses.
+  EXPECT_GT(ComputeMetrics(work.CurrentAdjacency(), work.partition()).imbalance,
+            ComputeMetrics(count.CurrentAdjacency(), count.partition()).imbalance);
+}
+
 double FactorWorkImbalance(const IncrementalPartitioner& p) {
   const std::vector<double> work =
       PartFactorWork(p.CurrentAdjacency(), p.partition().labels(), p.partition().num_parts());
@@ -251,6 +268,13 @@ TEST(IncrementalPartitionerTest, OptionsAreValidated) {
   options = {};
   options.factor_balance.tolerance = 2.0;
   EXPECT_FALSE(options.Validate().ok());
+  // Two ways of saying what a part's size is: refused, naming both.
+  options = {};
+  options.factor_balance.tolerance = 0.03;
+  options.repartition.part_size = PartSize::kWork;
+  const Status both = options.Validate();
+  EXPECT_NE(both.message().find("factor balance"), std::string::npos) << both.message();
+  EXPECT_NE(both.message().find("part_size work"), std::string::npos) << both.message();
   for (const std::string& name : PartitionMethodNames()) {
     PartitionMethod method;
     ASSERT_TRUE(FromString(name, &method));

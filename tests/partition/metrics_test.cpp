@@ -47,8 +47,9 @@ TEST(MetricsTest, HandComputedValues) {
   EXPECT_EQ(m.largest_part, 2u);
   EXPECT_EQ(m.smallest_part, 1u);
   EXPECT_DOUBLE_EQ(m.imbalance, 2.0);
-  // Work 3 + 2·degree: degrees 2, 3, 3, 2, 2 (distinct neighbours), parts 7 + 9, 9 + 7 and 7.
-  EXPECT_DOUBLE_EQ(m.work_imbalance, 16.0 / 7.0);
+  // Work 7 + 2·degree: degrees 2, 3, 3, 2, 2 (distinct neighbours), parts 11 + 13, 13 + 11 and
+  // 11.
+  EXPECT_DOUBLE_EQ(m.work_imbalance, 24.0 / 11.0);
   // Cut pairs: 1-2, 3-4, 0-2, 1-4 (0-1 is inside part 0, twice, and counts not at all).
   EXPECT_EQ(m.cut_pairs, 4u);
   EXPECT_DOUBLE_EQ(m.cut, 0.8);

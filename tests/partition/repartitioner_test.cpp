@@ -216,6 +216,32 @@ TEST_P(RepartitionerTest, WorkToleranceBalancesTheWorkAsWellAsTheCount) {
   EXPECT_LE(MaxPartOverAverage(by_work.labels, 10), 1.03);
 }
 
+TEST_P(RepartitionerTest, WorkSizedPartsBalanceTheWorkAndLeaveTheCountsFree) {
+  const Adjacency graph = SkewedGridAdjacency();
+  const std::vector<PartId> old = StaleLabels(graph, 10);
+  RepartitionOptions options;
+  options.backend = GetParam();
+  const RepartitionResult by_count = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  options.part_size = PartSize::kWork;
+  const RepartitionResult by_work = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  EXPECT_NE(by_work.backend, "kept");
+  EXPECT_GT(HeaviestWorkOverMean(graph, by_count.labels, 10), 1.10);
+  // The tolerance bounds the work now (a pose's work is below 0.5 % of a part's here).
+  EXPECT_LE(HeaviestWorkOverMean(graph, by_work.labels, 10), 1.03 + 1e-9);
+  // The dense corner's parts hold fewer poses: the counts differ by more than the 3 % a
+  // pose-count balance allows, within the guard of kWorkSizedCountTolerance.
+  const double largest = MaxPartOverAverage(by_work.labels, 10);
+  EXPECT_GT(largest, 1.03);
+  EXPECT_LE(largest, 1.0 + kWorkSizedCountTolerance + 1e-9);
+  // One constraint, not two: the cut stays near the pose-count balance's, below the cut of the
+  // two constraints of work_tolerance.
+  RepartitionOptions both;
+  both.backend = GetParam();
+  both.work_tolerance = 0.03;
+  const RepartitionResult by_both = CreateRepartitioner(both)->Repartition(graph, old, 10);
+  EXPECT_LE(by_work.cut_pairs, by_both.cut_pairs);
+}
+
 // Weights `heavy` on the first 300 vertices, `light` on the others.
 std::vector<std::uint32_t> SteppedWeights(std::size_t n, std::uint32_t heavy, std::uint32_t light) {
   std::vector<std::uint32_t> weights(n, light);
@@ -244,12 +270,12 @@ TEST_P(RepartitionerTest, WeightedBalanceEvensTheCallersWeightsInsteadOfTheCount
             Partition(10, weighted->labels).CountMigrations(Partition(10, old)));
 }
 
-TEST(WorkTest, APoseWeighsThreePlusTwoPerNeighbour) {
+TEST(WorkTest, APoseWeighsSevenPlusTwoPerNeighbour) {
   const Adjacency graph = GridAdjacency(2);  // a cube: every corner has 3 neighbours
   const std::vector<std::uint32_t> work = WorkWeights(graph);
   ASSERT_EQ(work.size(), 8u);
-  for (std::uint32_t w : work) EXPECT_EQ(w, 3u + 2u * 3u);
-  EXPECT_EQ(VertexWork(0), 3u);
+  for (std::uint32_t w : work) EXPECT_EQ(w, 7u + 2u * 3u);
+  EXPECT_EQ(VertexWork(0), 7u);
 }
 
 TEST(ScotchRepartitionerTest, MigrationsFallAsTheMigrationCostRises) {
@@ -283,10 +309,23 @@ TEST(RepartitionOptionsTest, DefaultsAreValidAndRangesAreNamed) {
   options = {};
   options.work_tolerance = 1.5;
   EXPECT_NE(options.Validate().message().find("work_tolerance"), std::string::npos);
+  // The work as the part size and as a second constraint at once is refused, by name.
+  options = {};
+  options.part_size = PartSize::kWork;
+  EXPECT_TRUE(options.Validate().ok());
+  options.work_tolerance = 0.02;
+  const Status both = options.Validate();
+  EXPECT_NE(both.message().find("work_tolerance"), std::string::npos) << both.message();
+  EXPECT_NE(both.message().find("part_size work"), std::string::npos) << both.message();
   for (const std::string& name : RepartitionBackendNames()) {
     RepartitionBackend backend;
     ASSERT_TRUE(FromString(name, &backend));
     EXPECT_EQ(ToString(backend), name);
+  }
+  for (const std::string& name : PartSizeNames()) {
+    PartSize size;
+    ASSERT_TRUE(FromString(name, &size));
+    EXPECT_EQ(ToString(size), name);
   }
 }
 

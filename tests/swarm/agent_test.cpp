@@ -176,5 +176,13 @@ TEST(AgentOptionsTest, FennelWorkCapIsRefusedWithTheAlternative) {
   EXPECT_NE(status.message().find("work_tolerance"), std::string::npos);
 }
 
+TEST(AgentOptionsTest, WorkSizedPartsAreRefusedWithTheAlternative) {
+  AgentOptions options;
+  options.repartition.part_size = partition::PartSize::kWork;
+  const Status status = options.Validate();
+  EXPECT_NE(status.message().find("part_size work"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("work_tolerance"), std::string::npos) << status.message();
+}
+
 }  // namespace
 }  // namespace bdpgo::swarm

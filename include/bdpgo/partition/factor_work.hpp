@@ -6,9 +6,10 @@
 // follows its factor's fill, which balancing pose counts or edge ends does not control: on
 // Cubicle's full graph ten parts within 6 % in poses and edge ends had AMD factors of 99k to
 // 273k block flops, and robot times of 13 to 32 ms. The prediction is the flops of the AMD
-// factor of the part's internal graph plus kFactorWorkPerVertexWork for each unit of VertexWork
-// (the linearization and the sweeps' per-edge terms); the constant was fitted on the measured
-// robot times of a factor-balanced DGS solve of Cubicle's full graph (docs/partition.md).
+// factor of the part's internal graph plus kFactorWorkPerVertexWork for each unit of
+// DgsVertexWork (the linearization and the sweeps' per-pose and per-edge terms); the constant was
+// fitted on the measured robot times of a factor-balanced DGS solve of Cubicle's full graph
+// (docs/partition.md).
 #pragma once
 
 #include <span>
@@ -21,6 +22,12 @@
 namespace bdpgo::partition {
 
 inline constexpr double kFactorWorkPerVertexWork = 19.0;
+
+// A DGS sweep's terms for a pose with `degree` distinct neighbours, in half terms: 1.5 per pose
+// (its diagonal block) and one per edge end, the units kFactorWorkPerVertexWork was fitted in.
+constexpr double DgsVertexWork(std::size_t degree) {
+  return 3.0 + 2.0 * static_cast<double>(degree);
+}
 
 // Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part.
 std::vector<double> PartFactorWork(const Adjacency& graph,

@@ -41,9 +41,12 @@ struct IncrementalOptions {
   // at least num_parts keyframes). While the graph is small this comes long before dn keyframes,
   // and the repartitions then cost little; 0 turns it off (the paper's fixed dn). In [0, 10].
   double growth_trigger = 0.05;
-  // The solvers' work (work.hpp) is balanced only on request (fennel.max_work_imbalance,
-  // repartition.work_tolerance): it evens ASAPP's iterations at the price of a larger cut and a
-  // slower repartition (docs/partition.md).
+  // The solvers' work (work.hpp) is balanced only on request. With repartition.part_size kWork a
+  // part's size is its work in both stages: FENNEL sees each part's work in poses of the mean
+  // work, the repartitions balance the work and leave the pose counts free. It evens ASAPP's
+  // iterations for a cut a few percent larger (docs/partition.md). fennel.max_work_imbalance and
+  // repartition.work_tolerance balance the work besides the pose count instead, at the price of a
+  // much larger cut and a slower repartition.
   FennelOptions fennel = {.nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   RepartitionOptions repartition = {.backend = RepartitionBackend::kUraPick};  // metis: ignored
   // After each repartition, even the parts' predicted DGS work (factor_work.hpp); off unless its
@@ -102,7 +105,12 @@ class IncrementalPartitioner {
   [[nodiscard]] double DensityCountTolerance() const;
   // work_density_ from each part's predicted work under the current partition.
   void UpdateWorkDensity(std::span<const double> part_work);
-  // Each part's size times its work density; empty without the factor balance.
+  // The part sizes FENNEL compares: the density-weighted ones with the factor balance, the work
+  // ones with part_size kWork, else empty (the pose counts).
+  [[nodiscard]] std::vector<std::size_t> FennelSizes() const;
+  // Each part's work in poses of the mean work per pose.
+  [[nodiscard]] std::vector<std::size_t> WorkSizes() const;
+  // Each part's size times its work density (the factor balance's).
   [[nodiscard]] std::vector<std::size_t> DensityWeightedSizes() const;
 
   IncrementalOptions options_;

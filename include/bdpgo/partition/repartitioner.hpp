@@ -32,15 +32,30 @@ const char* ToString(RepartitionBackend backend);
 bool FromString(std::string_view name, RepartitionBackend* backend);
 std::vector<std::string> RepartitionBackendNames();
 
+// What a part's size is when the parts are balanced: its pose count (the paper's), or the solvers'
+// work its poses bring (work.hpp), which is what each of its robot's solver steps costs.
+enum class PartSize { kPoses, kWork };
+const char* ToString(PartSize size);
+bool FromString(std::string_view name, PartSize* size);
+std::vector<std::string> PartSizeNames();
+
+// With PartSize::kWork the pose counts are free to differ, but no part may hold more than
+// (1 + this) × n/k poses: a guard against a degenerate result, far above the spread the work's
+// balance needs (docs/partition.md).
+inline constexpr double kWorkSizedCountTolerance = 0.5;
+
 struct RepartitionOptions {
   RepartitionBackend backend = RepartitionBackend::kScotch;
-  // Largest part allowed, relative to n/k: 0.03 means max part ≤ ⌈1.03·n/k⌉. In [0, 1].
+  PartSize part_size = PartSize::kPoses;
+  // Largest part allowed, relative to the mean part size: 0.03 means max part ≤ ⌈1.03·n/k⌉ poses
+  // (part_size kPoses) or 1.03 × the mean work (kWork). In [0, 1].
   double imbalance_tolerance = 0.03;
   // em: the cost of moving one vertex, in cut edges (ParMETIS itr = 1/em). Scotch resolves it to
   // 0.01, and below 0.005 ignores migration altogether, so it must be ≥ 0.01.
   double migration_cost = 0.01;
-  // Also balance the solvers' work (work.hpp) to within this fraction of the mean: both
-  // constraints then hold. 0 balances the pose count only (the paper's). In [0, 1].
+  // With part_size kPoses, also balance the solvers' work (work.hpp) to within this fraction of
+  // the mean: both constraints then hold. 0 balances the pose count only (the paper's). In [0, 1];
+  // 0 with kWork, where imbalance_tolerance bounds the work.
   double work_tolerance = 0.0;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;

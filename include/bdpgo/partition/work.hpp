@@ -1,8 +1,8 @@
-// The solvers' work a pose brings to its robot: the weight both partitioning stages balance
-// besides the pose count. A solver step costs about 1.5 edge terms per pose (ASAPP's retraction,
-// DGS's diagonal block) plus one term per edge end; the constants were fitted on ASAPP's measured
-// step times on Torus (docs/partition.md). They count half terms, so that METIS and Scotch get
-// integer weights.
+// The solvers' work a pose brings to its robot: the weight the partitioning stages balance when
+// the parts are sized by their work, or besides the pose count. An ASAPP step costs about 3.5
+// edge terms per pose (its retraction and projection) plus one term per edge end; the constants
+// were fitted on ASAPP's measured step times on the full graphs (docs/partition.md). They count
+// half terms, so that METIS and Scotch get integer weights.
 #pragma once
 
 #include <cstddef>
@@ -15,7 +15,7 @@
 
 namespace bdpgo::partition {
 
-inline constexpr std::uint32_t kWorkPerPose = 3;
+inline constexpr std::uint32_t kWorkPerPose = 7;
 inline constexpr std::uint32_t kWorkPerEdgeEnd = 2;
 
 // The work of a pose with `degree` distinct neighbours.
