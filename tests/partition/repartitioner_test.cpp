@@ -196,14 +196,23 @@ INSTANTIATE_TEST_SUITE_P(Backends,
                            return name;
                          });
 
+// The skewed grid and its stale labels, repartitioned into 10 parts by a backend.
+struct SkewedGridRepartition {
+  Adjacency graph = SkewedGridAdjacency();
+  std::vector<PartId> old = StaleLabels(graph, 10);
+
+  [[nodiscard]] RepartitionResult Run(RepartitionOptions options,
+                                      RepartitionBackend backend) const {
+    options.backend = backend;
+    return CreateRepartitioner(options)->Repartition(graph, old, 10);
+  }
+};
+
 TEST_P(RepartitionerTest, WorkToleranceBalancesTheWorkAsWellAsTheCount) {
-  const Adjacency graph = SkewedGridAdjacency();
-  const std::vector<PartId> old = StaleLabels(graph, 10);
-  RepartitionOptions options;
-  options.backend = GetParam();
-  const RepartitionResult by_count = CreateRepartitioner(options)->Repartition(graph, old, 10);
-  options.work_tolerance = 0.05;
-  const RepartitionResult by_work = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  const SkewedGridRepartition skewed;
+  const Adjacency& graph = skewed.graph;
+  const RepartitionResult by_count = skewed.Run({}, GetParam());
+  const RepartitionResult by_work = skewed.Run({.work_tolerance = 0.05}, GetParam());
   EXPECT_NE(by_work.backend, "kept");
   // Balancing the count alone leaves the dense corner's parts with more work.
   const double count_only = HeaviestWorkOverMean(graph, by_count.labels, 10);
@@ -217,13 +226,10 @@ TEST_P(RepartitionerTest, WorkToleranceBalancesTheWorkAsWellAsTheCount) {
 }
 
 TEST_P(RepartitionerTest, WorkSizedPartsBalanceTheWorkAndLeaveTheCountsFree) {
-  const Adjacency graph = SkewedGridAdjacency();
-  const std::vector<PartId> old = StaleLabels(graph, 10);
-  RepartitionOptions options;
-  options.backend = GetParam();
-  const RepartitionResult by_count = CreateRepartitioner(options)->Repartition(graph, old, 10);
-  options.part_size = PartSize::kWork;
-  const RepartitionResult by_work = CreateRepartitioner(options)->Repartition(graph, old, 10);
+  const SkewedGridRepartition skewed;
+  const Adjacency& graph = skewed.graph;
+  const RepartitionResult by_count = skewed.Run({}, GetParam());
+  const RepartitionResult by_work = skewed.Run({.part_size = PartSize::kWork}, GetParam());
   EXPECT_NE(by_work.backend, "kept");
   EXPECT_GT(HeaviestWorkOverMean(graph, by_count.labels, 10), 1.10);
   // The tolerance bounds the work now (a pose's work is below 0.5 % of a part's here).
@@ -235,10 +241,7 @@ TEST_P(RepartitionerTest, WorkSizedPartsBalanceTheWorkAndLeaveTheCountsFree) {
   EXPECT_LE(largest, 1.0 + kWorkSizedCountTolerance + 1e-9);
   // One constraint, not two: the cut stays near the pose-count balance's, below the cut of the
   // two constraints of work_tolerance.
-  RepartitionOptions both;
-  both.backend = GetParam();
-  both.work_tolerance = 0.03;
-  const RepartitionResult by_both = CreateRepartitioner(both)->Repartition(graph, old, 10);
+  const RepartitionResult by_both = skewed.Run({.work_tolerance = 0.03}, GetParam());
   EXPECT_LE(by_work.cut_pairs, by_both.cut_pairs);
 }
 
