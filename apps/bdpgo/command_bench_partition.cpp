@@ -148,8 +148,6 @@ std::string DescribeRule(const BenchPartitionOptions& options) {
                                                        o.fennel.max_work_imbalance,
                                                        o.repartition.work_tolerance)
                                          : "";
-  const char* sized =
-      o.repartition.part_size == partition::PartSize::kWork ? ", parts sized by their work" : "";
   return fmt::format(
       "{}: dn = {}, growth trigger {:g}, FENNEL nu {:g} ({} count), max imbalance {:g}, backend "
       "{}, tolerance {:g}, em {:g}{}{}",
@@ -162,7 +160,7 @@ std::string DescribeRule(const BenchPartitionOptions& options) {
       BackendName(o),
       o.repartition.imbalance_tolerance,
       o.repartition.migration_cost,
-      sized,
+      DescribePartSize(o.repartition.part_size),
       work);
 }
 

@@ -435,7 +435,7 @@ int RunBenchSolver(BenchSolverOptions options) {
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
           : "",
       options.partitioner.scenario.robots,
-      part_size == partition::PartSize::kWork ? ", parts sized by their work" : "",
+      DescribePartSize(part_size),
       DescribeSeeds(options),
       DescribeMachine(),
       DescribeClockNoise(noise, options.solver),
@@ -460,9 +460,8 @@ void AddBenchSolver(CLI::App* bench,
     options->max_solves = 5;
     options->seeds = 1;
     options->full_graph = false;
-    // Each robot steps as fast as its work allows: parts of even work even the steps.
-    options->partitioner.default_part_size = partition::PartSize::kWork;
   }
+  options->partitioner.default_part_size = DefaultPartSize(solver);
   CLI::App* command =
       bench->add_subcommand(solver,
                             what + "\n  e.g. bdpgo bench " + solver +

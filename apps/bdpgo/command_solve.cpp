@@ -156,8 +156,7 @@ int RunDistributedSolve(SolveOptions options) {
   options.distributed.asapp.weighting =
       options.asapp_weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
   options.distributed.asapp.latency_s = 1e-3 * options.latency_ms;
-  // ASAPP's robots step as fast as their work allows: parts of even work even the steps.
-  if (options.solver == "asapp") options.partitioner.default_part_size = partition::PartSize::kWork;
+  options.partitioner.default_part_size = DefaultPartSize(options.solver);
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
   if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);

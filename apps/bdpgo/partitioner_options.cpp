@@ -22,6 +22,14 @@ void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
       ->default_str("chordal");
 }
 
+partition::PartSize DefaultPartSize(const std::string& solver) {
+  return solver == "asapp" ? partition::PartSize::kWork : partition::PartSize::kPoses;
+}
+
+const char* DescribePartSize(partition::PartSize size) {
+  return size == partition::PartSize::kWork ? ", parts sized by their work" : "";
+}
+
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
   partition::IncrementalOptions& o = options->incremental;
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")

@@ -30,6 +30,13 @@ struct PartitionerOptions {
 // --migration-cost, --tolerance. --paper-rule excludes the options that tune bdpgo's rule.
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 
+// What sizes the parts of `solver`'s swarm when nothing else says: ASAPP's robots step as fast as
+// their work allows, so parts of even work even the steps; the others keep the paper's poses.
+partition::PartSize DefaultPartSize(const std::string& solver);
+
+// ", parts sized by their work" for work-sized parts, else nothing: for a table's title.
+const char* DescribePartSize(partition::PartSize size);
+
 // --odometry chordal|initial, the source of the scenario's added odometry edges.
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
 
