@@ -52,8 +52,7 @@ Result<nlohmann::json> RunSwarm(const io::GeneratedDataset<3>& data, std::uint64
     incremental.repartition.seed = seed;
     ScenarioReplay<3> replay(*scenario, incremental);
     while (!replay.Done()) replay.Step();
-    const partition::PartitionMetrics metrics = partition::ComputeMetrics(
-        replay.partitioner().CurrentAdjacency(), replay.partitioner().partition());
+    const partition::PartitionMetrics metrics = replay.Metrics();
     Result<DistributedRun<3>> run = SolveDistributed(
         replay.DeliveredGraph(), replay.Owners(), incremental.num_parts, distributed);
     if (!run.ok()) return run.status();

@@ -105,8 +105,7 @@ PanelData PartitionWith(const sim::Scenario<D>& scenario,
   PanelData panel;
   panel.title = partition::ToString(method);
   panel.labels = replay.LabelsByScenarioVertex();
-  panel.metrics = partition::ComputeMetrics(replay.partitioner().CurrentAdjacency(),
-                                            replay.partitioner().partition());
+  panel.metrics = replay.Metrics();
   return panel;
 }
 

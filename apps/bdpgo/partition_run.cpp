@@ -81,8 +81,7 @@ RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
   while (!replay.Done()) {
     replay.Step();
     const partition::IncrementalPartitioner& partitioner = replay.partitioner();
-    const partition::PartitionMetrics m =
-        partition::ComputeMetrics(partitioner.CurrentAdjacency(), partitioner.partition());
+    const partition::PartitionMetrics m = replay.Metrics();
     run.imbalance += m.imbalance;
     run.cut += m.cut;
     run.volume += m.volume;
@@ -93,15 +92,15 @@ RunSummary RunPartitionScenario(const sim::Scenario<D>& scenario,
   run.cut /= steps;
   run.volume /= steps;
   run.statistics = replay.partitioner().statistics();
-  const Adjacency final_graph = replay.partitioner().CurrentAdjacency();
-  run.final_metrics = partition::ComputeMetrics(final_graph, replay.partitioner().partition());
+  run.final_metrics = replay.Metrics();
   // The connectivity fix works on the scenario graph's own vertex order.
   const std::vector<partition::PartId> labels = replay.LabelsByScenarioVertex();
   run.additional_edges =
       partition::ConnectParts(scenario.graph, partition::Partition(options.num_parts, labels))
           .size();
   run.added_odometry_edges = scenario.added_odometry_edges;
-  run.metis_full_ms = MetisFromScratchMs(final_graph, options.num_parts);
+  run.metis_full_ms =
+      MetisFromScratchMs(replay.partitioner().CurrentAdjacency(), options.num_parts);
   return run;
 }
 

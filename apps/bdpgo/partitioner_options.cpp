@@ -72,15 +72,16 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
           ->add_option("--balance",
                        options->balance,
                        "What a part's size is: its poses (the paper's), or the solvers' work its "
-                       "poses bring (7 + 2 per edge end, per pose), which evens the robots' steps "
-                       "[poses; work when ASAPP solves, unless --work-tolerance or "
-                       "--factor-tolerance balances otherwise]")
+                       "poses bring (7 in 3D or 13 in 2D per pose, + 2 per edge end), which "
+                       "evens the robots' steps [poses; work when ASAPP solves, unless "
+                       "--work-tolerance or --factor-tolerance balances otherwise]")
           ->check(CLI::IsMember(partition::PartSizeNames())),
       command
           ->add_option("--work-tolerance",
                        o.repartition.work_tolerance,
-                       "Repartitions also balance the solvers' work (7 + 2 per edge end, per pose) "
-                       "to this fraction of the mean besides the pose count (0: off)")
+                       "Repartitions also balance the solvers' work (7 in 3D or 13 in 2D per pose, "
+                       "+ 2 per edge end) to this fraction of the mean besides the pose count (0: "
+                       "off)")
           ->capture_default_str(),
       command
           ->add_option("--fennel-max-work",

@@ -60,8 +60,9 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
       {"dgs_work",
        {"DGS on work-sized partitions",
         "Table II's protocol and DGS, on partitions whose parts are sized by the solvers' work "
-        "(7 + 2 per edge end of each pose) instead of their pose count: `--balance work`, "
-        "ASAPP's default (`partition.md`: the pose counts then differ, the cut grows a little)."}},
+        "(7 in 3D or 13 in 2D per pose, + 2 per edge end) instead of their pose count: "
+        "`--balance work`, ASAPP's default (`partition.md`: the pose counts then differ, the cut "
+        "grows a little)."}},
       {"dgs_factor",
        {"DGS on factor-balanced partitions",
         "Table II's protocol and DGS, on partitions whose repartitions also even the robots' "

@@ -4,12 +4,29 @@
 
 namespace bdpgo::cli {
 
+namespace {
+
+// `options` with a pose's work at its value for dimension D: only the replay knows the graph's.
+template <int D>
+partition::IncrementalOptions AtDimension(partition::IncrementalOptions options) {
+  options.repartition.work_per_pose = partition::WorkPerPose(D);
+  return options;
+}
+
+}  // namespace
+
 template <int D>
 ScenarioReplay<D>::ScenarioReplay(const sim::Scenario<D>& scenario,
                                   const partition::IncrementalOptions& options)
     : scenario_(scenario),
-      partitioner_(options),
+      partitioner_(AtDimension<D>(options)),
       arrival_(scenario.graph.num_vertices(), kInvalidVertex) {}
+
+template <int D>
+partition::PartitionMetrics ScenarioReplay<D>::Metrics() const {
+  return partition::ComputeMetrics(
+      partitioner_.CurrentAdjacency(), partitioner_.partition(), partition::WorkPerPose(D));
+}
 
 template <int D>
 void ScenarioReplay<D>::Step() {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <bdpgo/partition/incremental_partitioner.hpp>
+#include <bdpgo/partition/metrics.hpp>
 #include <bdpgo/sim/scenario.hpp>
 
 namespace bdpgo::cli {
@@ -22,6 +23,8 @@ class ScenarioReplay {
   [[nodiscard]] const partition::IncrementalPartitioner& partitioner() const {
     return partitioner_;
   }
+  // The partition quality of the keyframes delivered so far, a pose's work at this dimension's.
+  [[nodiscard]] partition::PartitionMetrics Metrics() const;
 
   // The graph of the keyframes delivered so far, in arrival order, with the edges delivered with
   // them and the scenario's initial values.

@@ -7,9 +7,11 @@
 namespace bdpgo::partition {
 namespace {
 
-double WorkImbalance(const Adjacency& adjacency, const Partition& partition) {
+double WorkImbalance(const Adjacency& adjacency,
+                     const Partition& partition,
+                     std::uint32_t work_per_pose) {
   const std::vector<double> work =
-      PartWork(WorkWeights(adjacency), partition.labels(), partition.num_parts());
+      PartWork(WorkWeights(adjacency, work_per_pose), partition.labels(), partition.num_parts());
   double heaviest = 0.0;
   double lightest = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < work.size(); ++p) {
@@ -22,7 +24,9 @@ double WorkImbalance(const Adjacency& adjacency, const Partition& partition) {
 
 }  // namespace
 
-PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& partition) {
+PartitionMetrics ComputeMetrics(const Adjacency& adjacency,
+                                const Partition& partition,
+                                std::uint32_t work_per_pose) {
   const std::size_t n = adjacency.num_vertices();
   BDPGO_ASSERT(partition.num_vertices() == n, "one label per vertex");
   PartitionMetrics m;
@@ -36,7 +40,7 @@ PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& par
   }
   if (m.parts_in_use == 0) m.smallest_part = 0;
   m.imbalance = m.parts_in_use == 0 ? 0.0 : static_cast<double>(m.largest_part) / m.smallest_part;
-  m.work_imbalance = WorkImbalance(adjacency, partition);
+  m.work_imbalance = WorkImbalance(adjacency, partition, work_per_pose);
 
   std::vector<PartId> foreign;  // D(v), reused
   for (VertexIndex v = 0; v < n; ++v) {

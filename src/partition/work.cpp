@@ -2,10 +2,11 @@
 
 namespace bdpgo::partition {
 
-std::vector<std::uint32_t> WorkWeights(const Adjacency& graph) {
+std::vector<std::uint32_t> WorkWeights(const Adjacency& graph, std::uint32_t per_pose) {
   const std::size_t n = graph.num_vertices();
   std::vector<std::uint32_t> work(n);
-  for (std::size_t v = 0; v < n; ++v) work[v] = VertexWork(graph.offsets[v + 1] - graph.offsets[v]);
+  for (std::size_t v = 0; v < n; ++v)
+    work[v] = VertexWork(graph.offsets[v + 1] - graph.offsets[v], per_pose);
   return work;
 }
 

@@ -29,6 +29,13 @@ std::size_t IndexOf(const std::vector<RobotId>& sorted, RobotId r) {
                                         : sorted.size();
 }
 
+// The repartitions' options with a pose's work at its value for dimension D (partition/work.hpp).
+template <int D>
+partition::RepartitionOptions AtDimension(partition::RepartitionOptions options) {
+  options.work_per_pose = partition::WorkPerPose(D);
+  return options;
+}
+
 }  // namespace
 
 const char* ToString(AgentMethod method) { return NameOf(kMethodNames, method); }
@@ -80,7 +87,7 @@ Agent<D>::Agent(const AgentOptions& options, Transport<D>& transport, const Cloc
       clock_(clock),
       store_(options.swarm_size),
       membership_(options.id, options.swarm_size, options.membership),
-      repartitioner_(partition::CreateRepartitioner(options.repartition)),
+      repartitioner_(partition::CreateRepartitioner(AtDimension<D>(options.repartition))),
       stamp_{0, options.id},
       partition_members_{options.id},
       peer_known_(options.swarm_size, std::vector<std::uint64_t>(options.swarm_size, 0)),

@@ -63,7 +63,7 @@ double HeaviestWeightOverMean(const std::vector<std::uint32_t>& weights,
 double HeaviestWorkOverMean(const Adjacency& graph,
                             const std::vector<PartId>& labels,
                             std::size_t k) {
-  return HeaviestWeightOverMean(WorkWeights(graph), labels, k);
+  return HeaviestWeightOverMean(WorkWeights(graph, kWorkPerPose3d), labels, k);
 }
 
 double MaxPartOverAverage(const std::vector<PartId>& labels, std::size_t k) {
@@ -273,12 +273,22 @@ TEST_P(RepartitionerTest, WeightedBalanceEvensTheCallersWeightsInsteadOfTheCount
             Partition(10, weighted->labels).CountMigrations(Partition(10, old)));
 }
 
-TEST(WorkTest, APoseWeighsSevenPlusTwoPerNeighbour) {
+TEST(WorkTest, APoseWeighsItsDimensionsWorkPlusTwoPerNeighbour) {
+  EXPECT_EQ(WorkPerPose(3), 7u);
+  EXPECT_EQ(WorkPerPose(2), 13u);
   const Adjacency graph = GridAdjacency(2);  // a cube: every corner has 3 neighbours
-  const std::vector<std::uint32_t> work = WorkWeights(graph);
-  ASSERT_EQ(work.size(), 8u);
-  for (std::uint32_t w : work) EXPECT_EQ(w, 7u + 2u * 3u);
-  EXPECT_EQ(VertexWork(0), 7u);
+  for (int dimension : {2, 3}) {
+    const std::vector<std::uint32_t> work = WorkWeights(graph, WorkPerPose(dimension));
+    ASSERT_EQ(work.size(), 8u);
+    for (std::uint32_t w : work) EXPECT_EQ(w, WorkPerPose(dimension) + 2u * 3u) << dimension;
+  }
+  EXPECT_EQ(VertexWork(0, 5), 5u);
+}
+
+TEST(WorkTest, APoseMustWeighSomething) {
+  RepartitionOptions options;
+  options.work_per_pose = 0;
+  EXPECT_NE(options.Validate().message().find("work_per_pose"), std::string::npos);
 }
 
 TEST(ScotchRepartitionerTest, MigrationsFallAsTheMigrationCostRises) {

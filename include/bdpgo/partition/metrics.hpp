@@ -14,6 +14,7 @@
 
 #include <bdpgo/core/pose_graph.hpp>
 #include <bdpgo/partition/partition.hpp>
+#include <bdpgo/partition/work.hpp>
 
 namespace bdpgo::partition {
 
@@ -36,6 +37,9 @@ struct PartitionMetrics {
 };
 
 // `partition` has one label per vertex of `adjacency`.
-PartitionMetrics ComputeMetrics(const Adjacency& adjacency, const Partition& partition);
+// The work imbalance weighs each pose at `work_per_pose` (WorkPerPose of the graph's dimension).
+PartitionMetrics ComputeMetrics(const Adjacency& adjacency,
+                                const Partition& partition,
+                                std::uint32_t work_per_pose = kWorkPerPose3d);
 
 }  // namespace bdpgo::partition

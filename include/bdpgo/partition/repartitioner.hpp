@@ -24,6 +24,7 @@
 #include <bdpgo/core/pose_graph.hpp>
 #include <bdpgo/core/status.hpp>
 #include <bdpgo/partition/partition.hpp>
+#include <bdpgo/partition/work.hpp>
 
 namespace bdpgo::partition {
 
@@ -57,6 +58,9 @@ struct RepartitionOptions {
   // the mean: both constraints then hold. 0 balances the pose count only (the paper's). In [0, 1];
   // 0 with kWork, where imbalance_tolerance bounds the work.
   double work_tolerance = 0.0;
+  // A pose's own work besides its edge ends (work.hpp): WorkPerPose of the graph's dimension,
+  // which the caller that knows it sets. ≥ 1.
+  std::uint32_t work_per_pose = kWorkPerPose3d;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
 };
