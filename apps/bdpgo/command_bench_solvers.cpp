@@ -397,7 +397,7 @@ int RunBenchSolver(BenchSolverOptions options) {
     if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   const bool with_full = options.full_graph && options.solver == "dgs";
-  const partition::PartSize part_size = options.partitioner.incremental.repartition.part_size;
+  const partition::RepartitionOptions& repartition = options.partitioner.incremental.repartition;
   constexpr int kClockNoiseSlices = 10000;
   const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
   if (options.common.json) {
@@ -414,7 +414,8 @@ int RunBenchSolver(BenchSolverOptions options) {
         {"coarse_correction", options.distributed.dgs.coarse_correction},
         {"translation_stage", options.distributed.dgs.translation_stage},
         {"robots", options.partitioner.scenario.robots},
-        {"part_size", partition::ToString(part_size)},
+        {"part_size", partition::ToString(repartition.part_size)},
+        {"work_model", partition::ToString(repartition.work_model)},
         {"seeds",
          {options.partitioner.scenario.seed,
           options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
@@ -435,7 +436,7 @@ int RunBenchSolver(BenchSolverOptions options) {
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
           : "",
       options.partitioner.scenario.robots,
-      DescribePartSize(part_size),
+      DescribePartSize(repartition),
       DescribeSeeds(options),
       DescribeMachine(),
       DescribeClockNoise(noise, options.solver),
@@ -462,6 +463,7 @@ void AddBenchSolver(CLI::App* bench,
     options->full_graph = false;
   }
   options->partitioner.default_part_size = DefaultPartSize(solver);
+  options->partitioner.work_model = WorkModelFor(solver);
   CLI::App* command =
       bench->add_subcommand(solver,
                             what + "\n  e.g. bdpgo bench " + solver +

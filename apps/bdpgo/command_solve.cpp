@@ -157,6 +157,7 @@ int RunDistributedSolve(SolveOptions options) {
       options.asapp_weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
   options.distributed.asapp.latency_s = 1e-3 * options.latency_ms;
   options.partitioner.default_part_size = DefaultPartSize(options.solver);
+  options.partitioner.work_model = WorkModelFor(options.solver);
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
   if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);

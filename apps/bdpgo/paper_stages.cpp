@@ -130,7 +130,7 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
   const fs::path data(options.data_dir);
   const fs::path intel = data / "input_INTEL_g2o.g2o";
   const fs::path torus = data / "torus3D.g2o";
-  const std::vector<std::string> kWorkSized = {"--balance", "work"};
+  const std::vector<std::string> kPoseCounts = {"--balance", "poses"};
   const std::vector<std::string> kFactorBalance = {"--factor-tolerance", "0.03"};
   std::vector<std::string> combined = kFactorBalance;
   combined.insert(combined.end(), {"--translation-stage", "--coarse-correction"});
@@ -139,7 +139,8 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
       BenchStage("partition", "Table I, partitioning", options, true),
       BenchStage("dgs", "Table II, DGS", options, true),
       BenchStage("asapp", "Table III, ASAPP", options, true),
-      BalancedStage("dgs", "work", "Table II on work-sized partitions", kWorkSized, options),
+      BalancedStage(
+          "dgs", "poses", "Table II on pose-count-balanced partitions", kPoseCounts, options),
       BalancedStage(
           "dgs", "factor", "Table II on factor-balanced partitions", kFactorBalance, options),
       BalancedStage("dgs",
@@ -149,11 +150,8 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
                     options),
       BalancedStage(
           "dgs", "combined", "Table II with all of bdpgo's additions to DGS", combined, options),
-      BalancedStage("asapp",
-                    "poses",
-                    "Table III on pose-count-balanced partitions",
-                    {"--balance", "poses"},
-                    options),
+      BalancedStage(
+          "asapp", "poses", "Table III on pose-count-balanced partitions", kPoseCounts, options),
   };
   const bool has_intel = fs::exists(intel);
   if (has_intel) {

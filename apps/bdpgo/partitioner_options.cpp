@@ -23,11 +23,18 @@ void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
 }
 
 partition::PartSize DefaultPartSize(const std::string& solver) {
-  return solver == "asapp" ? partition::PartSize::kWork : partition::PartSize::kPoses;
+  return solver == "asapp" || solver == "dgs" ? partition::PartSize::kWork
+                                              : partition::PartSize::kPoses;
 }
 
-const char* DescribePartSize(partition::PartSize size) {
-  return size == partition::PartSize::kWork ? ", parts sized by their work" : "";
+partition::WorkModel WorkModelFor(const std::string& solver) {
+  return solver == "dgs" ? partition::WorkModel::kDgs : partition::WorkModel::kAsapp;
+}
+
+std::string DescribePartSize(const partition::RepartitionOptions& options) {
+  if (options.part_size != partition::PartSize::kWork) return "";
+  return options.work_model == partition::WorkModel::kDgs ? ", parts sized by their DGS work"
+                                                          : ", parts sized by their ASAPP work";
 }
 
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
@@ -71,17 +78,17 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       command
           ->add_option("--balance",
                        options->balance,
-                       "What a part's size is: its poses (the paper's), or the solvers' work its "
-                       "poses bring (7 in 3D or 13 in 2D per pose, + 2 per edge end), which "
-                       "evens the robots' steps [poses; work when ASAPP solves, unless "
-                       "--work-tolerance or --factor-tolerance balances otherwise]")
+                       "What a part's size is: its poses (the paper's), or the work its poses "
+                       "bring to the solver's robots (2 per edge end + per pose 1 when DGS "
+                       "solves, else ASAPP's 7 in 3D or 13 in 2D), which evens the robots' times "
+                       "[poses; work when DGS or ASAPP solves, unless --work-tolerance or "
+                       "--factor-tolerance balances otherwise]")
           ->check(CLI::IsMember(partition::PartSizeNames())),
       command
           ->add_option("--work-tolerance",
                        o.repartition.work_tolerance,
-                       "Repartitions also balance the solvers' work (7 in 3D or 13 in 2D per pose, "
-                       "+ 2 per edge end) to this fraction of the mean besides the pose count (0: "
-                       "off)")
+                       "Repartitions also balance the solver's work (as --balance work weighs "
+                       "it) to this fraction of the mean besides the pose count (0: off)")
           ->capture_default_str(),
       command
           ->add_option("--fennel-max-work",
@@ -131,6 +138,7 @@ Status FinishPartitionerOptions(PartitionerOptions* options) {
              o.factor_balance.tolerance == 0.0) {
     o.repartition.part_size = options->default_part_size;
   }
+  o.repartition.work_model = options->work_model;
   o.num_parts = static_cast<std::size_t>(std::max(options->scenario.robots, 0));
   o.repartition.seed = options->scenario.seed;
   BDPGO_RETURN_IF_ERROR(options->scenario.Validate());

@@ -21,8 +21,10 @@ struct PartitionerOptions {
   std::string balance;          // "poses", "work" or empty: the default below
   // What sizes a part when --balance is not given, on bdpgo's rule and when neither
   // --work-tolerance nor --factor-tolerance asks for another balance: the commands that run
-  // ASAPP set kWork (its robots' steps cost their work, docs/partition.md).
+  // ASAPP or DGS set kWork (their robots' times follow their work, docs/partition.md).
   partition::PartSize default_part_size = partition::PartSize::kPoses;
+  // Whose work a part's work is, wherever the work is balanced: the solver's that runs.
+  partition::WorkModel work_model = partition::WorkModel::kAsapp;
 };
 
 // --robots, --seed, --paper-rule, --backend, --interval, --growth-trigger, --fennel-nu,
@@ -30,12 +32,17 @@ struct PartitionerOptions {
 // --migration-cost, --tolerance. --paper-rule excludes the options that tune bdpgo's rule.
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 
-// What sizes the parts of `solver`'s swarm when nothing else says: ASAPP's robots step as fast as
-// their work allows, so parts of even work even the steps; the others keep the paper's poses.
+// What sizes the parts of `solver`'s swarm when nothing else says: the distributed solvers'
+// robots take as long as their work, so parts of even work even their times; the central solver
+// keeps the paper's poses.
 partition::PartSize DefaultPartSize(const std::string& solver);
 
-// ", parts sized by their work" for work-sized parts, else nothing: for a table's title.
-const char* DescribePartSize(partition::PartSize size);
+// Whose work the partitioner balances for `solver`: DGS's, or else ASAPP's.
+partition::WorkModel WorkModelFor(const std::string& solver);
+
+// ", parts sized by their DGS work" (or ASAPP work) for work-sized parts, else nothing: for a
+// table's title.
+std::string DescribePartSize(const partition::RepartitionOptions& options);
 
 // --odometry chordal|initial, the source of the scenario's added odometry edges.
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);

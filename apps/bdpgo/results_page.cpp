@@ -44,7 +44,8 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
        {"DGS (Table II)",
         "The paper's protocol: three scenarios of each dataset (10 robots, seeds 1 to 3), a DGS "
         "solve every 10 keyframes from the raw initial values on the partition the swarm has at "
-        "that moment, evenly spaced solves over each run, the means over the three runs' solves "
+        "that moment (its parts sized by their DGS work, DGS's default, `partition.md`), evenly "
+        "spaced solves over each run, the means over the three runs' solves "
         "(*lowest seed* and *highest seed*: the lowest and highest of the runs' mean final "
         "costs, the scenarios' spread). DGS: thresholds 0.1 / 0.1, at most 100 sweeps per "
         "stage, unit weights, flagged initialization, Gauss–Seidel, each connected piece of a "
@@ -57,12 +58,10 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "(seed 1's): DGS with 10 robots and with 1 (the centralized two-stage solution) and the "
         "central "
         "solver in the same run; the gap is (F − F*)/F* in the SE-Sync-weighted chordal cost."}},
-      {"dgs_work",
-       {"DGS on work-sized partitions",
-        "Table II's protocol and DGS, on partitions whose parts are sized by the solvers' work "
-        "(7 in 3D or 13 in 2D per pose, + 2 per edge end) instead of their pose count: "
-        "`--balance work`, ASAPP's default (`partition.md`: the pose counts then differ, the cut "
-        "grows a little)."}},
+      {"dgs_poses",
+       {"DGS on pose-count-balanced partitions",
+        "Table II's protocol and DGS, on partitions balanced by pose count as the paper's "
+        "(`--balance poses`), beside Table II's parts sized by their DGS work."}},
       {"dgs_factor",
        {"DGS on factor-balanced partitions",
         "Table II's protocol and DGS, on partitions whose repartitions also even the robots' "
@@ -90,7 +89,7 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "The same protocol on one scenario (seed 1), fewer solves per run, each a budget of "
         "simulated seconds (the paper: "
         "5 s), initialized by DGS, automatic step size, 20 ms message latency, measured step "
-        "times, the parts sized by their work (ASAPP's default, `partition.md`). *iter. "
+        "times, the parts sized by their ASAPP work (ASAPP's default, `partition.md`). *iter. "
         "imbalance* is min/max of the robots' iterations; costs are the "
         "SE-Sync-weighted chordal F (the paper's unit is not stated; its numbers are not "
         "comparable)."}},

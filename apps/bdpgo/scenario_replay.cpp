@@ -9,7 +9,7 @@ namespace {
 // `options` with a pose's work at its value for dimension D: only the replay knows the graph's.
 template <int D>
 partition::IncrementalOptions AtDimension(partition::IncrementalOptions options) {
-  options.repartition.work_per_pose = partition::WorkPerPose(D);
+  options.repartition.work_per_pose = partition::WorkPerPose(options.repartition.work_model, D);
   return options;
 }
 
@@ -24,8 +24,9 @@ ScenarioReplay<D>::ScenarioReplay(const sim::Scenario<D>& scenario,
 
 template <int D>
 partition::PartitionMetrics ScenarioReplay<D>::Metrics() const {
-  return partition::ComputeMetrics(
-      partitioner_.CurrentAdjacency(), partitioner_.partition(), partition::WorkPerPose(D));
+  return partition::ComputeMetrics(partitioner_.CurrentAdjacency(),
+                                   partitioner_.partition(),
+                                   partitioner_.options().repartition.work_per_pose);
 }
 
 template <int D>

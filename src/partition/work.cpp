@@ -1,6 +1,17 @@
+#include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/partition/work.hpp>
 
 namespace bdpgo::partition {
+namespace {
+
+constexpr EnumNames<WorkModel, 2> kWorkModelNames = {{
+    {WorkModel::kAsapp, "asapp"},
+    {WorkModel::kDgs, "dgs"},
+}};
+
+}  // namespace
+
+const char* ToString(WorkModel model) { return NameOf(kWorkModelNames, model); }
 
 std::vector<std::uint32_t> WorkWeights(const Adjacency& graph, std::uint32_t per_pose) {
   const std::size_t n = graph.num_vertices();

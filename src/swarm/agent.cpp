@@ -32,7 +32,7 @@ std::size_t IndexOf(const std::vector<RobotId>& sorted, RobotId r) {
 // The repartitions' options with a pose's work at its value for dimension D (partition/work.hpp).
 template <int D>
 partition::RepartitionOptions AtDimension(partition::RepartitionOptions options) {
-  options.work_per_pose = partition::WorkPerPose(D);
+  options.work_per_pose = partition::WorkPerPose(options.work_model, D);
   return options;
 }
 

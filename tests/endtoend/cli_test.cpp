@@ -329,6 +329,13 @@ TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
   EXPECT_EQ(Run("bench partition --seeds 0 --data-dir " + dir_.string()).exit_code, 2);
 }
 
+// The largest entry of a JSON array of counts over its smallest.
+double Spread(const nlohmann::json& counts) {
+  const std::vector<double> values = counts.get<std::vector<double>>();
+  return *std::max_element(values.begin(), values.end()) /
+         *std::min_element(values.begin(), values.end());
+}
+
 TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   const std::string graph = (dir_ / "city.g2o").string();
   ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
@@ -366,6 +373,14 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   }
   for (std::size_t r = 0; r < 4; ++r)
     EXPECT_NEAR(per_robot[r], d["robot_time_ms"][r].get<double>(), 1e-6) << r;
+  // DGS's parts are sized by their DGS work, which follows the edge ends: those even out more
+  // than on the paper's pose counts, and the pose counts less.
+  const CliRun by_poses =
+      Run("solve " + graph + " --solver dgs --robots 4 --balance poses --no-reference --json");
+  ASSERT_EQ(by_poses.exit_code, 0) << by_poses.err;
+  const auto p = nlohmann::json::parse(by_poses.out);
+  EXPECT_LT(Spread(d["robot_edge_ends"]), Spread(p["robot_edge_ends"]));
+  EXPECT_GT(Spread(d["robot_poses"]), Spread(p["robot_poses"]));
   const CliRun asapp = Run("solve " + graph +
                            " --solver asapp --robots 4 --time-budget 0.05 --timing modelled "
                            "--no-reference --json");
@@ -492,9 +507,11 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_GT(a["rows"][2]["iteration_imbalance_percent"].get<double>(), 0.0);
   EXPECT_FALSE(a.contains("full_graph"));
   EXPECT_EQ(a["seeds"], nlohmann::json::array({1, 1}));  // ASAPP's default: one scenario
-  // ASAPP's parts are sized by their work unless another balance is asked for; DGS's by poses.
+  // Each solver's parts are sized by its own work unless another balance is asked for.
   EXPECT_EQ(a["part_size"], "work");
-  EXPECT_EQ(d["part_size"], "poses");
+  EXPECT_EQ(a["work_model"], "asapp");
+  EXPECT_EQ(d["part_size"], "work");
+  EXPECT_EQ(d["work_model"], "dgs");
   const std::string tiny =
       " --grid-side 4 --max-solves 1 --time-budget 0.01 --json --data-dir " + dir_.string();
   for (const std::string other : {"--balance poses", "--work-tolerance 0.02", "--paper-rule"}) {
@@ -502,6 +519,12 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
     ASSERT_EQ(run.exit_code, 0) << other << ": " << run.err;
     EXPECT_EQ(nlohmann::json::parse(run.out)["part_size"], "poses") << other;
   }
+  const CliRun dgs_poses =
+      Run("bench dgs --balance poses --no-full-graph --seeds 1 --grid-side 4 --max-solves 1 --json "
+          "--data-dir " +
+          dir_.string());
+  ASSERT_EQ(dgs_poses.exit_code, 0) << dgs_poses.err;
+  EXPECT_EQ(nlohmann::json::parse(dgs_poses.out)["part_size"], "poses");
   EXPECT_EQ(Run("bench dgs --solve-every 0 --data-dir " + dir_.string()).exit_code, 2);
   const CliRun no_seeds = Run("bench dgs --seeds 0 --data-dir " + dir_.string());
   EXPECT_EQ(no_seeds.exit_code, 2);
@@ -618,7 +641,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## Partitioning (Table I)",
                               "## DGS (Table II)",
                               "## ASAPP (Table III)",
-                              "## DGS on work-sized partitions",
+                              "## DGS on pose-count-balanced partitions",
                               "## DGS on factor-balanced partitions",
                               "## DGS with the coarse correction",
                               "## DGS with all of bdpgo's additions",

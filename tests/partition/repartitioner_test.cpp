@@ -63,7 +63,7 @@ double HeaviestWeightOverMean(const std::vector<std::uint32_t>& weights,
 double HeaviestWorkOverMean(const Adjacency& graph,
                             const std::vector<PartId>& labels,
                             std::size_t k) {
-  return HeaviestWeightOverMean(WorkWeights(graph, kWorkPerPose3d), labels, k);
+  return HeaviestWeightOverMean(WorkWeights(graph, kAsappWorkPerPose3d), labels, k);
 }
 
 double MaxPartOverAverage(const std::vector<PartId>& labels, std::size_t k) {
@@ -273,16 +273,27 @@ TEST_P(RepartitionerTest, WeightedBalanceEvensTheCallersWeightsInsteadOfTheCount
             Partition(10, weighted->labels).CountMigrations(Partition(10, old)));
 }
 
-TEST(WorkTest, APoseWeighsItsDimensionsWorkPlusTwoPerNeighbour) {
-  EXPECT_EQ(WorkPerPose(3), 7u);
-  EXPECT_EQ(WorkPerPose(2), 13u);
+TEST(WorkTest, AnAsappPoseWeighsItsDimensionsWorkPlusTwoPerNeighbour) {
+  EXPECT_EQ(WorkPerPose(WorkModel::kAsapp, 3), 7u);
+  EXPECT_EQ(WorkPerPose(WorkModel::kAsapp, 2), 13u);
   const Adjacency graph = GridAdjacency(2);  // a cube: every corner has 3 neighbours
   for (int dimension : {2, 3}) {
-    const std::vector<std::uint32_t> work = WorkWeights(graph, WorkPerPose(dimension));
+    const std::uint32_t per_pose = WorkPerPose(WorkModel::kAsapp, dimension);
+    const std::vector<std::uint32_t> work = WorkWeights(graph, per_pose);
     ASSERT_EQ(work.size(), 8u);
-    for (std::uint32_t w : work) EXPECT_EQ(w, WorkPerPose(dimension) + 2u * 3u) << dimension;
+    for (std::uint32_t w : work) EXPECT_EQ(w, per_pose + 2u * 3u) << dimension;
   }
   EXPECT_EQ(VertexWork(0, 5), 5u);
+}
+
+TEST(WorkTest, ADgsPoseWeighsLittleMoreThanItsEdgeEndsInEveryDimension) {
+  for (int dimension : {2, 3}) {
+    EXPECT_EQ(WorkPerPose(WorkModel::kDgs, dimension), 1u) << dimension;
+    EXPECT_LT(WorkPerPose(WorkModel::kDgs, dimension), WorkPerPose(WorkModel::kAsapp, dimension));
+  }
+  EXPECT_EQ(VertexWork(3, WorkPerPose(WorkModel::kDgs, 3)), 7u);
+  EXPECT_STREQ(ToString(WorkModel::kDgs), "dgs");
+  EXPECT_STREQ(ToString(WorkModel::kAsapp), "asapp");
 }
 
 TEST(WorkTest, APoseMustWeighSomething) {

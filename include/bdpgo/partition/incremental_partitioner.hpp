@@ -85,6 +85,7 @@ class IncrementalPartitioner {
 
   [[nodiscard]] const Partition& partition() const { return partition_; }
   [[nodiscard]] const IncrementalStatistics& statistics() const { return statistics_; }
+  [[nodiscard]] const IncrementalOptions& options() const { return options_; }
   // The graph seen so far (distinct neighbours).
   [[nodiscard]] Adjacency CurrentAdjacency() const;
   [[nodiscard]] const Fennel& fennel() const { return fennel_; }

@@ -37,9 +37,10 @@ struct PartitionMetrics {
 };
 
 // `partition` has one label per vertex of `adjacency`.
-// The work imbalance weighs each pose at `work_per_pose` (WorkPerPose of the graph's dimension).
+// The work imbalance weighs each pose at `work_per_pose` (WorkPerPose of the solver and the
+// graph's dimension).
 PartitionMetrics ComputeMetrics(const Adjacency& adjacency,
                                 const Partition& partition,
-                                std::uint32_t work_per_pose = kWorkPerPose3d);
+                                std::uint32_t work_per_pose = kAsappWorkPerPose3d);
 
 }  // namespace bdpgo::partition

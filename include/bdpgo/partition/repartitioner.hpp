@@ -58,9 +58,11 @@ struct RepartitionOptions {
   // the mean: both constraints then hold. 0 balances the pose count only (the paper's). In [0, 1];
   // 0 with kWork, where imbalance_tolerance bounds the work.
   double work_tolerance = 0.0;
-  // A pose's own work besides its edge ends (work.hpp): WorkPerPose of the graph's dimension,
-  // which the caller that knows it sets. ≥ 1.
-  std::uint32_t work_per_pose = kWorkPerPose3d;
+  // Whose robot times the work predicts (work.hpp): the solver that will run on the parts.
+  WorkModel work_model = WorkModel::kAsapp;
+  // A pose's own work besides its edge ends: WorkPerPose(work_model, the graph's dimension),
+  // which the caller that knows the dimension sets. ≥ 1.
+  std::uint32_t work_per_pose = kAsappWorkPerPose3d;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
 };

@@ -1,14 +1,17 @@
 // The solvers' work a pose brings to its robot: the weight the partitioning stages balance when
-// the parts are sized by their work, or besides the pose count. An ASAPP step costs one term per
-// edge end plus, per pose (its retraction and projection), about 3.5 edge terms in 3D and 6.5 in
-// 2D, where an edge's terms are the cheaper; the constants were fitted on ASAPP's measured step
-// times on the full graphs (docs/partition.md). They count half terms, so that METIS and Scotch
-// get integer weights.
+// the parts are sized by their work, or besides the pose count. It is one term per edge end plus
+// a pose's own, which depends on the solver. An ASAPP step costs, per pose (its retraction and
+// projection), about 3.5 edge terms in 3D and 6.5 in 2D, where an edge's terms are the cheaper;
+// a DGS robot's time follows its edge ends alone (its factor and sweeps grow with the edges), and
+// a pose weighs the least a weight can. The constants were fitted on the solvers' measured robot
+// times (docs/partition.md). They count half terms, so that METIS and Scotch get integer
+// weights.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <bdpgo/core/pose_graph.hpp>
@@ -16,13 +19,19 @@
 
 namespace bdpgo::partition {
 
-inline constexpr std::uint32_t kWorkPerPose3d = 7;
-inline constexpr std::uint32_t kWorkPerPose2d = 13;
+// Whose robot times a part's work predicts.
+enum class WorkModel { kAsapp, kDgs };
+const char* ToString(WorkModel model);
+
+inline constexpr std::uint32_t kAsappWorkPerPose3d = 7;
+inline constexpr std::uint32_t kAsappWorkPerPose2d = 13;
+inline constexpr std::uint32_t kDgsWorkPerPose = 1;
 inline constexpr std::uint32_t kWorkPerEdgeEnd = 2;
 
-// The work per pose of a pose graph of dimension 2 or 3.
-constexpr std::uint32_t WorkPerPose(int dimension) {
-  return dimension == 2 ? kWorkPerPose2d : kWorkPerPose3d;
+// The work per pose of `model`'s solver on a pose graph of dimension 2 or 3.
+constexpr std::uint32_t WorkPerPose(WorkModel model, int dimension) {
+  if (model == WorkModel::kDgs) return kDgsWorkPerPose;
+  return dimension == 2 ? kAsappWorkPerPose2d : kAsappWorkPerPose3d;
 }
 
 // The work of a pose with `degree` distinct neighbours, at `per_pose` for the pose itself.
