@@ -6,10 +6,10 @@ namespace bdpgo::cli {
 
 namespace {
 
-// `options` with a pose's work at its value for dimension D: only the replay knows the graph's.
+// `options` at dimension D, which sets a pose's work: only the replay knows the graph's.
 template <int D>
 partition::IncrementalOptions AtDimension(partition::IncrementalOptions options) {
-  options.repartition.work_per_pose = partition::WorkPerPose(options.repartition.work_model, D);
+  options.repartition.dimension = D;
   return options;
 }
 
@@ -26,7 +26,7 @@ template <int D>
 partition::PartitionMetrics ScenarioReplay<D>::Metrics() const {
   return partition::ComputeMetrics(partitioner_.CurrentAdjacency(),
                                    partitioner_.partition(),
-                                   partitioner_.options().repartition.work_per_pose);
+                                   partitioner_.options().repartition.PoseWork());
 }
 
 template <int D>

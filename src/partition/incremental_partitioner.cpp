@@ -100,7 +100,7 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
   partition_.AddVertex();
   const PartId part = Place(robot, v);
   partition_.Assign(v, part);
-  part_work_[part] += VertexWork(neighbours_[v].size(), options_.repartition.work_per_pose);
+  part_work_[part] += VertexWork(neighbours_[v].size(), options_.repartition.PoseWork());
   statistics_.placement_time_s += placement.ElapsedSeconds();
 
   if (options_.method == PartitionMethod::kBaseline) return;
@@ -133,7 +133,7 @@ PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
       {},
       {.parts = part_work_,
        .vertex = static_cast<double>(
-           VertexWork(neighbours_[v].size(), options_.repartition.work_per_pose))});
+           VertexWork(neighbours_[v].size(), options_.repartition.PoseWork()))});
 }
 
 void IncrementalPartitioner::Repartition() {
@@ -149,7 +149,7 @@ void IncrementalPartitioner::Repartition() {
   const Partition before = std::move(partition_);
   partition_ = Partition(options_.num_parts, std::move(result.labels));
   if (!predicted_work.empty()) UpdateWorkDensity(predicted_work);
-  part_work_ = PartWork(WorkWeights(adjacency, options_.repartition.work_per_pose),
+  part_work_ = PartWork(WorkWeights(adjacency, options_.repartition.PoseWork()),
                         partition_.labels(),
                         options_.num_parts);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);

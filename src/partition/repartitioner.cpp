@@ -88,7 +88,7 @@ class CheckedRepartitioner final : public Repartitioner {
                                 std::size_t num_parts) override {
     const bool weigh_work = options_.part_size == PartSize::kWork || options_.work_tolerance > 0.0;
     const std::vector<std::uint32_t> work =
-        weigh_work ? WorkWeights(graph, options_.work_per_pose) : std::vector<std::uint32_t>{};
+        weigh_work ? WorkWeights(graph, options_.PoseWork()) : std::vector<std::uint32_t>{};
     const detail::BalanceTarget target = OptionsTarget(options_, work);
     std::optional<RepartitionResult> result = Checked(graph, old_labels, num_parts, target);
     if (!result) {
@@ -198,7 +198,8 @@ Status RepartitionOptions::Validate() const {
         "imbalance_tolerance bounds the work",
         work_tolerance));
   }
-  if (work_per_pose < 1) return Status::InvalidArgument("work_per_pose = 0 must be >= 1");
+  if (dimension != 2 && dimension != 3)
+    return Status::InvalidArgument(fmt::format("dimension = {} must be 2 or 3", dimension));
   if (!(migration_cost >= 0.01) || !std::isfinite(migration_cost)) {
     return Status::InvalidArgument(fmt::format(
         "migration_cost = {:g} must be >= 0.01 (Scotch rounds it to hundredths)", migration_cost));

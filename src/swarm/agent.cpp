@@ -29,10 +29,10 @@ std::size_t IndexOf(const std::vector<RobotId>& sorted, RobotId r) {
                                         : sorted.size();
 }
 
-// The repartitions' options with a pose's work at its value for dimension D (partition/work.hpp).
+// The repartitions' options at dimension D, which sets a pose's work (partition/work.hpp).
 template <int D>
 partition::RepartitionOptions AtDimension(partition::RepartitionOptions options) {
-  options.work_per_pose = partition::WorkPerPose(options.work_model, D);
+  options.dimension = D;
   return options;
 }
 

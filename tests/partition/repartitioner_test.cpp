@@ -296,10 +296,15 @@ TEST(WorkTest, ADgsPoseWeighsLittleMoreThanItsEdgeEndsInEveryDimension) {
   EXPECT_STREQ(ToString(WorkModel::kAsapp), "asapp");
 }
 
-TEST(WorkTest, APoseMustWeighSomething) {
+TEST(WorkTest, APosesWorkFollowsTheModelAndTheDimension) {
   RepartitionOptions options;
-  options.work_per_pose = 0;
-  EXPECT_NE(options.Validate().message().find("work_per_pose"), std::string::npos);
+  options.dimension = 4;
+  EXPECT_NE(options.Validate().message().find("dimension = 4 must be 2 or 3"), std::string::npos);
+  options.dimension = 2;
+  options.work_model = WorkModel::kAsapp;
+  EXPECT_EQ(options.PoseWork(), 13u);
+  options.work_model = WorkModel::kDgs;
+  EXPECT_EQ(options.PoseWork(), 1u);
 }
 
 TEST(ScotchRepartitionerTest, MigrationsFallAsTheMigrationCostRises) {

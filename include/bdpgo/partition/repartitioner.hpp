@@ -60,11 +60,13 @@ struct RepartitionOptions {
   double work_tolerance = 0.0;
   // Whose robot times the work predicts (work.hpp): the solver that will run on the parts.
   WorkModel work_model = WorkModel::kAsapp;
-  // A pose's own work besides its edge ends: WorkPerPose(work_model, the graph's dimension),
-  // which the caller that knows the dimension sets. ≥ 1.
-  std::uint32_t work_per_pose = kAsappWorkPerPose3d;
+  // The pose graph's dimension, 2 or 3, which the caller that knows the graph sets: a pose's own
+  // work depends on it.
+  int dimension = 3;
   std::uint64_t seed = 1;
   [[nodiscard]] Status Validate() const;
+  // A pose's own work besides its edge ends: WorkPerPose(work_model, dimension).
+  [[nodiscard]] std::uint32_t PoseWork() const { return WorkPerPose(work_model, dimension); }
 };
 
 // A balance the caller sets for one repartition: every part's sum of `weights` (one per vertex)
