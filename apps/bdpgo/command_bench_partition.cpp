@@ -160,7 +160,7 @@ std::string DescribeRule(const BenchPartitionOptions& options) {
       BackendName(o),
       o.repartition.imbalance_tolerance,
       o.repartition.migration_cost,
-      DescribePartSize(o.repartition),
+      DescribeBalance(o),
       work);
 }
 

@@ -397,7 +397,6 @@ int RunBenchSolver(BenchSolverOptions options) {
     if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
   }
   const bool with_full = options.full_graph && options.solver == "dgs";
-  const partition::RepartitionOptions& repartition = options.partitioner.incremental.repartition;
   constexpr int kClockNoiseSlices = 10000;
   const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
   if (options.common.json) {
@@ -414,13 +413,12 @@ int RunBenchSolver(BenchSolverOptions options) {
         {"coarse_correction", options.distributed.dgs.coarse_correction},
         {"translation_stage", options.distributed.dgs.translation_stage},
         {"robots", options.partitioner.scenario.robots},
-        {"part_size", partition::ToString(repartition.part_size)},
-        {"work_model", partition::ToString(repartition.work_model)},
         {"seeds",
          {options.partitioner.scenario.seed,
           options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
         {"solve_every", options.solve_every},
         {"rows", protocol.ToJson()}};
+    j.update(BalanceJson(options.partitioner.incremental));
     if (with_full) j["full_graph"] = full.ToJson();
     PrintJson(j);
     return kExitOk;
@@ -436,7 +434,7 @@ int RunBenchSolver(BenchSolverOptions options) {
           ? fmt::format(" (at most {} per run, evenly spaced)", options.max_solves)
           : "",
       options.partitioner.scenario.robots,
-      DescribePartSize(repartition),
+      DescribeBalance(options.partitioner.incremental),
       DescribeSeeds(options),
       DescribeMachine(),
       DescribeClockNoise(noise, options.solver),
@@ -462,8 +460,7 @@ void AddBenchSolver(CLI::App* bench,
     options->seeds = 1;
     options->full_graph = false;
   }
-  options->partitioner.default_part_size = DefaultPartSize(solver);
-  options->partitioner.work_model = WorkModelFor(solver);
+  UseSolverDefaults(solver, &options->partitioner);
   CLI::App* command =
       bench->add_subcommand(solver,
                             what + "\n  e.g. bdpgo bench " + solver +

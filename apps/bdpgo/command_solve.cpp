@@ -132,6 +132,7 @@ int SolveScenario(const SolveOptions& options, const sim::Scenario<D>& scenario)
   nlohmann::json j = DistributedJson(run->summary, reference);
   j["path"] = options.path;
   j["partition"] = options.partition_method;
+  j.update(BalanceJson(options.partitioner.incremental));
   j["dimension"] = D;
   j["vertices"] = scenario.graph.num_vertices();
   j["edges"] = scenario.graph.num_edges();
@@ -156,8 +157,7 @@ int RunDistributedSolve(SolveOptions options) {
   options.distributed.asapp.weighting =
       options.asapp_weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
   options.distributed.asapp.latency_s = 1e-3 * options.latency_ms;
-  options.partitioner.default_part_size = DefaultPartSize(options.solver);
-  options.partitioner.work_model = WorkModelFor(options.solver);
+  UseSolverDefaults(options.solver, &options.partitioner);
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
   if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);

@@ -131,9 +131,7 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
   const fs::path intel = data / "input_INTEL_g2o.g2o";
   const fs::path torus = data / "torus3D.g2o";
   const std::vector<std::string> kPoseCounts = {"--balance", "poses"};
-  const std::vector<std::string> kFactorBalance = {"--factor-tolerance", "0.03"};
-  std::vector<std::string> combined = kFactorBalance;
-  combined.insert(combined.end(), {"--translation-stage", "--coarse-correction"});
+  const std::vector<std::string> kDgsWork = {"--balance", "work"};
   std::vector<PaperStage> stages = {
       BenchStage("central", "the central reference solver", options, true),
       BenchStage("partition", "Table I, partitioning", options, true),
@@ -141,15 +139,17 @@ std::vector<PaperStage> PaperStages(const PaperOptions& options,
       BenchStage("asapp", "Table III, ASAPP", options, true),
       BalancedStage(
           "dgs", "poses", "Table II on pose-count-balanced partitions", kPoseCounts, options),
-      BalancedStage(
-          "dgs", "factor", "Table II on factor-balanced partitions", kFactorBalance, options),
+      BalancedStage("dgs", "work", "Table II on parts sized by their DGS work", kDgsWork, options),
       BalancedStage("dgs",
                     "coarse",
                     "Table II with DGS's coarse correction",
                     {"--coarse-correction"},
                     options),
-      BalancedStage(
-          "dgs", "combined", "Table II with all of bdpgo's additions to DGS", combined, options),
+      BalancedStage("dgs",
+                    "combined",
+                    "Table II with all of bdpgo's additions to DGS",
+                    {"--translation-stage", "--coarse-correction"},
+                    options),
       BalancedStage(
           "asapp", "poses", "Table III on pose-count-balanced partitions", kPoseCounts, options),
   };

@@ -10,6 +10,15 @@
 #include "cli_common.hpp"
 
 namespace bdpgo::cli {
+namespace {
+
+// Whose work the partitioner balances for `solver`: DGS's, or else ASAPP's.
+partition::WorkModel WorkModelFor(const std::string& solver) {
+  return solver == "dgs" ? partition::WorkModel::kDgs : partition::WorkModel::kAsapp;
+}
+
+}  // namespace
+
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
   const std::map<std::string, sim::OdometrySource> sources = {
       {"chordal", sim::OdometrySource::kChordal}, {"initial", sim::OdometrySource::kInitial}};
@@ -22,19 +31,34 @@ void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
       ->default_str("chordal");
 }
 
-partition::PartSize DefaultPartSize(const std::string& solver) {
-  return solver == "asapp" || solver == "dgs" ? partition::PartSize::kWork
-                                              : partition::PartSize::kPoses;
+PartBalance DefaultBalance(const std::string& solver) {
+  if (solver == "asapp") return {.part_size = partition::PartSize::kWork};
+  if (solver == "dgs") return {.factor_tolerance = kDgsFactorTolerance};
+  return {};
 }
 
-partition::WorkModel WorkModelFor(const std::string& solver) {
-  return solver == "dgs" ? partition::WorkModel::kDgs : partition::WorkModel::kAsapp;
+void UseSolverDefaults(const std::string& solver, PartitionerOptions* options) {
+  const PartBalance balance = DefaultBalance(solver);
+  options->default_part_size = balance.part_size;
+  options->default_factor_tolerance = balance.factor_tolerance;
+  options->work_model = WorkModelFor(solver);
 }
 
-std::string DescribePartSize(const partition::RepartitionOptions& options) {
-  if (options.part_size != partition::PartSize::kWork) return "";
-  return options.work_model == partition::WorkModel::kDgs ? ", parts sized by their DGS work"
-                                                          : ", parts sized by their ASAPP work";
+std::string DescribeBalance(const partition::IncrementalOptions& options) {
+  if (options.factor_balance.tolerance > 0.0) {
+    return fmt::format(", parts balanced by their predicted DGS work (--factor-tolerance {:g})",
+                       options.factor_balance.tolerance);
+  }
+  if (options.repartition.part_size != partition::PartSize::kWork) return "";
+  return options.repartition.work_model == partition::WorkModel::kDgs
+             ? ", parts sized by their DGS work"
+             : ", parts sized by their ASAPP work";
+}
+
+nlohmann::json BalanceJson(const partition::IncrementalOptions& options) {
+  return {{"part_size", partition::ToString(options.repartition.part_size)},
+          {"work_model", partition::ToString(options.repartition.work_model)},
+          {"factor_tolerance", options.factor_balance.tolerance}};
 }
 
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
@@ -80,9 +104,9 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                        options->balance,
                        "What a part's size is: its poses (the paper's), or the work its poses "
                        "bring to the solver's robots (2 per edge end + per pose 1 when DGS "
-                       "solves, else ASAPP's 7 in 3D or 13 in 2D), which evens the robots' times "
-                       "[poses; work when DGS or ASAPP solves, unless --work-tolerance or "
-                       "--factor-tolerance balances otherwise]")
+                       "solves, else ASAPP's 7 in 3D or 13 in 2D), which evens the robots' times. "
+                       "Given, it turns DGS's default factor balance off [poses; work when ASAPP "
+                       "solves, unless --work-tolerance or --factor-tolerance balances otherwise]")
           ->check(CLI::IsMember(partition::PartSizeNames())),
       command
           ->add_option("--work-tolerance",
@@ -96,14 +120,15 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                        "FENNEL also fills a part up when its work would pass this multiple of the "
                        "mean (0: off)")
           ->capture_default_str(),
-      command
-          ->add_option("--factor-tolerance",
-                       o.factor_balance.tolerance,
-                       fmt::format("After each repartition, move poses until every part's "
-                                   "predicted DGS work (its AMD factor's flops + {:g} per work "
-                                   "unit) is within this fraction of the mean (0: off)",
-                                   partition::kFactorWorkPerVertexWork))
-          ->capture_default_str(),
+      command->add_option("--factor-tolerance",
+                          o.factor_balance.tolerance,
+                          fmt::format("After each repartition, move poses until every part's "
+                                      "predicted DGS work (its AMD factor's flops + {:g} per work "
+                                      "unit) is within this fraction of the mean (0: off) [0; {:g} "
+                                      "when DGS solves, unless --balance, --work-tolerance or "
+                                      "--paper-rule balances otherwise]",
+                                      partition::kFactorWorkPerVertexWork,
+                                      kDgsFactorTolerance)),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);
   command->add_option("--migration-cost", o.repartition.migration_cost, "em, in cut edges per move")
@@ -137,6 +162,7 @@ Status FinishPartitionerOptions(PartitionerOptions* options) {
   } else if (!options->paper_rule && o.repartition.work_tolerance == 0.0 &&
              o.factor_balance.tolerance == 0.0) {
     o.repartition.part_size = options->default_part_size;
+    o.factor_balance.tolerance = options->default_factor_tolerance;
   }
   o.repartition.work_model = options->work_model;
   o.num_parts = static_cast<std::size_t>(std::max(options->scenario.robots, 0));

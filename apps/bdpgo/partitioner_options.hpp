@@ -5,6 +5,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <bdpgo/io/g2o.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
@@ -18,11 +19,13 @@ struct PartitionerOptions {
   bool paper_rule = false;      // start from IncrementalOptions::PaperRule
   std::string backend;          // empty: the default of the rule
   std::string fennel_capacity;  // "current", "expected" or empty: the default of the rule
-  std::string balance;          // "poses", "work" or empty: the default below
-  // What sizes a part when --balance is not given, on bdpgo's rule and when neither
-  // --work-tolerance nor --factor-tolerance asks for another balance: the commands that run
-  // ASAPP or DGS set kWork (their robots' times follow their work, docs/partition.md).
+  std::string balance;          // "poses", "work" or empty: the defaults below
+  // How the parts are balanced when --balance is not given, on bdpgo's rule and when neither
+  // --work-tolerance nor --factor-tolerance asks for another balance: what sizes a part, and the
+  // factor balance's tolerance (0: off). The commands that run a solver set the solver's
+  // (DefaultBalance).
   partition::PartSize default_part_size = partition::PartSize::kPoses;
+  double default_factor_tolerance = 0.0;
   // Whose work a part's work is, wherever the work is balanced: the solver's that runs.
   partition::WorkModel work_model = partition::WorkModel::kAsapp;
 };
@@ -32,17 +35,29 @@ struct PartitionerOptions {
 // --migration-cost, --tolerance. --paper-rule excludes the options that tune bdpgo's rule.
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 
-// What sizes the parts of `solver`'s swarm when nothing else says: the distributed solvers'
-// robots take as long as their work, so parts of even work even their times; the central solver
-// keeps the paper's poses.
-partition::PartSize DefaultPartSize(const std::string& solver);
+// How `solver`'s swarm balances its parts when nothing else says, so that its robots take about
+// as long (docs/partition.md): ASAPP's robots take as long as their work, so its parts are sized
+// by it; a DGS robot's time follows its factor's fill, so the parts keep the paper's pose counts
+// and the factor balance then evens their predicted DGS work to kDgsFactorTolerance; the central
+// solver keeps the paper's pose counts.
+struct PartBalance {
+  partition::PartSize part_size = partition::PartSize::kPoses;
+  double factor_tolerance = 0.0;
+};
+inline constexpr double kDgsFactorTolerance = 0.03;
+PartBalance DefaultBalance(const std::string& solver);
 
-// Whose work the partitioner balances for `solver`: DGS's, or else ASAPP's.
-partition::WorkModel WorkModelFor(const std::string& solver);
+// Sets `solver`'s default balance and work model on `options`, before the command line is parsed.
+void UseSolverDefaults(const std::string& solver, PartitionerOptions* options);
 
-// ", parts sized by their DGS work" (or ASAPP work) for work-sized parts, else nothing: for a
+// ", parts sized by their DGS work" (or ASAPP work) for work-sized parts, ", parts balanced by
+// their predicted DGS work (--factor-tolerance T)" for factor-balanced ones, else nothing: for a
 // table's title.
-std::string DescribePartSize(const partition::RepartitionOptions& options);
+std::string DescribeBalance(const partition::IncrementalOptions& options);
+
+// The balance `options` partition with, for a command's JSON: "part_size", "work_model" and
+// "factor_tolerance".
+nlohmann::json BalanceJson(const partition::IncrementalOptions& options);
 
 // --odometry chordal|initial, the source of the scenario's added odometry edges.
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);

@@ -44,7 +44,8 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
        {"DGS (Table II)",
         "The paper's protocol: three scenarios of each dataset (10 robots, seeds 1 to 3), a DGS "
         "solve every 10 keyframes from the raw initial values on the partition the swarm has at "
-        "that moment (its parts sized by their DGS work, DGS's default, `partition.md`), evenly "
+        "that moment (its parts balanced by their predicted DGS work, DGS's default, "
+        "`partition.md`), evenly "
         "spaced solves over each run, the means over the three runs' solves "
         "(*lowest seed* and *highest seed*: the lowest and highest of the runs' mean final "
         "costs, the scenarios' spread). DGS: thresholds 0.1 / 0.1, at most 100 sweeps per "
@@ -61,13 +62,12 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
       {"dgs_poses",
        {"DGS on pose-count-balanced partitions",
         "Table II's protocol and DGS, on partitions balanced by pose count as the paper's "
-        "(`--balance poses`), beside Table II's parts sized by their DGS work."}},
-      {"dgs_factor",
-       {"DGS on factor-balanced partitions",
-        "Table II's protocol and DGS, on partitions whose repartitions also even the robots' "
-        "predicted DGS work (the flops of each part's AMD factor plus 19 per unit of work): "
-        "`--factor-tolerance 0.03` (`partition.md`: the parts' pose counts then differ on "
-        "purpose, and the cut grows)."}},
+        "(`--balance poses`), beside Table II's factor-balanced parts."}},
+      {"dgs_work",
+       {"DGS on parts sized by their DGS work",
+        "Table II's protocol and DGS, on partitions whose parts are sized by their DGS work (2 "
+        "per edge end + 1 per pose; `--balance work`), which evens the edge ends but not the "
+        "factors' fill (`partition.md`)."}},
       {"dgs_coarse",
        {"DGS with the coarse correction",
         "Table II's protocol on the default partitions, DGS with `--coarse-correction`: before "
@@ -78,9 +78,9 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "other robot."}},
       {"dgs_combined",
        {"DGS with all of bdpgo's additions",
-        "Table II's protocol with the factor-balanced partitions above and DGS with both "
-        "options beyond the paper: `--factor-tolerance 0.03 --translation-stage "
-        "--coarse-correction`. Between the two stages DGS solves for the translations at the "
+        "Table II's protocol on the default partitions and DGS with both options beyond the "
+        "paper: `--translation-stage --coarse-correction`. Between the two stages DGS solves for "
+        "the translations at the "
         "projected rotations, so that stage 2 starts from them with every separator and every "
         "robot factors its matrix once; the coarse correction moves the blocks in all three "
         "stages (`solvers.md`). The same fixed point as the paper's DGS."}},

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -373,14 +374,25 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   }
   for (std::size_t r = 0; r < 4; ++r)
     EXPECT_NEAR(per_robot[r], d["robot_time_ms"][r].get<double>(), 1e-6) << r;
-  // DGS's parts are sized by their DGS work, which follows the edge ends: those even out more
-  // than on the paper's pose counts, and the pose counts less.
-  const CliRun by_poses =
-      Run("solve " + graph + " --solver dgs --robots 4 --balance poses --no-reference --json");
-  ASSERT_EQ(by_poses.exit_code, 0) << by_poses.err;
-  const auto p = nlohmann::json::parse(by_poses.out);
-  EXPECT_LT(Spread(d["robot_edge_ends"]), Spread(p["robot_edge_ends"]));
+  // By default DGS's parts are balanced by their predicted DGS work: the factor balance moves
+  // poses off the paper's even counts.
+  EXPECT_EQ(d["part_size"], "poses");
+  EXPECT_EQ(d["factor_tolerance"], 0.03);
+  const auto solve_json = [&](const std::string& balance) {
+    const CliRun run =
+        Run("solve " + graph + " --solver dgs --robots 4 --no-reference --json " + balance);
+    EXPECT_EQ(run.exit_code, 0) << balance << ": " << run.err;
+    return nlohmann::json::parse(run.out);
+  };
+  const auto p = solve_json("--balance poses");
+  EXPECT_EQ(p["factor_tolerance"], 0.0);
   EXPECT_GT(Spread(d["robot_poses"]), Spread(p["robot_poses"]));
+  // Parts sized by their DGS work follow the edge ends: those even out more than on the pose
+  // counts, and the pose counts less.
+  const auto w = solve_json("--balance work");
+  EXPECT_EQ(w["part_size"], "work");
+  EXPECT_LT(Spread(w["robot_edge_ends"]), Spread(p["robot_edge_ends"]));
+  EXPECT_GT(Spread(w["robot_poses"]), Spread(p["robot_poses"]));
   const CliRun asapp = Run("solve " + graph +
                            " --solver asapp --robots 4 --time-budget 0.05 --timing modelled "
                            "--no-reference --json");
@@ -421,9 +433,10 @@ TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
   const auto a = nlohmann::json::parse(as_is.out);
   EXPECT_EQ(a["additional_edges"], 0);
   EXPECT_EQ(a["termination"], "converged");
-  // Each solver on its default parts: DGS's sized by their poses, ASAPP's by their work.
+  // Each solver on its default parts: DGS's factor-balanced, ASAPP's sized by their work.
   const std::vector<std::pair<std::string, std::string>> solvers = {
-      {"dgs", "poses"}, {"asapp --time-budget 0.02 --timing modelled", "work"}};
+      {"dgs", "poses --factor-tolerance 0.03"},
+      {"asapp --time-budget 0.02 --timing modelled", "work"}};
   for (const auto& [solver, balance] : solvers) {
     const CliRun connected =
         Run("solve " + graph + " --solver " + solver + options + " --connect-parts");
@@ -507,11 +520,14 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_GT(a["rows"][2]["iteration_imbalance_percent"].get<double>(), 0.0);
   EXPECT_FALSE(a.contains("full_graph"));
   EXPECT_EQ(a["seeds"], nlohmann::json::array({1, 1}));  // ASAPP's default: one scenario
-  // Each solver's parts are sized by its own work unless another balance is asked for.
+  // Unless another balance is asked for, ASAPP's parts are sized by ASAPP's work, and DGS's keep
+  // their pose counts and are then balanced by their predicted DGS work.
   EXPECT_EQ(a["part_size"], "work");
   EXPECT_EQ(a["work_model"], "asapp");
-  EXPECT_EQ(d["part_size"], "work");
+  EXPECT_EQ(a["factor_tolerance"], 0.0);
+  EXPECT_EQ(d["part_size"], "poses");
   EXPECT_EQ(d["work_model"], "dgs");
+  EXPECT_EQ(d["factor_tolerance"], 0.03);
   const std::string tiny =
       " --grid-side 4 --max-solves 1 --time-budget 0.01 --json --data-dir " + dir_.string();
   for (const std::string other : {"--balance poses", "--work-tolerance 0.02", "--paper-rule"}) {
@@ -519,12 +535,20 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
     ASSERT_EQ(run.exit_code, 0) << other << ": " << run.err;
     EXPECT_EQ(nlohmann::json::parse(run.out)["part_size"], "poses") << other;
   }
-  const CliRun dgs_poses =
-      Run("bench dgs --balance poses --no-full-graph --seeds 1 --grid-side 4 --max-solves 1 --json "
-          "--data-dir " +
-          dir_.string());
-  ASSERT_EQ(dgs_poses.exit_code, 0) << dgs_poses.err;
-  EXPECT_EQ(nlohmann::json::parse(dgs_poses.out)["part_size"], "poses");
+  // What each other balance gives DGS: part size, factor tolerance.
+  const std::vector<std::tuple<std::string, std::string, double>> dgs_balances = {
+      {"--balance poses", "poses", 0.0},
+      {"--balance work", "work", 0.0},
+      {"--factor-tolerance 0.05", "poses", 0.05},
+      {"--paper-rule", "poses", 0.0}};
+  for (const auto& [other, part_size, factor_tolerance] : dgs_balances) {
+    const CliRun run = Run("bench dgs --no-full-graph --seeds 1 --grid-side 4 --max-solves 1 " +
+                           other + " --json --data-dir " + dir_.string());
+    ASSERT_EQ(run.exit_code, 0) << other << ": " << run.err;
+    const auto j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["part_size"], part_size) << other;
+    EXPECT_EQ(j["factor_tolerance"], factor_tolerance) << other;
+  }
   EXPECT_EQ(Run("bench dgs --solve-every 0 --data-dir " + dir_.string()).exit_code, 2);
   const CliRun no_seeds = Run("bench dgs --seeds 0 --data-dir " + dir_.string());
   EXPECT_EQ(no_seeds.exit_code, 2);
@@ -642,7 +666,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## DGS (Table II)",
                               "## ASAPP (Table III)",
                               "## DGS on pose-count-balanced partitions",
-                              "## DGS on factor-balanced partitions",
+                              "## DGS on parts sized by their DGS work",
                               "## DGS with the coarse correction",
                               "## DGS with all of bdpgo's additions",
                               "## ASAPP on pose-count-balanced partitions",
