@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "distributed_solve.hpp"
 #include "graph_statistics.hpp"
+#include "partitioner_options.hpp"
 #include "scenario_replay.hpp"
 #include "solve_report.hpp"
 
@@ -50,6 +51,8 @@ Result<nlohmann::json> RunSwarm(const io::GeneratedDataset<3>& data, std::uint64
     partition::IncrementalOptions incremental;
     incremental.method = method;
     incremental.repartition.seed = seed;
+    // The balance `solve --solver dgs` gives DGS's parts.
+    incremental.factor_balance.tolerance = DefaultBalance("dgs").factor_tolerance;
     ScenarioReplay<3> replay(*scenario, incremental);
     while (!replay.Done()) replay.Step();
     const partition::PartitionMetrics metrics = replay.Metrics();
@@ -68,7 +71,7 @@ Result<nlohmann::json> RunSwarm(const io::GeneratedDataset<3>& data, std::uint64
 void PrintSwarm(const nlohmann::json& rows) {
   fmt::print(
       "\nA swarm of 10 robots makes the same keyframes (paths of uneven length); DGS "
-      "(information weights) on the partition of the stream:\n");
+      "(information weights) on the partition of the stream (DGS's default balance):\n");
   fmt::print("  {:<10} {:>9} {:>7} {:>12} {:>8} {:>10} {:>12}\n",
              "partition",
              "imbalance",
