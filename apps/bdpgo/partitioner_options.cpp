@@ -38,9 +38,7 @@ PartBalance DefaultBalance(const std::string& solver) {
 }
 
 void UseSolverDefaults(const std::string& solver, PartitionerOptions* options) {
-  const PartBalance balance = DefaultBalance(solver);
-  options->default_part_size = balance.part_size;
-  options->default_factor_tolerance = balance.factor_tolerance;
+  options->default_balance = DefaultBalance(solver);
   options->work_model = WorkModelFor(solver);
 }
 
@@ -161,8 +159,8 @@ Status FinishPartitionerOptions(PartitionerOptions* options) {
     BDPGO_ASSERT(known, "the parser checks the choices");
   } else if (!options->paper_rule && o.repartition.work_tolerance == 0.0 &&
              o.factor_balance.tolerance == 0.0) {
-    o.repartition.part_size = options->default_part_size;
-    o.factor_balance.tolerance = options->default_factor_tolerance;
+    o.repartition.part_size = options->default_balance.part_size;
+    o.factor_balance.tolerance = options->default_balance.factor_tolerance;
   }
   o.repartition.work_model = options->work_model;
   o.num_parts = static_cast<std::size_t>(std::max(options->scenario.robots, 0));

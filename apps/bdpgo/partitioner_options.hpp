@@ -13,19 +13,25 @@
 
 namespace bdpgo::cli {
 
+// How a command balances its parts unless its options say otherwise: what sizes a part, and the
+// factor balance's tolerance (0: off).
+struct PartBalance {
+  partition::PartSize part_size = partition::PartSize::kPoses;
+  double factor_tolerance = 0.0;
+};
+inline constexpr double kDgsFactorTolerance = 0.03;
+
 struct PartitionerOptions {
   sim::ScenarioOptions scenario;
   partition::IncrementalOptions incremental;
   bool paper_rule = false;      // start from IncrementalOptions::PaperRule
   std::string backend;          // empty: the default of the rule
   std::string fennel_capacity;  // "current", "expected" or empty: the default of the rule
-  std::string balance;          // "poses", "work" or empty: the defaults below
-  // How the parts are balanced when --balance is not given, on bdpgo's rule and when neither
-  // --work-tolerance nor --factor-tolerance asks for another balance: what sizes a part, and the
-  // factor balance's tolerance (0: off). The commands that run a solver set the solver's
+  std::string balance;          // "poses", "work" or empty: the default below
+  // The balance when --balance is not given, on bdpgo's rule and when neither --work-tolerance
+  // nor --factor-tolerance asks for another: the commands that run a solver set the solver's
   // (DefaultBalance).
-  partition::PartSize default_part_size = partition::PartSize::kPoses;
-  double default_factor_tolerance = 0.0;
+  PartBalance default_balance;
   // Whose work a part's work is, wherever the work is balanced: the solver's that runs.
   partition::WorkModel work_model = partition::WorkModel::kAsapp;
 };
@@ -40,14 +46,9 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options);
 // by it; a DGS robot's time follows its factor's fill, so the parts keep the paper's pose counts
 // and the factor balance then evens their predicted DGS work to kDgsFactorTolerance; the central
 // solver keeps the paper's pose counts.
-struct PartBalance {
-  partition::PartSize part_size = partition::PartSize::kPoses;
-  double factor_tolerance = 0.0;
-};
-inline constexpr double kDgsFactorTolerance = 0.03;
 PartBalance DefaultBalance(const std::string& solver);
 
-// Sets `solver`'s default balance and work model on `options`, before the command line is parsed.
+// Sets `solver`'s default balance and work model on `options`, before FinishPartitionerOptions.
 void UseSolverDefaults(const std::string& solver, PartitionerOptions* options);
 
 // ", parts sized by their DGS work" (or ASAPP work) for work-sized parts, ", parts balanced by
