@@ -141,13 +141,18 @@ class DgsRun {
     statistics->robots = robots_with_poses_;
     statistics->critical_path_s = timer_.critical_path_s();
     std::vector<bool> has_poses(num_robots_, false);
-    for (const auto& block : robots_) has_poses[block.robot()] = true;
+    std::vector<double> factor_flops(num_robots_, 0.0);
+    for (const auto& block : robots_) {
+      has_poses[block.robot()] = true;
+      factor_flops[block.robot()] += block.block_factor_flops();
+    }
     for (RobotId r = 0; r < num_robots_; ++r) {
       if (!has_poses[r]) continue;
       statistics->robot_ids.push_back(r);
       statistics->robot_time_s.push_back(timer_.robot_time_s()[r]);
       statistics->robot_poses.push_back(robot_poses_[r]);
       statistics->robot_edge_ends.push_back(robot_edge_ends_[r]);
+      statistics->robot_factor_flops.push_back(factor_flops[r]);
       statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->DgsSweeps());

@@ -51,6 +51,8 @@ class DgsRobot {
            ChordalWeighting weighting);
 
   [[nodiscard]] RobotId robot() const { return problem_.robot; }
+  // Σ c_j² of the factor with one entry per pose block, in the order the block chose.
+  [[nodiscard]] double block_factor_flops() const { return block_factor_flops_; }
   [[nodiscard]] std::uint32_t block() const { return block_; }
   [[nodiscard]] bool HasUnknowns() const { return num_unknowns_ > 0; }
   // Borrowed poses behind the active separators: what one step reads from the other robots.

@@ -374,6 +374,9 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   }
   for (std::size_t r = 0; r < 4; ++r)
     EXPECT_NEAR(per_robot[r], d["robot_time_ms"][r].get<double>(), 1e-6) << r;
+  // Each robot's factor flops, what its factorizations take.
+  ASSERT_EQ(d["robot_factor_flops"].size(), 4u);
+  for (const auto& flops : d["robot_factor_flops"]) EXPECT_GT(flops.get<double>(), 0.0);
   // By default DGS's parts are balanced by their predicted DGS work: the factor balance moves
   // poses off the paper's even counts.
   EXPECT_EQ(d["part_size"], "poses");

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bdpgo/core/elimination.hpp>
 #include <bdpgo/core/rng.hpp>
 #include <bdpgo/io/generators.hpp>
 #include <bdpgo/partition/connectivity_fixer.hpp>
@@ -325,6 +326,16 @@ TEST(DgsTest, ReportsEachRobotsPosesAndEdgeEnds) {
   EXPECT_EQ(s.robot_ids, (std::vector<RobotId>{0, 1}));
   EXPECT_EQ(s.robot_poses, (std::vector<std::size_t>{4, 2}));
   EXPECT_EQ(s.robot_edge_ends, (std::vector<std::size_t>{7, 3}));
+  // Each robot factors the chain of its free poses: robot 0's 1–2–3 (pose 0 anchors the gauge),
+  // robot 1's 4–5.
+  const auto chain_flops = [](std::size_t poses) {
+    std::vector<std::pair<VertexIndex, VertexIndex>> links;
+    for (VertexIndex v = 0; v + 1 < poses; ++v) links.emplace_back(v, v + 1);
+    const Adjacency chain = AdjacencyFromEdges(poses, links);
+    return FactorizationFlops(chain, ApproximateMinimumDegreeOrder(chain));
+  };
+  EXPECT_EQ(s.robot_factor_flops, (std::vector<double>{chain_flops(3), chain_flops(2)}));
+  EXPECT_GT(chain_flops(3), chain_flops(2));
 }
 
 TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {

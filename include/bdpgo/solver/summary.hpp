@@ -39,6 +39,9 @@ struct DistributedStatistics {
   // one per separator), what its step and factorization times follow.
   std::vector<std::size_t> robot_poses;
   std::vector<std::size_t> robot_edge_ends;
+  // DGS, per robot: the flops Σ c_j² of its factors over its blocks (pose blocks as the units, in
+  // the fill-reducing orders it chose), which its factorizations' times follow; empty for ASAPP.
+  std::vector<double> robot_factor_flops;
   // Per robot (as robot_time_s), the time of each of its steps: DGS rounds (each stage's set-up,
   // the sweeps, the exchange and the retraction), ASAPP gradient steps.
   std::vector<std::vector<double>> step_time_s;
