@@ -176,54 +176,78 @@ class FactorBalancer {
     return order;
   }
 
-  // One accepted batch move out of the heaviest part, or false if none lowers it.
+  // One accepted batch move towards balance, or false if there is none. First out of the
+  // heaviest part; when none of those is accepted (mostly because its lighter neighbours are at
+  // the size cap), one of those neighbours passes work on to its own lighter neighbours, which
+  // makes room for the heaviest part's next try. Without the passes, on Cubicle's protocol the
+  // refinement stopped above its tolerance in 2 of 3 repartitions (docs/partition.md).
   bool MoveFromHeaviest() {
     const PartId heavy = Heaviest();
-    const std::uint32_t components = induced_.Components(members_[heavy]);
-    const double per_vertex = work_[heavy] / static_cast<double>(members_[heavy].size());
-    for (PartId light : LighterNeighbours(heavy)) {
-      const std::vector<VertexIndex> candidates = Candidates(heavy, light);
-      // Aim at evening the pair, but not at taking the heavy part below the mean.
-      const double wanted = std::min(0.5 * (work_[heavy] - work_[light]), work_[heavy] - Mean());
+    if (MoveOut(heavy, heavy)) return true;
+    for (PartId middle : LighterNeighbours(heavy)) {
+      if (MoveOut(middle, heavy)) return true;
+    }
+    return false;
+  }
+
+  // One accepted batch move out of `from` into a lighter neighbour other than `heaviest` (when
+  // `from` is not the heaviest part itself).
+  bool MoveOut(PartId from, PartId heaviest) {
+    const bool out_of_heaviest = from == heaviest;
+    const std::uint32_t components = induced_.Components(members_[from]);
+    const double per_vertex = work_[from] / static_cast<double>(members_[from].size());
+    for (PartId to : LighterNeighbours(from)) {
+      if (to == heaviest) continue;
+      const std::vector<VertexIndex> candidates = Candidates(from, to);
+      // Aim at evening the pair, but not at taking the heaviest part below the mean.
+      double wanted = 0.5 * (work_[from] - work_[to]);
+      if (out_of_heaviest) wanted = std::min(wanted, work_[from] - Mean());
       std::size_t batch = static_cast<std::size_t>(std::ceil(wanted / per_vertex));
       batch = std::min({batch,
                         candidates.size(),
-                        members_[heavy].size() - 1,
-                        size_cap_ - std::min(size_cap_, members_[light].size())});
+                        members_[from].size() - 1,
+                        size_cap_ - std::min(size_cap_, members_[to].size())});
       for (; batch >= 1 && rounds_ < options_.max_rounds; batch /= 2) {
         ++rounds_;
-        if (TryMove(heavy, light, {candidates.data(), batch}, components)) return true;
+        if (TryMove(from, to, {candidates.data(), batch}, components, out_of_heaviest)) return true;
       }
     }
     return false;
   }
 
-  bool TryMove(PartId heavy,
-               PartId light,
+  bool TryMove(PartId from,
+               PartId to,
                std::span<const VertexIndex> moved,
-               std::uint32_t components) {
+               std::uint32_t components,
+               bool out_of_heaviest) {
     std::vector<VertexIndex> sorted_moved(moved.begin(), moved.end());
     std::sort(sorted_moved.begin(), sorted_moved.end());
     std::vector<VertexIndex> kept;
-    std::ranges::set_difference(members_[heavy], sorted_moved, std::back_inserter(kept));
-    const PartShape heavy_after = induced_.Shape(kept);
-    if (heavy_after.components > components) return false;
+    std::ranges::set_difference(members_[from], sorted_moved, std::back_inserter(kept));
+    const PartShape from_after = induced_.Shape(kept);
+    if (from_after.components > components) return false;
     std::vector<VertexIndex> grown;
-    std::ranges::merge(members_[light], sorted_moved, std::back_inserter(grown));
-    // The move must lower both the heaviest part (the critical path) and its ratio to the mean
-    // (the utilization): flops are not additive, so the total changes too.
+    std::ranges::merge(members_[to], sorted_moved, std::back_inserter(grown));
     std::vector<double> work_after = work_;
-    work_after[heavy] = heavy_after.work;
-    work_after[light] = induced_.Shape(grown).work;
-    if (std::max(work_after[heavy], work_after[light]) >= work_[heavy] ||
-        HeaviestOverMean(work_after) >= HeaviestOverMean(work_)) {
-      return false;
-    }
-    for (VertexIndex v : sorted_moved) labels_[v] = light;
-    members_[heavy] = std::move(kept);
-    members_[light] = std::move(grown);
+    work_after[from] = from_after.work;
+    work_after[to] = induced_.Shape(grown).work;
+    if (!Improves(from, to, work_after, out_of_heaviest)) return false;
+    for (VertexIndex v : sorted_moved) labels_[v] = to;
+    members_[from] = std::move(kept);
+    members_[to] = std::move(grown);
     work_ = std::move(work_after);
     return true;
+  }
+
+  // Both parts of the move end below what `from` had (so a pass between two lighter parts
+  // leaves the heaviest where it was), and a move out of the heaviest part also lowers its ratio
+  // to the mean (the utilization): flops are not additive, so the total changes.
+  [[nodiscard]] bool Improves(PartId from,
+                              PartId to,
+                              const std::vector<double>& work_after,
+                              bool out_of_heaviest) const {
+    if (std::max(work_after[from], work_after[to]) >= work_[from]) return false;
+    return !out_of_heaviest || HeaviestOverMean(work_after) < HeaviestOverMean(work_);
   }
 
   const Adjacency& graph_;

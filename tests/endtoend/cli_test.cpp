@@ -450,12 +450,14 @@ TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
 }
 
 TEST_F(CliTest, TheCoarseCorrectionIsAnOption) {
-  // Fewer rotation sweeps, a final cost no higher (the corrected pose stage stops at its own
-  // threshold), and the correction's values in the traffic.
+  // Fewer rotation sweeps, a final cost no higher after the same pose sweeps, and the
+  // correction's values in the traffic. Both stages run to a tight threshold: where the 0.1
+  // threshold stops the pose stage depends on the partition (docs/solvers.md).
   const std::string graph = (dir_ / "tube.g2o").string();
   ASSERT_EQ(Run("generate torus --rings 12 --poses-per-ring 16 -o " + graph).exit_code, 0);
-  const std::string solve =
-      "solve " + graph + " --solver dgs --robots 8 --rotation-threshold 1e-6 --no-reference --json";
+  const std::string solve = "solve " + graph +
+                            " --solver dgs --robots 8 --rotation-threshold 1e-6 "
+                            "--pose-threshold 1e-6 --no-reference --json";
   const CliRun plain = Run(solve);
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   const CliRun coarse = Run(solve + " --coarse-correction");

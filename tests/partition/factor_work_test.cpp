@@ -116,6 +116,29 @@ TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
   EXPECT_EQ(again, balanced);
 }
 
+TEST(FactorWorkTest, AFullNeighbourPassesWorkOnToMakeRoom) {
+  // The lattice's part borders only the path's first part, which is at the size cap; the path's
+  // second part, beyond it, has room. The first part passes poses on to the second, and then
+  // takes the lattice's.
+  EdgeList edges;
+  const Adjacency graph = LatticeThenPath(8, 1024, &edges);
+  const std::size_t n = 1536;
+  std::vector<PartId> labels(n, 2);
+  std::fill(labels.begin(), labels.begin() + 512, 0);
+  std::fill(labels.begin() + 512, labels.begin() + 1088, 1);
+  const FactorBalanceOptions options{.tolerance = 0.03, .max_size_imbalance = 1.125};
+  ASSERT_EQ(576.0, options.max_size_imbalance * n / 3);  // the first path part is full
+
+  std::vector<PartId> balanced = labels;
+  const FactorBalanceResult result = BalanceFactorWork(graph, &balanced, 3, options);
+  const auto size = [&](PartId p) { return std::count(balanced.begin(), balanced.end(), p); };
+  EXPECT_LT(size(0), 512);
+  EXPECT_GT(size(2), 448);
+  EXPECT_LE(size(1), 576);
+  EXPECT_LT(result.after, 0.9 * result.before);
+  EXPECT_EQ(ComponentsByPart(n, edges, balanced, 3), (std::vector<std::uint32_t>{1, 1, 1}));
+}
+
 TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
   // Two equal paths joined in the middle: their work is equal already.
   EdgeList edges;

@@ -7,9 +7,10 @@
 // Cubicle's full graph ten parts within 6 % in poses and edge ends had AMD factors of 99k to
 // 273k block flops, and robot times of 13 to 32 ms. The prediction is the flops of the AMD
 // factor of the part's internal graph plus kFactorWorkPerVertexWork for each unit of
-// DgsVertexWork (the linearization and the sweeps' per-pose and per-edge terms); the constant was
-// fitted on the measured robot times of a factor-balanced DGS solve of Cubicle's full graph
-// (docs/partition.md).
+// DgsVertexWork (the linearization and the sweeps' per-pose and per-edge terms). The constant was
+// fitted on the robots' measured times under Cubicle's protocol: with each robot's factorization
+// count known, time ∝ flops × (factorizations / 2) + 9.8 × VertexWork to 1.6 % rms within a solve
+// (docs/partition.md); the prediction counts every part as factoring twice per stage.
 #pragma once
 
 #include <span>
@@ -21,7 +22,7 @@
 
 namespace bdpgo::partition {
 
-inline constexpr double kFactorWorkPerVertexWork = 19.0;
+inline constexpr double kFactorWorkPerVertexWork = 10.0;
 
 // A DGS sweep's terms for a pose with `degree` distinct neighbours, in half terms: 1.5 per pose
 // (its diagonal block) and one per edge end, the units kFactorWorkPerVertexWork was fitted in.
@@ -39,9 +40,10 @@ struct FactorBalanceOptions {
   // 0 turns the refinement off. In [0, 1].
   double tolerance = 0.0;
   // No part grows past this multiple of n/k poses (the lighter parts take the moved poses).
-  // In [1, 2].
-  double max_size_imbalance = 1.15;
-  std::size_t max_rounds = 64;  // trials of a batch move, ≥ 1
+  // In [1, 2]. At 1.15 the cap stopped the refinement short of its tolerance in most of
+  // Cubicle's repartitions (docs/partition.md).
+  double max_size_imbalance = 1.3;
+  std::size_t max_rounds = 256;  // trials of a batch move, ≥ 1
   [[nodiscard]] Status Validate() const;
 };
 
