@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <initializer_list>
 
 #include <gtest/gtest.h>
 
@@ -30,6 +31,14 @@ Adjacency LatticeThenPath(VertexIndex side, VertexIndex path, EdgeList* edges) {
   const VertexIndex lattice = side * side * side;
   for (VertexIndex v = lattice - 1; v + 1 < lattice + path; ++v) edges->emplace_back(v, v + 1);
   return AdjacencyFromEdges(lattice + path, *edges);
+}
+
+// Labels in consecutive runs: `sizes[p]` vertices of part p, in vertex order.
+std::vector<PartId> ConsecutiveParts(std::initializer_list<std::size_t> sizes) {
+  std::vector<PartId> labels;
+  PartId part = 0;
+  for (std::size_t size : sizes) labels.insert(labels.end(), size, part++);
+  return labels;
 }
 
 // Components of each part's induced graph.
@@ -81,8 +90,7 @@ TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
   EdgeList edges;
   const Adjacency graph = LatticeThenPath(8, 512, &edges);
   const std::size_t n = 1024;
-  std::vector<PartId> labels(n, 1);
-  std::fill(labels.begin(), labels.begin() + 512, 0);
+  const std::vector<PartId> labels = ConsecutiveParts({512, 512});
   const std::vector<double> work_before = PartFactorWork(graph, labels, 2);
   ASSERT_GT(work_before[0], 1.5 * work_before[1]);
 
@@ -123,13 +131,10 @@ TEST(FactorWorkTest, AFullNeighbourPassesWorkOnToMakeRoom) {
   EdgeList edges;
   const Adjacency graph = LatticeThenPath(8, 1024, &edges);
   const std::size_t n = 1536;
-  std::vector<PartId> labels(n, 2);
-  std::fill(labels.begin(), labels.begin() + 512, 0);
-  std::fill(labels.begin() + 512, labels.begin() + 1088, 1);
+  std::vector<PartId> balanced = ConsecutiveParts({512, 576, 448});
   const FactorBalanceOptions options{.tolerance = 0.03, .max_size_imbalance = 1.125};
   ASSERT_EQ(576.0, options.max_size_imbalance * n / 3);  // the first path part is full
 
-  std::vector<PartId> balanced = labels;
   const FactorBalanceResult result = BalanceFactorWork(graph, &balanced, 3, options);
   const auto size = [&](PartId p) { return std::count(balanced.begin(), balanced.end(), p); };
   EXPECT_LT(size(0), 512);
@@ -157,8 +162,7 @@ TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
 TEST(FactorWorkTest, TheRoundLimitStopsTheRefinement) {
   EdgeList edges;
   const Adjacency graph = LatticeThenPath(8, 512, &edges);
-  std::vector<PartId> labels(1024, 1);
-  std::fill(labels.begin(), labels.begin() + 512, 0);
+  std::vector<PartId> labels = ConsecutiveParts({512, 512});
   const FactorBalanceResult result =
       BalanceFactorWork(graph, &labels, 2, {.tolerance = 0.0001, .max_rounds = 1});
   EXPECT_EQ(result.rounds, 1U);
