@@ -161,6 +161,10 @@ class Recorder {
     stop_ = true;
     thread_.join();
   }
+  std::size_t Recorded() {
+    const std::lock_guard lock(mutex_);
+    return packets_.size();
+  }
   std::size_t Replay() {
     const std::lock_guard lock(mutex_);
     for (const auto& [channel, bytes] : packets_)
@@ -193,6 +197,8 @@ TEST(LcmLinkTest, RecordedPacketsSentAgainAreRejectedAsReplays) {
     a->Publish(WireKind::kKeyframes, swarm::kBroadcast, Bytes(5000, 2));  // 4 chunks
     ASSERT_EQ(Collect(*b, 2).size(), 2u);
   }
+  // The recorder's thread takes the datagrams from its socket on its own time.
+  ASSERT_TRUE(Eventually([&] { return recorder.Recorded() == 5; }));
   const std::size_t replayed = recorder.Replay();
   EXPECT_EQ(replayed, 5u);
   EXPECT_TRUE(Eventually([&] { return b->statistics().rejected_replayed == 5; }));
