@@ -74,7 +74,9 @@ std::string DescribeMachine() {
   return fmt::format("{}, {} hardware threads", CpuModel(), std::thread::hardware_concurrency());
 }
 
-std::string DescribeClockNoise(const ClockNoise& noise, std::string_view solver) {
+std::string DescribeClockNoise(const ClockNoise& noise,
+                               std::string_view solver,
+                               int dgs_timing_repeats) {
   const std::string off_the_cpu =
       solver == "asapp"
           ? fmt::format(
@@ -84,8 +86,13 @@ std::string DescribeClockNoise(const ClockNoise& noise, std::string_view solver)
                 SplitCpuTimer::kOffCpuCheckSeconds * 1e6)
           : fmt::format(
                 "scaled by the thread's share of the CPU over the solve (the thread CPU clock, "
-                "read at its two ends: a reading costs {:.2f} µs)",
-                noise.reading_cost_s * 1e6);
+                "read at its two ends: a reading costs {:.2f} µs){}",
+                noise.reading_cost_s * 1e6,
+                dgs_timing_repeats > 1
+                    ? fmt::format("; each solve runs {} times, and a robot's time in each round "
+                                  "is the median of the runs'",
+                                  dgs_timing_repeats)
+                    : std::string());
   const std::string timing = fmt::format(
       "{} times each robot's step on the wall clock (a reading costs {:.3f} µs, taken off), {}",
       solver == "asapp" ? "ASAPP" : "DGS",

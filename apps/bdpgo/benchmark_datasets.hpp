@@ -29,6 +29,8 @@ std::string DescribeMachine();
 
 // One sentence on how `solver` ("dgs" or "asapp") times the robots' steps and how evenly that
 // times a fixed slice of work, for the tables whose times are the robots' measured CPU times.
-std::string DescribeClockNoise(const ClockNoise& noise, std::string_view solver);
+std::string DescribeClockNoise(const ClockNoise& noise,
+                               std::string_view solver,
+                               int dgs_timing_repeats);
 
 }  // namespace bdpgo::cli

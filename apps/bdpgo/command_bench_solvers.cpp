@@ -355,6 +355,7 @@ Status RunDataset(const BenchmarkDataset& dataset,
 // The variants of DGS beyond the paper's that the run uses, for the table's title.
 std::string DescribeDgsVariants(const solver::DgsOptions& dgs) {
   std::vector<std::string> variants;
+  if (!dgs.flagged_initialization) variants.emplace_back("every separator from the first sweep");
   if (dgs.coarse_correction) variants.emplace_back("the coarse correction");
   if (dgs.translation_stage) variants.emplace_back("the translation stage");
   if (variants.empty()) return "";
@@ -412,6 +413,8 @@ int RunBenchSolver(BenchSolverOptions options) {
         {"solver", options.solver},
         {"coarse_correction", options.distributed.dgs.coarse_correction},
         {"translation_stage", options.distributed.dgs.translation_stage},
+        {"flagged_initialization", options.distributed.dgs.flagged_initialization},
+        {"timing_repeats", options.distributed.dgs.timing_repeats},
         {"robots", options.partitioner.scenario.robots},
         {"seeds",
          {options.partitioner.scenario.seed,
@@ -437,7 +440,7 @@ int RunBenchSolver(BenchSolverOptions options) {
       DescribeBalance(options.partitioner.incremental),
       DescribeSeeds(options),
       DescribeMachine(),
-      DescribeClockNoise(noise, options.solver),
+      DescribeClockNoise(noise, options.solver, options.distributed.dgs.timing_repeats),
       protocol.ToMarkdown());
   if (with_full) {
     fmt::print("\nThe full graphs (Proposed partition, seed {}):\n\n{}",
@@ -493,6 +496,7 @@ void AddBenchSolver(CLI::App* bench,
   }
   AddConnectPartsFlag(command, &options->distributed);
   AddDgsVariantFlags(command, &options->distributed);
+  AddTimingRepeatsOption(command, &options->distributed);
   command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });

@@ -37,7 +37,6 @@ struct SolveOptions {
   std::string asapp_weights = "information";
   std::string timing = "measured";
   double latency_ms = 20.0;
-  bool no_flagged_initialization = false;
   bool no_reference = false;
   std::string trace_path;  // per robot and step times, CSV
 };
@@ -153,7 +152,6 @@ int RunDistributedSolve(SolveOptions options) {
   options.distributed.solver = options.solver;
   options.distributed.dgs.weighting =
       options.weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
-  options.distributed.dgs.flagged_initialization = !options.no_flagged_initialization;
   options.distributed.asapp.weighting =
       options.asapp_weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
   options.distributed.asapp.latency_s = 1e-3 * options.latency_ms;
@@ -201,11 +199,9 @@ void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
       ->capture_default_str();
   command->add_option("--relaxation", dgs.relaxation, "DGS relaxation gamma (SOR/JOR), in (0, 2)")
       ->capture_default_str();
-  command->add_flag("--no-flagged-init",
-                    options->no_flagged_initialization,
-                    "DGS: use every separator from the first sweep");
   AddConnectPartsFlag(command, &options->distributed);
   AddDgsVariantFlags(command, &options->distributed);
+  AddTimingRepeatsOption(command, &options->distributed);
   command->add_option("--weights", options->weights, "DGS edge weights (the paper's DGS: unit)")
       ->check(CLI::IsMember({"unit", "information"}))
       ->capture_default_str();

@@ -95,7 +95,21 @@ void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options) {
                     "DGS does (bdpgo's needs none)");
 }
 
+void AddTimingRepeatsOption(CLI::App* command, DistributedOptions* options) {
+  command
+      ->add_option("--timing-repeats",
+                   options->dgs.timing_repeats,
+                   "DGS: runs of each solve (the same work and result); each robot's time in "
+                   "each round is the median of the runs'")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
 void AddDgsVariantFlags(CLI::App* command, DistributedOptions* options) {
+  command->add_flag_callback(
+      "--no-flagged-init",
+      [options] { options->dgs.flagged_initialization = false; },
+      "DGS: use every separator from the first sweep (the paper's DGS starts each stage flagged)");
   command->add_flag("--coarse-correction",
                     options->dgs.coarse_correction,
                     "DGS: before each sweep, move every block's rotations (stage 1) or "

@@ -17,9 +17,22 @@
 
 namespace bdpgo::cli {
 
+// How many runs the CLI times a DGS solve by (DgsOptions::timing_repeats): three runs' median
+// time a robot's round where one run's does not. On Intel's protocol, the robots' totals of two
+// runs of one solve differed by 9 % rms, and one run's utilization was 0.79 where the median of
+// three runs' was 0.87 (docs/solvers.md).
+inline constexpr int kCliDgsTimingRepeats = 3;
+
+// The library's DGS options, timed as the CLI times them.
+inline solver::DgsOptions CliDgsOptions() {
+  solver::DgsOptions dgs;
+  dgs.timing_repeats = kCliDgsTimingRepeats;
+  return dgs;
+}
+
 struct DistributedOptions {
-  std::string solver = "dgs";  // "dgs" or "asapp"
-  solver::DgsOptions dgs;      // also ASAPP's initialization
+  std::string solver = "dgs";                // "dgs" or "asapp"
+  solver::DgsOptions dgs = CliDgsOptions();  // also ASAPP's initialization
   solver::AsappOptions asapp;
   // Solve the graph with the connectivity fix's composed edges (ConnectParts), as the paper's
   // DGS does. bdpgo's DGS needs them only with whole parts as blocks (DgsOptions::robot_blocks,
@@ -54,8 +67,11 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
 
 // --connect-parts, DistributedOptions::connect_parts.
 void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options);
-// --coarse-correction and --translation-stage: DgsOptions::coarse_correction and
-// DgsOptions::translation_stage, the variants of DGS beyond the paper's.
+// --timing-repeats: DgsOptions::timing_repeats.
+void AddTimingRepeatsOption(CLI::App* command, DistributedOptions* options);
+// --no-flagged-init, --coarse-correction and --translation-stage: DgsOptions::
+// flagged_initialization, coarse_correction and translation_stage, the variants of DGS beyond the
+// paper's.
 void AddDgsVariantFlags(CLI::App* command, DistributedOptions* options);
 
 template <int D>

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/core/split_cpu_timer.hpp>
@@ -487,8 +488,37 @@ Status DgsOptions::Validate() const {
     return Status::InvalidArgument(
         fmt::format("dgs relaxation = {:g} must be in (0, 2)", relaxation));
   }
+  if (timing_repeats < 1) {
+    return Status::InvalidArgument(
+        fmt::format("dgs timing_repeats = {} must be at least 1", timing_repeats));
+  }
   return Status::Ok();
 }
+
+namespace {
+
+// Runs the solve options.timing_repeats − 1 more times and gives `statistics` (the first run's)
+// the runs' median times (DgsOptions::timing_repeats).
+template <int D>
+Status TimeByTheMedianRun(const PoseGraph<D>& graph,
+                          std::span<const RobotId> owner,
+                          const std::vector<RobotProblem>& problems,
+                          const DgsOptions& options,
+                          DistributedStatistics* statistics) {
+  std::vector<StepTimes> runs{statistics->step_time_s};
+  for (int k = 1; k < options.timing_repeats; ++k) {
+    DgsRun<D> again(graph, owner, problems, options);
+    DistributedStatistics repeat;
+    bool converged = false;
+    BDPGO_RETURN_IF_ERROR(again.Run(&repeat, &converged));
+    BDPGO_ASSERT(repeat.DgsSweeps() == statistics->DgsSweeps(), "DGS is deterministic");
+    runs.push_back(std::move(repeat.step_time_s));
+  }
+  TakeMedianStepTimes(runs, statistics);
+  return Status::Ok();
+}
+
+}  // namespace
 
 template <int D>
 Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
@@ -513,6 +543,10 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   bool converged = false;
   const Stopwatch wall;
   BDPGO_RETURN_IF_ERROR(run.Run(&summary.distributed, &converged));
+  if (options.timing_repeats > 1) {
+    BDPGO_RETURN_IF_ERROR(
+        TimeByTheMedianRun(graph, owner, *problems, options, &summary.distributed));
+  }
   result.poses = run.poses();
   result.stage1_rotations = run.stage1_rotations();
   summary.final = EvaluateCosts<D>(graph, result.poses);

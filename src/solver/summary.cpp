@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/costs.hpp>
 #include <bdpgo/solver/summary.hpp>
 
@@ -29,6 +30,48 @@ Costs EvaluateCosts(const PoseGraph<D>& graph, std::span<const Pose<D>> poses) {
 
 template Costs EvaluateCosts<2>(const PoseGraph<2>&, std::span<const Pose<2>>);
 template Costs EvaluateCosts<3>(const PoseGraph<3>&, std::span<const Pose<3>>);
+
+namespace {
+
+// The median of `values` (reordered); the mean of the middle two when their count is even.
+double MedianOf(std::vector<double>* values) {
+  const std::size_t middle = values->size() / 2;
+  std::nth_element(values->begin(), values->begin() + middle, values->end());
+  const double upper = (*values)[middle];
+  if (values->size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(values->begin(), values->begin() + middle));
+}
+
+}  // namespace
+
+void TakeMedianStepTimes(std::span<const StepTimes> runs, DistributedStatistics* statistics) {
+  BDPGO_ASSERT(!runs.empty(), "the median of at least one run");
+  const std::size_t robots = runs.front().size();
+  const std::size_t rounds = robots == 0 ? 0 : runs.front().front().size();
+  for (const StepTimes& run : runs) {
+    BDPGO_ASSERT(run.size() == robots, "every run has the same robots");
+    for (const std::vector<double>& robot : run)
+      BDPGO_ASSERT(robot.size() == rounds, "every run has the same rounds");
+  }
+  StepTimes median(robots, std::vector<double>(rounds));
+  std::vector<double> times(runs.size());
+  for (std::size_t r = 0; r < robots; ++r) {
+    for (std::size_t k = 0; k < rounds; ++k) {
+      for (std::size_t run = 0; run < runs.size(); ++run) times[run] = runs[run][r][k];
+      median[r][k] = MedianOf(&times);
+    }
+  }
+  statistics->critical_path_s = 0.0;
+  for (std::size_t k = 0; k < rounds; ++k) {
+    double slowest = 0.0;
+    for (std::size_t r = 0; r < robots; ++r) slowest = std::max(slowest, median[r][k]);
+    statistics->critical_path_s += slowest;
+  }
+  statistics->robot_time_s.clear();
+  for (const std::vector<double>& robot : median)
+    statistics->robot_time_s.push_back(std::accumulate(robot.begin(), robot.end(), 0.0));
+  statistics->step_time_s = std::move(median);
+}
 
 double DistributedStatistics::Utilization() const {
   if (robot_time_s.empty()) return 0.0;

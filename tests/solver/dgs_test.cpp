@@ -316,6 +316,58 @@ TEST(DgsTest, ReportsTheDistributedStatistics) {
   EXPECT_LT(r.summary.final.chi2, r.summary.initial.chi2);
 }
 
+TEST(DgsTest, TimingRepeatsChangeTheTimesOnly) {
+  const PoseGraph<3> graph = SmallGrid(0.05, 0.01);
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 4);
+  DgsOptions repeated;
+  repeated.timing_repeats = 3;
+  const DgsResult<3> once = testing::ValueOrDie(SolveDgs(graph, owner, 4));
+  const DgsResult<3> thrice = testing::ValueOrDie(SolveDgs(graph, owner, 4, repeated));
+  ASSERT_EQ(once.poses.size(), thrice.poses.size());
+  for (std::size_t v = 0; v < once.poses.size(); ++v) {
+    EXPECT_EQ(once.poses[v].rotation(), thrice.poses[v].rotation());
+    EXPECT_EQ(once.poses[v].translation(), thrice.poses[v].translation());
+  }
+  const DistributedStatistics& s = thrice.summary.distributed;
+  EXPECT_EQ(s.DgsSweeps(), once.summary.distributed.DgsSweeps());
+  EXPECT_EQ(s.comm_bytes, once.summary.distributed.comm_bytes);
+  ASSERT_EQ(s.step_time_s.size(), 4u);
+  // The totals and the critical path are those of the (median) step times.
+  double critical_path = 0.0;
+  for (std::size_t round = 0; round < s.step_time_s[0].size(); ++round) {
+    double slowest = 0.0;
+    for (const std::vector<double>& robot : s.step_time_s)
+      slowest = std::max(slowest, robot[round]);
+    critical_path += slowest;
+  }
+  EXPECT_DOUBLE_EQ(s.critical_path_s, critical_path);
+  EXPECT_DOUBLE_EQ(thrice.summary.time_s, critical_path);
+  for (std::size_t r = 0; r < 4; ++r) {
+    EXPECT_DOUBLE_EQ(s.robot_time_s[r],
+                     std::accumulate(s.step_time_s[r].begin(), s.step_time_s[r].end(), 0.0));
+  }
+  repeated.timing_repeats = 0;
+  const auto none = SolveDgs(graph, owner, 4, repeated);
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.status().message().find("timing_repeats = 0"), std::string::npos)
+      << none.status().message();
+}
+
+TEST(DgsTest, TheMedianRunTakesEachRobotsMedianInEachRound) {
+  // Two robots, two rounds; the third run's robot 0 was interrupted in round 1.
+  const std::vector<StepTimes> runs = {
+      {{1.0, 2.0}, {3.0, 1.0}}, {{1.2, 2.2}, {2.0, 1.4}}, {{0.9, 9.0}, {2.5, 1.2}}};
+  DistributedStatistics s;
+  TakeMedianStepTimes(runs, &s);
+  EXPECT_EQ(s.step_time_s, (StepTimes{{1.0, 2.2}, {2.5, 1.2}}));
+  EXPECT_EQ(s.robot_time_s, (std::vector<double>{1.0 + 2.2, 2.5 + 1.2}));
+  EXPECT_DOUBLE_EQ(s.critical_path_s, 2.5 + 2.2);
+  // An even count takes the mean of the middle two.
+  TakeMedianStepTimes(std::span(runs).first(2), &s);
+  EXPECT_DOUBLE_EQ(s.step_time_s[1][0], 2.5);
+  EXPECT_DOUBLE_EQ(s.step_time_s[0][1], 2.1);
+}
+
 TEST(DgsTest, ReportsEachRobotsPosesAndEdgeEnds) {
   // Chain 0–1–…–5, robot 0 owning 0..3 and robot 1 owning 4, 5: three internal edges and the
   // separator 3–4 give robot 0 seven edge ends, robot 1 one internal edge and the separator three.

@@ -61,6 +61,13 @@ struct DgsOptions {
   bool translation_stage = false;
   // Unit weights, as the paper's DGS; kSeSync weighs each edge by its information.
   ChordalWeighting weighting = ChordalWeighting::kUnit;
+  // Runs of the solve, ≥ 1, to time it by. DGS in-process is deterministic: every run does the
+  // same work and gives the same result, and the statistics take, robot by robot and round by
+  // round, the median of the runs' times (TakeMedianStepTimes). On a shared machine a step of a
+  // few microseconds measures up to 1.5× its length when an interrupt or another process falls
+  // into it, and the one robot it hits sets the round's length and the utilization's maximum.
+  // A benchmark's setting; 1 for a swarm that wants the solution.
+  int timing_repeats = 1;
   [[nodiscard]] Status Validate() const;
 };
 

@@ -29,6 +29,9 @@ struct Costs {
 template <int D>
 Costs EvaluateCosts(const PoseGraph<D>& graph, std::span<const Pose<D>> poses);
 
+// A run's step times: step_times[robot][round], as DistributedStatistics::step_time_s.
+using StepTimes = std::vector<std::vector<double>>;
+
 // What a distributed solve adds to the Summary. Times are CPU seconds of the robots' own work.
 struct DistributedStatistics {
   std::size_t robots = 0;
@@ -44,7 +47,7 @@ struct DistributedStatistics {
   std::vector<double> robot_factor_flops;
   // Per robot (as robot_time_s), the time of each of its steps: DGS rounds (each stage's set-up,
   // the sweeps, the exchange and the retraction), ASAPP gradient steps.
-  std::vector<std::vector<double>> step_time_s;
+  StepTimes step_time_s;
   // DGS: Σ over sweeps of the slowest robot's time in that sweep, the time a swarm whose robots
   // compute in parallel would take. ASAPP: the simulated time the run lasted.
   double critical_path_s = 0.0;
@@ -63,6 +66,12 @@ struct DistributedStatistics {
   // min_i / max_i of the robots' iterations (ASAPP); 1 when all took as many steps.
   [[nodiscard]] double IterationImbalance() const;
 };
+
+// Gives `statistics` the median of `runs` (runs of one deterministic synchronous solve, the same
+// robots and rounds, statistics' own among them): each robot's time in each round is the median
+// of its times there, and the robots' totals and the critical path (Σ over rounds of the slowest
+// robot) are those of the median times.
+void TakeMedianStepTimes(std::span<const StepTimes> runs, DistributedStatistics* statistics);
 
 struct Summary {
   std::string solver;          // "central", …
