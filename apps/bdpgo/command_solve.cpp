@@ -224,7 +224,8 @@ void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
       ->capture_default_str();
   command->add_option("--trace",
                       options->trace_path,
-                      "dgs/asapp: write each robot's time per step (CSV: robot, step, ms)");
+                      "dgs/asapp: write each robot's time per step (CSV: robot, step, ms; DGS: "
+                      "the median of the --timing-repeats runs)");
   command->add_flag("--no-reference",
                     options->no_reference,
                     "dgs/asapp: skip the central solve that gives the optimum F* and the gap");
