@@ -539,22 +539,25 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   summary.input = EvaluateCosts<D>(graph, initial);
   summary.initial = summary.input;
   WarmHeap(kWarmBytesPerEdge * graph.num_edges());
-  DgsRun<D> run(graph, owner, *problems, options);
   bool converged = false;
   const Stopwatch wall;
-  BDPGO_RETURN_IF_ERROR(run.Run(&summary.distributed, &converged));
+  {
+    // Its robots' matrices go before the timing runs build theirs.
+    DgsRun<D> run(graph, owner, *problems, options);
+    BDPGO_RETURN_IF_ERROR(run.Run(&summary.distributed, &converged));
+    result.poses = run.poses();
+    result.stage1_rotations = run.stage1_rotations();
+  }
   if (options.timing_repeats > 1) {
     BDPGO_RETURN_IF_ERROR(
         TimeByTheMedianRun(graph, owner, *problems, options, &summary.distributed));
   }
-  result.poses = run.poses();
-  result.stage1_rotations = run.stage1_rotations();
   summary.final = EvaluateCosts<D>(graph, result.poses);
   summary.iterations = summary.distributed.DgsSweeps();
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
   summary.message = fmt::format(
-      "{} rotation{} {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process",
+      "{} rotation{} {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process{}",
       summary.distributed.rotation_iterations,
       options.translation_stage
           ? fmt::format(", {} translation and", summary.distributed.translation_iterations)
@@ -562,7 +565,9 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
       summary.distributed.pose_iterations,
       summary.distributed.robots,
       converged ? "both stages met their change thresholds" : "stopped at the sweep limit",
-      wall.ElapsedSeconds());
+      wall.ElapsedSeconds(),
+      options.timing_repeats > 1 ? fmt::format(" over {} timing runs", options.timing_repeats)
+                                 : std::string());
   return result;
 }
 

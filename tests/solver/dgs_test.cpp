@@ -342,6 +342,8 @@ TEST(DgsTest, TimingRepeatsChangeTheTimesOnly) {
   }
   EXPECT_DOUBLE_EQ(s.critical_path_s, critical_path);
   EXPECT_DOUBLE_EQ(thrice.summary.time_s, critical_path);
+  EXPECT_NE(thrice.summary.message.find("over 3 timing runs"), std::string::npos)
+      << thrice.summary.message;
   for (std::size_t r = 0; r < 4; ++r) {
     EXPECT_DOUBLE_EQ(s.robot_time_s[r],
                      std::accumulate(s.step_time_s[r].begin(), s.step_time_s[r].end(), 0.0));
