@@ -38,6 +38,29 @@ class InducedGraphs {
     return ConnectedComponents(Induce(members, &vertex_work)).count;
   }
 
+  // The members in the components of their induced graph beyond its `kept` largest (the first
+  // in vertex order among equals), ascending.
+  std::vector<VertexIndex> BeyondLargestComponents(std::span<const VertexIndex> members,
+                                                   std::uint32_t kept) {
+    double vertex_work = 0.0;
+    const bdpgo::Components components = ConnectedComponents(Induce(members, &vertex_work));
+    std::vector<std::size_t> size(components.count, 0);
+    for (std::uint32_t c : components.label) ++size[c];
+    std::vector<std::uint32_t> largest_first(components.count);
+    std::iota(largest_first.begin(), largest_first.end(), 0U);
+    std::stable_sort(largest_first.begin(), largest_first.end(), [&](auto a, auto b) {
+      return size[a] > size[b];
+    });
+    std::vector<bool> keep(components.count, false);
+    for (std::uint32_t k = 0; k < std::min(kept, components.count); ++k)
+      keep[largest_first[k]] = true;
+    std::vector<VertexIndex> beyond;
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      if (!keep[components.label[k]]) beyond.push_back(members[k]);
+    }
+    return beyond;
+  }
+
  private:
   // The graph `members` induce, numbered in their order; adds their DgsVertexWork to
   // *vertex_work.
@@ -79,8 +102,26 @@ double HeaviestOverMean(const std::vector<double>& work) {
   return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 1.0;
 }
 
+// Σ over the parts above the mean of (work / mean − 1)²: how far the heavy parts stand out,
+// each part counted, not only the heaviest.
+double ExcessOverMean(const std::vector<double>& work) {
+  const double mean = std::accumulate(work.begin(), work.end(), 0.0) / work.size();
+  if (mean <= 0.0) return 0.0;
+  double excess = 0.0;
+  for (double w : work) {
+    if (w > mean) excess += (w / mean - 1.0) * (w / mean - 1.0);
+  }
+  return excess;
+}
+
 // The greedy refinement of BalanceFactorWork over one labelling.
 class FactorBalancer {
+  struct Labelling {
+    std::vector<PartId> labels;
+    std::vector<std::vector<VertexIndex>> members;
+    std::vector<double> work;
+  };
+
  public:
   FactorBalancer(const Adjacency& graph,
                  std::vector<PartId>* labels,
@@ -98,12 +139,20 @@ class FactorBalancer {
                          static_cast<std::size_t>(options.max_size_imbalance * per_part));
   }
 
+  // Ends at the labelling with the lowest heaviest-to-mean ratio it passed through: a move is
+  // accepted when it lowers the parts' excess over the mean, which can raise the ratio (a move
+  // out of a dense part lowers the total, and so the mean).
   FactorBalanceResult Run() {
     const std::vector<PartId> original = labels_;
     FactorBalanceResult result;
     result.before = HeaviestOverMean(work_);
+    Labelling best{labels_, members_, work_};
     while (rounds_ < options_.max_rounds && !Balanced() && MoveFromHeaviest()) {
+      if (HeaviestOverMean(work_) < HeaviestOverMean(best.work)) best = {labels_, members_, work_};
     }
+    labels_ = std::move(best.labels);
+    members_ = std::move(best.members);
+    work_ = std::move(best.work);
     result.rounds = rounds_;
     result.after = HeaviestOverMean(work_);
     result.part_work = work_;
@@ -215,6 +264,10 @@ class FactorBalancer {
     return false;
   }
 
+  // Moves the batch `moved` from `from` to `to` if that improves the balance. Where taking the
+  // batch out would split `from` into more than its `components`, the pieces beyond its largest
+  // go with the batch, which they hang on: refusing such a batch was the most frequent refusal
+  // on Cubicle's protocol (docs/partition.md).
   bool TryMove(PartId from,
                PartId to,
                std::span<const VertexIndex> moved,
@@ -224,13 +277,24 @@ class FactorBalancer {
     std::sort(sorted_moved.begin(), sorted_moved.end());
     std::vector<VertexIndex> kept;
     std::ranges::set_difference(members_[from], sorted_moved, std::back_inserter(kept));
+    if (induced_.Components(kept) > components) {
+      const std::vector<VertexIndex> detached = induced_.BeyondLargestComponents(kept, components);
+      if (members_[to].size() + sorted_moved.size() + detached.size() > size_cap_) return false;
+      std::vector<VertexIndex> batch;
+      std::ranges::merge(sorted_moved, detached, std::back_inserter(batch));
+      sorted_moved = std::move(batch);
+      kept.clear();
+      std::ranges::set_difference(members_[from], sorted_moved, std::back_inserter(kept));
+    }
     const PartShape from_after = induced_.Shape(kept);
-    if (from_after.components > components) return false;
     std::vector<VertexIndex> grown;
     std::ranges::merge(members_[to], sorted_moved, std::back_inserter(grown));
+    const PartShape to_after = induced_.Shape(grown);
+    // A detached piece that is a component of its own need not border `to`.
+    if (to_after.components > induced_.Components(members_[to])) return false;
     std::vector<double> work_after = work_;
     work_after[from] = from_after.work;
-    work_after[to] = induced_.Shape(grown).work;
+    work_after[to] = to_after.work;
     if (!Improves(from, to, work_after, out_of_heaviest)) return false;
     for (VertexIndex v : sorted_moved) labels_[v] = to;
     members_[from] = std::move(kept);
@@ -240,14 +304,16 @@ class FactorBalancer {
   }
 
   // Both parts of the move end below what `from` had (so a pass between two lighter parts
-  // leaves the heaviest where it was), and a move out of the heaviest part also lowers its ratio
-  // to the mean (the utilization): flops are not additive, so the total changes.
+  // leaves the heaviest where it was), and a move out of the heaviest part also lowers the
+  // parts' excess over the mean (flops are not additive, so the total changes). Not the
+  // heaviest part's ratio to the mean: where another part is nearly as heavy, a move out of the
+  // heaviest leaves the maximum where it was, and a rule on the ratio refused it.
   [[nodiscard]] bool Improves(PartId from,
                               PartId to,
                               const std::vector<double>& work_after,
                               bool out_of_heaviest) const {
     if (std::max(work_after[from], work_after[to]) >= work_[from]) return false;
-    return !out_of_heaviest || HeaviestOverMean(work_after) < HeaviestOverMean(work_);
+    return !out_of_heaviest || ExcessOverMean(work_after) < ExcessOverMean(work_);
   }
 
   const Adjacency& graph_;

@@ -144,6 +144,54 @@ TEST(FactorWorkTest, AFullNeighbourPassesWorkOnToMakeRoom) {
   EXPECT_EQ(ComponentsByPart(n, edges, balanced, 3), (std::vector<std::uint32_t>{1, 1, 1}));
 }
 
+TEST(FactorWorkTest, APieceTheBatchWouldCutOffGoesWithIt) {
+  // The lattice's part (0 .. 511) carries a tail of 50 poses hanging off its corner 511, and the
+  // path's part (562 ..) hangs off the same corner: every batch the path's part can take holds
+  // the corner, which cuts the tail off the lattice. The tail goes with the batch.
+  EdgeList edges;
+  const Adjacency lattice_then_path = LatticeThenPath(8, 50, &edges);
+  const VertexIndex tail_end = lattice_then_path.num_vertices() - 1;
+  const VertexIndex path_begin = tail_end + 1;
+  const std::size_t n = path_begin + 512;
+  edges.emplace_back(511, path_begin);
+  for (VertexIndex v = path_begin; v + 1 < n; ++v) edges.emplace_back(v, v + 1);
+  const Adjacency graph = AdjacencyFromEdges(n, edges);
+  std::vector<PartId> labels = ConsecutiveParts({path_begin, 512});
+
+  const FactorBalanceResult result = BalanceFactorWork(graph, &labels, 2, {.tolerance = 0.05});
+  EXPECT_LT(result.after, 0.9 * result.before);
+  EXPECT_EQ(labels[511], 1U);
+  for (VertexIndex v = 512; v <= tail_end; ++v) EXPECT_EQ(labels[v], 1U) << "tail vertex " << v;
+  EXPECT_EQ(ComponentsByPart(n, edges, labels, 2), (std::vector<std::uint32_t>{1, 1}));
+}
+
+TEST(FactorWorkTest, APartNearlyAsHeavyAsTheHeaviestDoesNotStopTheRefinement) {
+  // Two lattices joined by a path: the second lattice, with one pose more, is the heaviest part,
+  // the first nearly as heavy. A move out of the second into the path leaves the maximum at the
+  // first and the mean lower; it is taken, and then the first gives poses to the path too.
+  EdgeList edges;
+  LatticeThenPath(8, 400, &edges);  // the lattice 0 .. 511, the path 512 .. 911
+  const VertexIndex second = 912;
+  std::vector<std::pair<VertexIndex, VertexIndex>> lattice;
+  LatticeThenPath(8, 1, &lattice);  // 513 poses: a lattice and one pose more
+  for (auto [a, b] : lattice) edges.emplace_back(second + a, second + b);
+  edges.emplace_back(911, second);
+  const std::size_t n = second + 513;
+  const Adjacency graph = AdjacencyFromEdges(n, edges);
+  std::vector<PartId> labels = ConsecutiveParts({512, 400, 513});
+  const std::vector<double> work = PartFactorWork(graph, labels, 3);
+  ASSERT_GT(work[2], work[0]);
+  ASSERT_LT(work[2], 1.01 * work[0]);
+
+  const FactorBalanceResult result = BalanceFactorWork(graph, &labels, 3, {.tolerance = 0.03});
+  // Both lattices gave poses to the path's part, until it reached the size cap.
+  const auto size = [&](PartId p) { return std::count(labels.begin(), labels.end(), p); };
+  EXPECT_LT(size(0), 512);
+  EXPECT_LT(size(2), 513);
+  EXPECT_LT(result.after, result.before);
+  EXPECT_EQ(ComponentsByPart(n, edges, labels, 3), (std::vector<std::uint32_t>{1, 1, 1}));
+}
+
 TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
   // Two equal paths joined in the middle: their work is equal already.
   EdgeList edges;

@@ -56,9 +56,11 @@ struct FactorBalanceResult {
 };
 
 // Moves batches of boundary vertices from the heaviest part to a lighter neighbouring part while
-// that lowers both the heaviest part and its ratio to the mean, never splitting a part into more
-// components than it had and never growing one past the size cap. Deterministic. Options must be
-// valid.
+// that lowers both the heaviest part and the parts' excess over the mean (Σ (work / mean − 1)²
+// over the parts above it), never splitting a part into more components than it had (a piece a
+// batch would cut off goes with it) and never growing one past the size cap; ends at the
+// labelling with the lowest heaviest-to-mean ratio it passed through. Deterministic. Options
+// must be valid.
 FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,
