@@ -247,6 +247,7 @@ class FactorBalancer {
     const double per_vertex = work_[from] / static_cast<double>(members_[from].size());
     for (PartId to : LighterNeighbours(from)) {
       if (to == heaviest) continue;
+      const Pair pair{from, to, components, induced_.Components(members_[to]), out_of_heaviest};
       const std::vector<VertexIndex> candidates = Candidates(from, to);
       // Aim at evening the pair, but not at taking the heaviest part below the mean.
       double wanted = 0.5 * (work_[from] - work_[to]);
@@ -258,21 +259,27 @@ class FactorBalancer {
                         size_cap_ - std::min(size_cap_, members_[to].size())});
       for (; batch >= 1 && rounds_ < options_.max_rounds; batch /= 2) {
         ++rounds_;
-        if (TryMove(from, to, {candidates.data(), batch}, components, out_of_heaviest)) return true;
+        if (TryMove(pair, {candidates.data(), batch})) return true;
       }
     }
     return false;
   }
 
-  // Moves the batch `moved` from `from` to `to` if that improves the balance. Where taking the
-  // batch out would split `from` into more than its `components`, the pieces beyond its largest
-  // go with the batch, which they hang on: refusing such a batch was the most frequent refusal
-  // on Cubicle's protocol (docs/partition.md).
-  bool TryMove(PartId from,
-               PartId to,
-               std::span<const VertexIndex> moved,
-               std::uint32_t components,
-               bool out_of_heaviest) {
+  // A giving part, a receiving one, and their components before the move.
+  struct Pair {
+    PartId from;
+    PartId to;
+    std::uint32_t from_components;
+    std::uint32_t to_components;
+    bool out_of_heaviest;
+  };
+
+  // Moves the batch `moved` from `pair.from` to `pair.to` if that improves the balance. Where
+  // taking the batch out would split the giver into more components than it had, the pieces
+  // beyond its largest go with the batch, which they hang on: refusing such a batch was the most
+  // frequent refusal on Cubicle's protocol (docs/partition.md).
+  bool TryMove(const Pair& pair, std::span<const VertexIndex> moved) {
+    const auto [from, to, components, to_components, out_of_heaviest] = pair;
     std::vector<VertexIndex> sorted_moved(moved.begin(), moved.end());
     std::sort(sorted_moved.begin(), sorted_moved.end());
     std::vector<VertexIndex> kept;
@@ -291,7 +298,7 @@ class FactorBalancer {
     std::ranges::merge(members_[to], sorted_moved, std::back_inserter(grown));
     const PartShape to_after = induced_.Shape(grown);
     // A detached piece that is a component of its own need not border `to`.
-    if (to_after.components > induced_.Components(members_[to])) return false;
+    if (to_after.components > to_components) return false;
     std::vector<double> work_after = work_;
     work_after[from] = from_after.work;
     work_after[to] = to_after.work;
