@@ -39,11 +39,12 @@ class InducedGraphs {
   }
 
   // The members in the components of their induced graph beyond its `kept` largest (the first
-  // in vertex order among equals), ascending.
+  // in vertex order among equals), ascending; none when it has at most `kept`.
   std::vector<VertexIndex> BeyondLargestComponents(std::span<const VertexIndex> members,
                                                    std::uint32_t kept) {
     double vertex_work = 0.0;
     const bdpgo::Components components = ConnectedComponents(Induce(members, &vertex_work));
+    if (components.count <= kept) return {};
     std::vector<std::size_t> size(components.count, 0);
     for (std::uint32_t c : components.label) ++size[c];
     std::vector<std::uint32_t> largest_first(components.count);
@@ -52,8 +53,7 @@ class InducedGraphs {
       return size[a] > size[b];
     });
     std::vector<bool> keep(components.count, false);
-    for (std::uint32_t k = 0; k < std::min(kept, components.count); ++k)
-      keep[largest_first[k]] = true;
+    for (std::uint32_t k = 0; k < kept; ++k) keep[largest_first[k]] = true;
     std::vector<VertexIndex> beyond;
     for (std::size_t k = 0; k < members.size(); ++k) {
       if (!keep[components.label[k]]) beyond.push_back(members[k]);
@@ -284,8 +284,8 @@ class FactorBalancer {
     std::sort(sorted_moved.begin(), sorted_moved.end());
     std::vector<VertexIndex> kept;
     std::ranges::set_difference(members_[from], sorted_moved, std::back_inserter(kept));
-    if (induced_.Components(kept) > components) {
-      const std::vector<VertexIndex> detached = induced_.BeyondLargestComponents(kept, components);
+    const std::vector<VertexIndex> detached = induced_.BeyondLargestComponents(kept, components);
+    if (!detached.empty()) {
       if (members_[to].size() + sorted_moved.size() + detached.size() > size_cap_) return false;
       std::vector<VertexIndex> batch;
       std::ranges::merge(sorted_moved, detached, std::back_inserter(batch));
