@@ -358,7 +358,8 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
   // One ASAPP run, its cost recorded along the way; the time adds its DGS start.
   DistributedOptions o;
   o.solver = "asapp";
-  o.asapp.dgs.weighting = ChordalWeighting::kSeSync;
+  // SolveDistributed starts ASAPP with o.dgs, not o.asapp.dgs.
+  o.dgs.weighting = ChordalWeighting::kSeSync;
   o.asapp.time_budget_s = options.time_budget_s;
   for (double fraction : {0.02, 0.04, 0.1, 0.2, 0.4})
     o.asapp.checkpoints_s.push_back(fraction * options.time_budget_s);
