@@ -44,8 +44,11 @@ nlohmann::json ToJson(const RunSummary& run, const PartitionCommandOptions& opti
           {"overhead_ms_per_keyframe", run.OverheadMsPerKeyframe()},
           {"fennel_ms_per_keyframe", run.PlacementMsPerKeyframe()},
           {"repartition_ms_per_keyframe", run.RepartitionMsPerKeyframe()},
+          {"refinement_ms_per_keyframe", run.RefinementMsPerKeyframe()},
           {"repartitions", s.repartitions},
           {"migrations_per_repartition", run.MigrationsPerRepartition()},
+          {"factor_refinements", s.factor_refinements},
+          {"refinement_migrations", s.refinement_migrations},
           {"metis_full_ms", run.metis_full_ms},
           {"additional_edges", run.additional_edges},
           {"added_odometry_edges", run.added_odometry_edges}};
@@ -70,11 +73,12 @@ void PrintHuman(const nlohmann::json& j) {
       j["final_volume"].get<double>(),
       j["final_work_imbalance"].get<double>());
   fmt::print(
-      "  overhead {:.4f} ms/keyframe (placement {:.4f}, repartition {:.4f}); one METIS from "
-      "scratch {:.2f} ms\n",
+      "  overhead {:.4f} ms/keyframe (placement {:.4f}, repartition {:.4f}, refinement {:.4f}); "
+      "one METIS from scratch {:.2f} ms\n",
       j["overhead_ms_per_keyframe"].get<double>(),
       j["fennel_ms_per_keyframe"].get<double>(),
       j["repartition_ms_per_keyframe"].get<double>(),
+      j["refinement_ms_per_keyframe"].get<double>(),
       j["metis_full_ms"].get<double>());
   fmt::print(
       "  {} repartitions, {:.1f} migrations each; {} additional edges for connectivity; {} "
@@ -84,6 +88,11 @@ void PrintHuman(const nlohmann::json& j) {
       j["migrations_per_repartition"].get<double>(),
       j["additional_edges"].get<std::size_t>(),
       j["added_odometry_edges"].get<std::size_t>());
+  if (j["factor_refinements"].get<std::size_t>() > 0) {
+    fmt::print("  {} factor refinements between them, {} migrations in all\n",
+               j["factor_refinements"].get<std::size_t>(),
+               j["refinement_migrations"].get<std::size_t>());
+  }
 }
 
 int RunPartition(PartitionCommandOptions options) {

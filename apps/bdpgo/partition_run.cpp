@@ -36,7 +36,7 @@ double MetisFromScratchMs(const Adjacency& graph, std::size_t num_parts) {
 }  // namespace
 
 double RunSummary::OverheadMsPerKeyframe() const {
-  return PlacementMsPerKeyframe() + RepartitionMsPerKeyframe();
+  return PlacementMsPerKeyframe() + RepartitionMsPerKeyframe() + RefinementMsPerKeyframe();
 }
 
 double RunSummary::PlacementMsPerKeyframe() const {
@@ -45,6 +45,10 @@ double RunSummary::PlacementMsPerKeyframe() const {
 
 double RunSummary::RepartitionMsPerKeyframe() const {
   return MsPerKeyframe(statistics.repartition_time_s, statistics.keyframes);
+}
+
+double RunSummary::RefinementMsPerKeyframe() const {
+  return MsPerKeyframe(statistics.refinement_time_s, statistics.keyframes);
 }
 
 double RunSummary::MigrationsPerRepartition() const {

@@ -29,9 +29,11 @@ struct RunSummary {
   std::size_t added_odometry_edges = 0;  // by the scenario
   double metis_full_ms = 0.0;  // METIS from scratch on the final graph, same run (median of 5)
 
-  [[nodiscard]] double OverheadMsPerKeyframe() const;  // placement + repartition
+  // Placement + repartition + the factor refinements between repartitions.
+  [[nodiscard]] double OverheadMsPerKeyframe() const;
   [[nodiscard]] double PlacementMsPerKeyframe() const;
   [[nodiscard]] double RepartitionMsPerKeyframe() const;
+  [[nodiscard]] double RefinementMsPerKeyframe() const;
   [[nodiscard]] double MigrationsPerRepartition() const;
 };
 

@@ -44,8 +44,11 @@ void UseSolverDefaults(const std::string& solver, PartitionerOptions* options) {
 
 std::string DescribeBalance(const partition::IncrementalOptions& options) {
   if (options.factor_balance.tolerance > 0.0) {
-    return fmt::format(", parts balanced by their predicted DGS work (--factor-tolerance {:g})",
-                       options.factor_balance.tolerance);
+    return fmt::format(
+        ", parts balanced by their predicted DGS work (--factor-tolerance {:g}, "
+        "--factor-refine-every {})",
+        options.factor_balance.tolerance,
+        options.factor_refine_interval);
   }
   if (options.repartition.part_size != partition::PartSize::kWork) return "";
   return options.repartition.work_model == partition::WorkModel::kDgs
@@ -56,7 +59,8 @@ std::string DescribeBalance(const partition::IncrementalOptions& options) {
 nlohmann::json BalanceJson(const partition::IncrementalOptions& options) {
   return {{"part_size", partition::ToString(options.repartition.part_size)},
           {"work_model", partition::ToString(options.repartition.work_model)},
-          {"factor_tolerance", options.factor_balance.tolerance}};
+          {"factor_tolerance", options.factor_balance.tolerance},
+          {"factor_refine_interval", options.factor_refine_interval}};
 }
 
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
@@ -127,6 +131,12 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                                       "--paper-rule balances otherwise]",
                                       partition::kFactorWorkPerVertexWork,
                                       kDgsFactorTolerance)),
+      command
+          ->add_option("--factor-refine-every",
+                       o.factor_refine_interval,
+                       "With --factor-tolerance: also even the predicted DGS work between "
+                       "repartitions, every this many keyframes after one (0: only after them)")
+          ->capture_default_str(),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);
   command->add_option("--migration-cost", o.repartition.migration_cost, "em, in cut edges per move")

@@ -22,10 +22,11 @@ constexpr EnumNames<PartitionMethod, 4> kMethodNames = {{
 // A pose's weight in a density-weighted repartition when its part's predicted work per pose is
 // the graph's mean; integers for METIS and Scotch, fine enough that densities 2 % apart differ.
 constexpr double kDensityWeightScale = 64.0;
-// The density-weighted repartition waits until parts average this many poses: in smaller parts a
-// part's work density says more about its shape (its pieces, its boundary) than about the fill
-// of its region, and on Intel (parts under 125 poses) those repartitions left more pieces per
-// part and a slower DGS (docs/partition.md).
+// The density-weighted repartition and the refinements between repartitions wait until parts
+// average this many poses: in smaller parts a part's work density says more about its shape (its
+// pieces, its boundary) than about the fill of its region, and on Intel (parts under 125 poses)
+// those repartitions left more pieces per part and a slower DGS, and the refinements lowered
+// utilization by 0.5 points (docs/partition.md).
 constexpr std::size_t kDensityRepartitionMinPartSize = 200;
 
 RepartitionOptions RepartitionOptionsFor(const IncrementalOptions& options) {
@@ -110,7 +111,44 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
       options_.growth_trigger > 0.0 && since_repartition_ >= options_.num_parts &&
       static_cast<double>(since_repartition_) >=
           options_.growth_trigger * static_cast<double>(statistics_.keyframes - since_repartition_);
-  if (interval_reached || grown) Repartition();
+  if (interval_reached || grown) {
+    Repartition();
+  } else if (RefinementDue()) {
+    RefineFactorWork();
+  }
+}
+
+bool IncrementalPartitioner::RefinementDue() const {
+  return options_.factor_balance.tolerance > 0.0 && options_.factor_refine_interval > 0 &&
+         repartitioned_ && since_repartition_ % options_.factor_refine_interval == 0 &&
+         PartsLargeEnough(statistics_.keyframes);
+}
+
+bool IncrementalPartitioner::PartsLargeEnough(std::size_t vertices) const {
+  return vertices >= kDensityRepartitionMinPartSize * options_.num_parts;
+}
+
+void IncrementalPartitioner::RefineFactorWork() {
+  const Stopwatch watch;
+  const Adjacency adjacency = CurrentAdjacency();
+  std::vector<PartId> labels(partition_.labels().begin(), partition_.labels().end());
+  const std::vector<double> predicted_work =
+      BalanceFactorWork(adjacency, &labels, options_.num_parts, options_.factor_balance).part_work;
+  statistics_.refinement_migrations += Adopt(adjacency, std::move(labels), predicted_work);
+  ++statistics_.factor_refinements;
+  statistics_.refinement_time_s += watch.ElapsedSeconds();
+}
+
+std::size_t IncrementalPartitioner::Adopt(const Adjacency& adjacency,
+                                          std::vector<PartId> labels,
+                                          std::span<const double> predicted_work) {
+  const Partition before = std::move(partition_);
+  partition_ = Partition(options_.num_parts, std::move(labels));
+  if (!predicted_work.empty()) UpdateWorkDensity(predicted_work);
+  part_work_ = PartWork(WorkWeights(adjacency, options_.repartition.PoseWork()),
+                        partition_.labels(),
+                        options_.num_parts);
+  return partition_.CountMigrations(before);
 }
 
 PartId IncrementalPartitioner::Place(RobotId robot, VertexIndex v) {
@@ -146,24 +184,16 @@ void IncrementalPartitioner::Repartition() {
         BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance)
             .part_work;
   }
-  const Partition before = std::move(partition_);
-  partition_ = Partition(options_.num_parts, std::move(result.labels));
-  if (!predicted_work.empty()) UpdateWorkDensity(predicted_work);
-  part_work_ = PartWork(WorkWeights(adjacency, options_.repartition.PoseWork()),
-                        partition_.labels(),
-                        options_.num_parts);
+  statistics_.migrations += Adopt(adjacency, std::move(result.labels), predicted_work);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);
   statistics_.repartition_time_s += watch.ElapsedSeconds();
-  statistics_.migrations += partition_.CountMigrations(before);
   ++statistics_.repartitions;
   since_repartition_ = 0;
   repartitioned_ = true;
 }
 
 RepartitionResult IncrementalPartitioner::RepartitionGraph(const Adjacency& adjacency) {
-  const bool parts_large_enough =
-      adjacency.num_vertices() >= kDensityRepartitionMinPartSize * options_.num_parts;
-  if (!work_density_.empty() && parts_large_enough) {
+  if (!work_density_.empty() && PartsLargeEnough(adjacency.num_vertices())) {
     const std::vector<std::uint32_t> weights = DensityWeights();
     const WeightedBalance balance{.weights = weights,
                                   .tolerance = options_.factor_balance.tolerance,

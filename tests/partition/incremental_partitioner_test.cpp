@@ -181,6 +181,36 @@ TEST(IncrementalPartitionerTest, FactorBalanceEvensThePredictedDgsWork) {
             by_factor.factor_balance.max_size_imbalance * 1000.0 / 4.0);
 }
 
+TEST(IncrementalPartitionerTest, FactorRefinementsKeepTheBalanceBetweenRepartitions) {
+  // The dense-core grid stream, cut 30 keyframes after its last repartition (at 950).
+  Stream stream = GridStream();
+  for (VertexIndex v = 300; v < 600; ++v) {
+    for (VertexIndex back : {2, 5, 9}) stream.neighbours[v].push_back(v - back);
+  }
+  stream.neighbours.resize(980);
+  IncrementalOptions options;
+  options.growth_trigger = 0.0;  // a repartition every 50 keyframes
+  options.factor_balance.tolerance = 0.03;
+  options.factor_refine_interval = 0;
+  const IncrementalPartitioner after_repartitions_only = StreamThrough(stream, options);
+  options.factor_refine_interval = 5;
+  const IncrementalPartitioner refined = StreamThrough(stream, options);
+  // Once the four parts average 200 poses: at 5, 10, …, 45 keyframes after the repartitions at
+  // 800, 850 and 900 keyframes, and 5, …, 30 after the last, at 950.
+  EXPECT_EQ(refined.statistics().repartitions, 19u);
+  EXPECT_EQ(refined.statistics().factor_refinements, 3u * 9u + 6u);
+  EXPECT_GT(refined.statistics().refinement_migrations, 0u);
+  EXPECT_EQ(after_repartitions_only.statistics().factor_refinements, 0u);
+  EXPECT_EQ(after_repartitions_only.statistics().refinement_migrations, 0u);
+  // FENNEL's 30 placements since the last repartition drifted the balance; the refinement at the
+  // last keyframe evened it again.
+  ASSERT_GT(FactorWorkImbalance(after_repartitions_only), 1.03);
+  EXPECT_LT(FactorWorkImbalance(refined), FactorWorkImbalance(after_repartitions_only));
+  // Without the factor balance there is nothing to refine.
+  options.factor_balance.tolerance = 0.0;
+  EXPECT_EQ(StreamThrough(stream, options).statistics().factor_refinements, 0u);
+}
+
 TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {
   const Stream stream = GridStream();
   IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);

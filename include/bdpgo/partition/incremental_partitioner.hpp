@@ -55,6 +55,11 @@ struct IncrementalOptions {
   // pose counts within what that needs, at most max_size_imbalance) instead of the count;
   // repartition.work_tolerance is not used there.
   FactorBalanceOptions factor_balance;
+  // With the factor balance, once parts average 200 poses: also refine the labels FENNEL has
+  // grown (BalanceFactorWork, no repartition) every this many keyframes after a repartition,
+  // since its placements drift the parts' predicted work from the balance left there
+  // (docs/partition.md). 0: after repartitions only.
+  std::size_t factor_refine_interval = 5;
 
   // The paper's rule: a repartition every dn = 100 keyframes only, FENNEL's load limit
   // ⌈1.1·n_v/k⌉ from the expected count, Scotch graphRepart.
@@ -69,9 +74,14 @@ struct IncrementalStatistics {
   std::size_t repartitions = 0;
   // Of those, the ones that balanced the factor balance's work density instead of the count.
   std::size_t density_weighted_repartitions = 0;
-  std::size_t migrations = 0;       // summed over repartitions
+  std::size_t migrations = 0;  // summed over repartitions
+  // The factor balance's refinements between repartitions (factor_refine_interval), and the
+  // poses they moved.
+  std::size_t factor_refinements = 0;
+  std::size_t refinement_migrations = 0;
   double placement_time_s = 0.0;    // FENNEL (or the baseline rule), all keyframes
   double repartition_time_s = 0.0;  // all repartitions
+  double refinement_time_s = 0.0;   // all refinements between repartitions
 };
 
 class IncrementalPartitioner {
@@ -93,6 +103,17 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
+  [[nodiscard]] bool RefinementDue() const;
+  // Whether parts of a graph of `vertices` poses average enough poses for the work density to
+  // say something about their fill (kDensityRepartitionMinPartSize).
+  [[nodiscard]] bool PartsLargeEnough(std::size_t vertices) const;
+  // The factor balance's refinement of the current labels, between repartitions.
+  void RefineFactorWork();
+  // Makes `labels` the partition, with each part's predicted DGS work under them when the
+  // factor balance gave it; returns the poses that changed part.
+  std::size_t Adopt(const Adjacency& adjacency,
+                    std::vector<PartId> labels,
+                    std::span<const double> predicted_work);
   // With the factor balance (after its first run, on parts of 200 poses or more), a repartition
   // that balances each pose's share of its part's predicted work, DensityWeights(), within the
   // factor tolerance rather than the pose count, so that the refinement starts nearer a balance
