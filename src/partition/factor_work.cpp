@@ -97,15 +97,19 @@ std::vector<std::vector<VertexIndex>> MembersOf(std::span<const PartId> labels,
   return members;
 }
 
+double MeanOf(const std::vector<double>& work) {
+  return std::accumulate(work.begin(), work.end(), 0.0) / static_cast<double>(work.size());
+}
+
 double HeaviestOverMean(const std::vector<double>& work) {
-  const double mean = std::accumulate(work.begin(), work.end(), 0.0) / work.size();
+  const double mean = MeanOf(work);
   return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 1.0;
 }
 
 // Σ over the parts above the mean of (work / mean − 1)²: how far the heavy parts stand out,
 // each part counted, not only the heaviest.
 double ExcessOverMean(const std::vector<double>& work) {
-  const double mean = std::accumulate(work.begin(), work.end(), 0.0) / work.size();
+  const double mean = MeanOf(work);
   if (mean <= 0.0) return 0.0;
   double excess = 0.0;
   for (double w : work) {
@@ -116,9 +120,9 @@ double ExcessOverMean(const std::vector<double>& work) {
 
 // The greedy refinement of BalanceFactorWork over one labelling.
 class FactorBalancer {
+  // What Run() keeps of the best labelling it passed through.
   struct Labelling {
     std::vector<PartId> labels;
-    std::vector<std::vector<VertexIndex>> members;
     std::vector<double> work;
   };
 
@@ -146,24 +150,21 @@ class FactorBalancer {
     const std::vector<PartId> original = labels_;
     FactorBalanceResult result;
     result.before = HeaviestOverMean(work_);
-    Labelling best{labels_, members_, work_};
+    Labelling best{labels_, work_};
     while (rounds_ < options_.max_rounds && !Balanced() && MoveFromHeaviest()) {
-      if (HeaviestOverMean(work_) < HeaviestOverMean(best.work)) best = {labels_, members_, work_};
+      if (HeaviestOverMean(work_) < HeaviestOverMean(best.work)) best = {labels_, work_};
     }
+    // The members and work of the balancer no longer follow labels_ from here on.
     labels_ = std::move(best.labels);
-    members_ = std::move(best.members);
-    work_ = std::move(best.work);
     result.rounds = rounds_;
-    result.after = HeaviestOverMean(work_);
-    result.part_work = work_;
+    result.after = HeaviestOverMean(best.work);
+    result.part_work = std::move(best.work);
     for (VertexIndex v = 0; v < labels_.size(); ++v) result.moved += labels_[v] != original[v];
     return result;
   }
 
  private:
-  [[nodiscard]] double Mean() const {
-    return std::accumulate(work_.begin(), work_.end(), 0.0) / work_.size();
-  }
+  [[nodiscard]] double Mean() const { return MeanOf(work_); }
   [[nodiscard]] PartId Heaviest() const {
     return static_cast<PartId>(std::max_element(work_.begin(), work_.end()) - work_.begin());
   }
