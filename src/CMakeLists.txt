@@ -1,5 +1,5 @@
 bdpgo_add_module(core
-  SOURCES core/assert.cpp core/clock.cpp core/clock_noise.cpp core/split_cpu_timer.cpp core/costs.cpp core/warm_heap.cpp core/elimination.cpp core/event_queue.cpp
+  SOURCES core/assert.cpp core/clock.cpp core/clock_noise.cpp core/split_cpu_timer.cpp core/costs.cpp core/warm_heap.cpp core/elimination.cpp core/turn_order.cpp core/event_queue.cpp
           core/pose.cpp core/pose_graph.cpp
           core/rng.cpp core/status.cpp core/types.cpp
   DEPS Eigen3::Eigen fmt::fmt)

@@ -10,7 +10,7 @@ target_compile_definitions(bdpgo_testing PUBLIC
 bdpgo_configure_target(bdpgo_testing)
 
 bdpgo_add_test(core_test
-  SOURCES core/clock_noise_test.cpp core/clock_test.cpp core/split_cpu_timer_test.cpp core/costs_test.cpp core/elimination_test.cpp core/pose_graph_test.cpp core/pose_test.cpp core/rng_test.cpp core/warm_heap_test.cpp
+  SOURCES core/clock_noise_test.cpp core/clock_test.cpp core/split_cpu_timer_test.cpp core/costs_test.cpp core/elimination_test.cpp core/turn_order_test.cpp core/pose_graph_test.cpp core/pose_test.cpp core/rng_test.cpp core/warm_heap_test.cpp
           core/status_test.cpp
   DEPS bdpgo::core)
 bdpgo_add_test(io_test

@@ -135,7 +135,8 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
           ->add_option("--factor-refine-every",
                        o.factor_refine_interval,
                        "With --factor-tolerance: also even the predicted DGS work between "
-                       "repartitions, every this many keyframes after one (0: only after them)")
+                       "repartitions, at every multiple of this many keyframes (0: only after "
+                       "them)")
           ->capture_default_str(),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);

@@ -25,7 +25,7 @@ EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency) {
   return order;
 }
 
-double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
+std::vector<double> FactorColumnCounts(const Adjacency& adjacency, const EliminationOrder& order) {
   const std::size_t n = adjacency.num_vertices();
   std::vector<int> position(n);
   for (std::size_t k = 0; k < n; ++k) position[order[k]] = static_cast<int>(k);
@@ -38,10 +38,16 @@ double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& or
     }
     lower.EndRow();
   }
-  std::vector<double> count(n, 1.0);  // the diagonal
+  std::vector<double> count(n, 1.0);  // the diagonal, by position in the order
   ForEachFactorEntry(lower, [&](int column, int) { count[column] += 1.0; });
+  std::vector<double> by_vertex(n);
+  for (std::size_t k = 0; k < n; ++k) by_vertex[order[k]] = count[k];
+  return by_vertex;
+}
+
+double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order) {
   double flops = 0.0;
-  for (double c : count) flops += c * c;
+  for (double c : FactorColumnCounts(adjacency, order)) flops += c * c;
   return flops;
 }
 

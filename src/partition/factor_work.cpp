@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <bdpgo/core/elimination.hpp>
+#include <bdpgo/core/turn_order.hpp>
 #include <bdpgo/partition/factor_work.hpp>
 
 namespace bdpgo::partition {
@@ -14,10 +15,14 @@ namespace {
 
 constexpr std::uint32_t kOutside = std::numeric_limits<std::uint32_t>::max();
 
-// A part's predicted work, and how many components its internal graph has.
+// What a part's work is made of: the AMD flops of each piece of its internal graph (a DGS block
+// each, in the order of their first vertices) and its poses' DgsVertexWork.
 struct PartShape {
-  double work = 0.0;
-  std::uint32_t components = 0;
+  std::vector<double> piece_flops;
+  double vertex_work = 0.0;
+  [[nodiscard]] std::uint32_t components() const {
+    return static_cast<std::uint32_t>(piece_flops.size());
+  }
 };
 
 // Builds the graphs that sets of vertices induce, with one scratch index over the whole graph.
@@ -27,15 +32,16 @@ class InducedGraphs {
       : graph_(graph), local_(graph.num_vertices(), kOutside) {}
 
   PartShape Shape(std::span<const VertexIndex> members) {
-    double vertex_work = 0.0;
-    const Adjacency induced = Induce(members, &vertex_work);
-    const double flops = FactorizationFlops(induced, ApproximateMinimumDegreeOrder(induced));
-    return {flops + kFactorWorkPerVertexWork * vertex_work, ConnectedComponents(induced).count};
-  }
-
-  std::uint32_t Components(std::span<const VertexIndex> members) {
-    double vertex_work = 0.0;
-    return ConnectedComponents(Induce(members, &vertex_work)).count;
+    PartShape shape;
+    const Adjacency induced = Induce(members, &shape.vertex_work);
+    // AMD orders the pieces independently, so their flops are the sums over their columns.
+    const std::vector<double> columns =
+        FactorColumnCounts(induced, ApproximateMinimumDegreeOrder(induced));
+    const bdpgo::Components pieces = ConnectedComponents(induced);
+    shape.piece_flops.assign(pieces.count, 0.0);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      shape.piece_flops[pieces.label[k]] += columns[k] * columns[k];
+    return shape;
   }
 
   // The members in the components of their induced graph beyond its `kept` largest (the first
@@ -88,6 +94,116 @@ class InducedGraphs {
   std::vector<std::uint32_t> local_;
 };
 
+// Each part's predicted work under DGS's turn order (core/turn_order.hpp): a piece of a part is
+// a DGS block, and a block whose neighbouring blocks all take their turns before it factors once
+// per stage, at half the flops of the two factorizations the others make. Which blocks those are
+// changes with any move that changes the order, so the work of every part is evaluated anew.
+class TurnAwareWork {
+ public:
+  explicit TurnAwareWork(const Adjacency& graph)
+      : graph_(graph),
+        block_of_(graph.num_vertices(), kOutside),
+        stamp_(graph.num_vertices(), kOutside),
+        is_anchor_(graph.num_vertices(), false) {
+    // DGS's gauge anchors: the first vertex of each connected component (GaugeAnchors; the
+    // partitioner does not see FIX-ed vertices).
+    const bdpgo::Components components = ConnectedComponents(graph);
+    std::vector<bool> anchored(components.count, false);
+    for (VertexIndex v = 0; v < graph.num_vertices(); ++v) {
+      if (anchored[components.label[v]]) continue;
+      anchored[components.label[v]] = true;
+      is_anchor_[v] = true;
+    }
+  }
+
+  // `members` by part (ascending) and `shapes` as InducedGraphs::Shape gives them.
+  std::vector<double> Work(std::span<const PartId> labels,
+                           const std::vector<std::vector<VertexIndex>>& members,
+                           const std::vector<PartShape>& shapes) {
+    LabelBlocks(labels, members);
+    const std::vector<std::vector<VertexIndex>> borrowed = Borrowed();
+    const BlockBorders borders{
+        .block_of = block_of_, .borrowed = borrowed, .has_anchor = has_anchor_};
+    const std::vector<bool> once = FactorsOncePerStage(borders, BlockTurnOrder(borders));
+    std::vector<double> work(members.size());
+    for (std::size_t p = 0; p < members.size(); ++p)
+      work[p] = kFactorWorkPerVertexWork * shapes[p].vertex_work;
+    for (std::uint32_t b = 0; b < once.size(); ++b) {
+      const double flops = shapes[block_part_[b]].piece_flops[block_piece_[b]];
+      work[block_part_[b]] += once[b] ? 0.5 * flops : flops;
+    }
+    for (VertexIndex v : block_vertices_) block_of_[v] = kOutside;
+    return work;
+  }
+
+ private:
+  // The blocks, numbered part by part and, within a part, by their first vertex: the order of
+  // DGS's blocks and of the shapes' pieces.
+  void LabelBlocks(std::span<const PartId> labels,
+                   const std::vector<std::vector<VertexIndex>>& members) {
+    block_vertices_.clear();
+    block_start_.clear();
+    block_part_.clear();
+    block_piece_.clear();
+    has_anchor_.clear();
+    for (PartId p = 0; p < members.size(); ++p) {
+      std::uint32_t piece = 0;
+      for (VertexIndex start : members[p]) {
+        if (block_of_[start] != kOutside) continue;
+        const auto b = static_cast<std::uint32_t>(block_part_.size());
+        block_start_.push_back(block_vertices_.size());
+        block_part_.push_back(p);
+        block_piece_.push_back(piece++);
+        has_anchor_.push_back(false);
+        block_of_[start] = b;
+        block_vertices_.push_back(start);
+        for (std::size_t k = block_start_.back(); k < block_vertices_.size(); ++k) {
+          const VertexIndex v = block_vertices_[k];
+          if (is_anchor_[v]) has_anchor_[b] = true;
+          for (std::uint32_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+            const VertexIndex w = graph_.targets[e];
+            if (labels[w] == p && block_of_[w] == kOutside) {
+              block_of_[w] = b;
+              block_vertices_.push_back(w);
+            }
+          }
+        }
+      }
+    }
+    block_start_.push_back(block_vertices_.size());
+  }
+
+  // Per block, the vertices of other blocks its vertices share an edge with, each once.
+  std::vector<std::vector<VertexIndex>> Borrowed() {
+    std::vector<std::vector<VertexIndex>> borrowed(block_part_.size());
+    for (std::uint32_t b = 0; b < block_part_.size(); ++b) {
+      for (std::size_t k = block_start_[b]; k < block_start_[b + 1]; ++k) {
+        const VertexIndex v = block_vertices_[k];
+        for (std::uint32_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+          const VertexIndex w = graph_.targets[e];
+          if (block_of_[w] == kOutside || block_of_[w] == b || stamp_[w] == b) continue;
+          stamp_[w] = b;
+          borrowed[b].push_back(w);
+        }
+      }
+    }
+    for (const std::vector<VertexIndex>& vertices : borrowed) {
+      for (VertexIndex w : vertices) stamp_[w] = kOutside;
+    }
+    return borrowed;
+  }
+
+  const Adjacency& graph_;
+  std::vector<std::uint32_t> block_of_;  // kOutside between calls
+  std::vector<std::uint32_t> stamp_;     // kOutside between calls
+  std::vector<bool> is_anchor_;
+  std::vector<VertexIndex> block_vertices_;  // block by block
+  std::vector<std::size_t> block_start_;     // where each block's vertices begin, and the end
+  std::vector<PartId> block_part_;
+  std::vector<std::uint32_t> block_piece_;  // the block's index among its part's pieces
+  std::vector<bool> has_anchor_;
+};
+
 std::vector<std::vector<VertexIndex>> MembersOf(std::span<const PartId> labels,
                                                 std::size_t num_parts) {
   std::vector<std::vector<VertexIndex>> members(num_parts);
@@ -135,9 +251,11 @@ class FactorBalancer {
         labels_(*labels),
         options_(options),
         induced_(graph),
-        members_(MembersOf(*labels, num_parts)),
-        work_(num_parts) {
-    for (std::size_t p = 0; p < num_parts; ++p) work_[p] = induced_.Shape(members_[p]).work;
+        turns_(graph),
+        members_(MembersOf(*labels, num_parts)) {
+    for (const std::vector<VertexIndex>& members : members_)
+      shapes_.push_back(induced_.Shape(members));
+    work_ = turns_.Work(labels_, members_, shapes_);
     const double per_part = static_cast<double>(graph.num_vertices()) / num_parts;
     size_cap_ = std::max(static_cast<std::size_t>(std::ceil(per_part)),
                          static_cast<std::size_t>(options.max_size_imbalance * per_part));
@@ -244,11 +362,11 @@ class FactorBalancer {
   // `from` is not the heaviest part itself).
   bool MoveOut(PartId from, PartId heaviest) {
     const bool out_of_heaviest = from == heaviest;
-    const std::uint32_t components = induced_.Components(members_[from]);
+    const std::uint32_t components = shapes_[from].components();
     const double per_vertex = work_[from] / static_cast<double>(members_[from].size());
     for (PartId to : LighterNeighbours(from)) {
       if (to == heaviest) continue;
-      const Pair pair{from, to, components, induced_.Components(members_[to]), out_of_heaviest};
+      const Pair pair{from, to, components, shapes_[to].components(), out_of_heaviest};
       const std::vector<VertexIndex> candidates = Candidates(from, to);
       // Aim at evening the pair, but not at taking the heaviest part below the mean.
       double wanted = 0.5 * (work_[from] - work_[to]);
@@ -294,33 +412,44 @@ class FactorBalancer {
       kept.clear();
       std::ranges::set_difference(members_[from], sorted_moved, std::back_inserter(kept));
     }
-    const PartShape from_after = induced_.Shape(kept);
+    PartShape from_after = induced_.Shape(kept);
     std::vector<VertexIndex> grown;
     std::ranges::merge(members_[to], sorted_moved, std::back_inserter(grown));
-    const PartShape to_after = induced_.Shape(grown);
+    PartShape to_after = induced_.Shape(grown);
     // A detached piece that is a component of its own need not border `to`.
-    if (to_after.components > to_components) return false;
-    std::vector<double> work_after = work_;
-    work_after[from] = from_after.work;
-    work_after[to] = to_after.work;
-    if (!Improves(from, to, work_after, out_of_heaviest)) return false;
+    if (to_after.components() > to_components) return false;
+    // Tried in place, since a move can change every part's work; undone unless it improves.
     for (VertexIndex v : sorted_moved) labels_[v] = to;
-    members_[from] = std::move(kept);
-    members_[to] = std::move(grown);
-    work_ = std::move(work_after);
-    return true;
+    std::swap(members_[from], kept);
+    std::swap(members_[to], grown);
+    std::swap(shapes_[from], from_after);
+    std::swap(shapes_[to], to_after);
+    std::vector<double> work_after = turns_.Work(labels_, members_, shapes_);
+    if (Improves(from, to, work_after, out_of_heaviest)) {
+      work_ = std::move(work_after);
+      return true;
+    }
+    for (VertexIndex v : sorted_moved) labels_[v] = from;
+    std::swap(members_[from], kept);
+    std::swap(members_[to], grown);
+    std::swap(shapes_[from], from_after);
+    std::swap(shapes_[to], to_after);
+    return false;
   }
 
   // Both parts of the move end below what `from` had (so a pass between two lighter parts
-  // leaves the heaviest where it was), and a move out of the heaviest part also lowers the
-  // parts' excess over the mean (flops are not additive, so the total changes). Not the
-  // heaviest part's ratio to the mean: where another part is nearly as heavy, a move out of the
-  // heaviest leaves the maximum where it was, and a rule on the ratio refused it.
+  // leaves the heaviest where it was), no other part ends above the heaviest (a move that
+  // changes the turn order can make a third part factor twice), and a move out of the heaviest
+  // part also lowers the parts' excess over the mean (flops are not additive, so the total
+  // changes). Not the heaviest part's ratio to the mean: where another part is nearly as heavy,
+  // a move out of the heaviest leaves the maximum where it was, and a rule on the ratio refused
+  // it.
   [[nodiscard]] bool Improves(PartId from,
                               PartId to,
                               const std::vector<double>& work_after,
                               bool out_of_heaviest) const {
     if (std::max(work_after[from], work_after[to]) >= work_[from]) return false;
+    if (*std::max_element(work_after.begin(), work_after.end()) > work_[Heaviest()]) return false;
     return !out_of_heaviest || ExcessOverMean(work_after) < ExcessOverMean(work_);
   }
 
@@ -328,7 +457,9 @@ class FactorBalancer {
   std::vector<PartId>& labels_;
   FactorBalanceOptions options_;
   InducedGraphs induced_;
+  TurnAwareWork turns_;
   std::vector<std::vector<VertexIndex>> members_;  // ascending, by part
+  std::vector<PartShape> shapes_;                  // by part
   std::vector<double> work_;                       // predicted, by part
   std::size_t size_cap_ = 0;
   std::size_t rounds_ = 0;
@@ -341,10 +472,10 @@ std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::size_t num_parts) {
   BDPGO_ASSERT(labels.size() == graph.num_vertices(), "one label per vertex");
   InducedGraphs induced(graph);
-  std::vector<double> work;
-  for (const std::vector<VertexIndex>& members : MembersOf(labels, num_parts))
-    work.push_back(induced.Shape(members).work);
-  return work;
+  const std::vector<std::vector<VertexIndex>> members = MembersOf(labels, num_parts);
+  std::vector<PartShape> shapes;
+  for (const std::vector<VertexIndex>& part : members) shapes.push_back(induced.Shape(part));
+  return TurnAwareWork(graph).Work(labels, members, shapes);
 }
 
 Status FactorBalanceOptions::Validate() const {

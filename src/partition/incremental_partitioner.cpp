@@ -120,8 +120,7 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
 
 bool IncrementalPartitioner::RefinementDue() const {
   return options_.factor_balance.tolerance > 0.0 && options_.factor_refine_interval > 0 &&
-         repartitioned_ && since_repartition_ % options_.factor_refine_interval == 0 &&
-         PartsLargeEnough(statistics_.keyframes);
+         repartitioned_ && statistics_.keyframes % options_.factor_refine_interval == 0;
 }
 
 bool IncrementalPartitioner::PartsLargeEnough(std::size_t vertices) const {

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
@@ -9,6 +8,7 @@
 #include <bdpgo/core/clock.hpp>
 #include <bdpgo/core/enum_names.hpp>
 #include <bdpgo/core/split_cpu_timer.hpp>
+#include <bdpgo/core/turn_order.hpp>
 #include <bdpgo/core/warm_heap.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
 #include <bdpgo/solver/dgs.hpp>
@@ -36,51 +36,19 @@ constexpr std::size_t kBytesPerPose = 32;
 // The coarse correction's values (its matrix's rows, its right-hand sides) go out as doubles.
 constexpr std::size_t kBytesPerCoarseValue = 8;
 
-// The blocks in the order they take turns (solvers.md §2.2, orderRobots, here over the blocks):
-// from the block of the first anchor, repeatedly every block with poses bordering the ordered
-// ones, the most bordering first; a block no ordered block reaches starts again from its own
-// anchor, or else the lowest id.
-std::vector<std::uint32_t> TurnOrder(const std::vector<RobotProblem>& problems,
-                                     std::span<const std::uint32_t> owner,
+// The blocks in the order they take turns (core/turn_order.hpp): from the block of the first
+// anchor, repeatedly every block with poses bordering the ordered ones, the most bordering first.
+std::vector<std::uint32_t> TurnOrder(const std::vector<RobotProblem>& blocks,
+                                     std::span<const std::uint32_t> block_of,
                                      const std::vector<bool>& anchors) {
-  const std::size_t n = problems.size();
-  std::vector<bool> has_anchor(n, false);
+  std::vector<bool> has_anchor(blocks.size(), false);
   for (VertexIndex v = 0; v < anchors.size(); ++v) {
-    if (anchors[v]) has_anchor[owner[v]] = true;
+    if (anchors[v]) has_anchor[block_of[v]] = true;
   }
-  std::vector<bool> ordered(n, false);
-  std::vector<std::uint32_t> order;
-  const auto append = [&](std::uint32_t r) {
-    ordered[r] = true;
-    order.push_back(r);
-  };
-  const auto remaining = [&](std::uint32_t r) { return !ordered[r] && !problems[r].own.empty(); };
-  while (true) {
-    std::vector<std::pair<std::size_t, std::uint32_t>> bordering;  // (count, block)
-    for (std::uint32_t r = 0; r < n; ++r) {
-      if (!remaining(r)) continue;
-      std::size_t count = 0;
-      for (VertexIndex v : problems[r].borrowed) count += ordered[owner[v]] ? 1 : 0;
-      if (count > 0) bordering.emplace_back(count, r);
-    }
-    if (!bordering.empty()) {
-      std::sort(bordering.begin(), bordering.end(), [](const auto& a, const auto& b) {
-        return a.first != b.first ? a.first > b.first : a.second < b.second;
-      });
-      for (const auto& [count, r] : bordering) append(r);
-      continue;
-    }
-    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-    std::uint32_t start = kNone;
-    for (std::uint32_t r = 0; r < n && start == kNone; ++r) {
-      if (remaining(r) && has_anchor[r]) start = r;
-    }
-    for (std::uint32_t r = 0; r < n && start == kNone; ++r) {
-      if (remaining(r)) start = r;
-    }
-    if (start == kNone) return order;
-    append(start);
-  }
+  std::vector<std::vector<VertexIndex>> borrowed;
+  borrowed.reserve(blocks.size());
+  for (const RobotProblem& block : blocks) borrowed.push_back(block.borrowed);
+  return BlockTurnOrder({.block_of = block_of, .borrowed = borrowed, .has_anchor = has_anchor});
 }
 
 // One DGS solve: the robots, the copies they share, and the clock of the rounds.
@@ -143,9 +111,11 @@ class DgsRun {
     statistics->critical_path_s = timer_.critical_path_s();
     std::vector<bool> has_poses(num_robots_, false);
     std::vector<double> factor_flops(num_robots_, 0.0);
+    std::vector<int> factorizations(num_robots_, 0);
     for (const auto& block : robots_) {
       has_poses[block.robot()] = true;
       factor_flops[block.robot()] += block.block_factor_flops();
+      factorizations[block.robot()] += block.factorizations();
     }
     for (RobotId r = 0; r < num_robots_; ++r) {
       if (!has_poses[r]) continue;
@@ -154,6 +124,7 @@ class DgsRun {
       statistics->robot_poses.push_back(robot_poses_[r]);
       statistics->robot_edge_ends.push_back(robot_edge_ends_[r]);
       statistics->robot_factor_flops.push_back(factor_flops[r]);
+      statistics->robot_factorizations.push_back(factorizations[r]);
       statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->DgsSweeps());

@@ -180,6 +180,7 @@ Status DgsRobot<D>::Factor(const std::vector<bool>& active) {
         fmt::format("robot {}: the local system could not be factored", problem_.robot));
   }
   factored_mask_ = active;
+  ++factorizations_;
   return Status::Ok();
 }
 

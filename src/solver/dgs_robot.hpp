@@ -53,6 +53,8 @@ class DgsRobot {
   [[nodiscard]] RobotId robot() const { return problem_.robot; }
   // Σ c_j² of the factor with one entry per pose block, in the order the block chose.
   [[nodiscard]] double block_factor_flops() const { return block_factor_flops_; }
+  // The factorizations of its local matrix so far, over all stages.
+  [[nodiscard]] int factorizations() const { return factorizations_; }
   [[nodiscard]] std::uint32_t block() const { return block_; }
   [[nodiscard]] bool HasUnknowns() const { return num_unknowns_ > 0; }
   // Borrowed poses behind the active separators: what one step reads from the other robots.
@@ -175,6 +177,7 @@ class DgsRobot {
   // The block pattern of every stage's local matrix: the internal edges between unknowns.
   std::shared_ptr<const BlockPattern> pattern_;
   double block_factor_flops_ = 0.0;  // of the factor with one entry per pose block
+  int factorizations_ = 0;
 
   // The current stage.
   // H of the internal edges, and the local matrix factored: H plus the active separators' terms.

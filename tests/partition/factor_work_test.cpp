@@ -72,18 +72,55 @@ TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
   const std::vector<PartId> labels = {0, 0, 0, 1, 1};
   const std::vector<double> work = PartFactorWork(graph, labels, 2);
   ASSERT_EQ(work.size(), 2U);
-  // The triangle's factor has columns of 3, 2, 1 entries in any order; the pair's 2, 1.
+  // The triangle's factor has columns of 3, 2, 1 entries in any order; the pair's 2, 1. The
+  // triangle holds the gauge anchor (vertex 0), so it takes the first turn and factors twice per
+  // stage; the pair's only neighbour goes before it, so it factors once, at half the flops.
   const double triangle_work = DgsVertexWork(2) + DgsVertexWork(2) + DgsVertexWork(3);
   EXPECT_DOUBLE_EQ(work[0], 9 + 4 + 1 + kFactorWorkPerVertexWork * triangle_work);
   const double pair_work = DgsVertexWork(2) + DgsVertexWork(1);
-  EXPECT_DOUBLE_EQ(work[1], 4 + 1 + kFactorWorkPerVertexWork * pair_work);
+  EXPECT_DOUBLE_EQ(work[1], 0.5 * (4 + 1) + kFactorWorkPerVertexWork * pair_work);
+}
+
+TEST(FactorWorkTest, EachPieceOfAPartFactorsAsItsPlaceInTheTurnsAllows) {
+  // The path 0-1-2-3-4-5, part 0 holding {0, 1} and {4, 5}, part 1 {2, 3}: the turns go
+  // {0, 1}, {2, 3}, {4, 5}. The piece {4, 5} borders only {2, 3}, before it, and factors once;
+  // {0, 1} (the anchor's) and {2, 3} border later pieces and factor twice.
+  const Adjacency graph = AdjacencyFromEdges(6, {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}});
+  const std::vector<PartId> labels = {0, 0, 1, 1, 0, 0};
+  const std::vector<double> work = PartFactorWork(graph, labels, 2);
+  // A pair's factor: columns of 2 and 1 entries, 5 flops.
+  const double end_pair = DgsVertexWork(1) + DgsVertexWork(2);
+  const double middle_pair = 2 * DgsVertexWork(2);
+  EXPECT_DOUBLE_EQ(work[0], 5 + 0.5 * 5 + kFactorWorkPerVertexWork * 2 * end_pair);
+  EXPECT_DOUBLE_EQ(work[1], 5 + kFactorWorkPerVertexWork * middle_pair);
+}
+
+TEST(FactorWorkTest, ThePartThatFactorsOnceTakesMorePoses) {
+  // Two lattices of 512 poses joined at one corner pair, one part each: the same flops and
+  // vertex work, but the second part's only neighbour takes its turn before it, so it factors
+  // once per stage and is predicted the lighter. The refinement moves poses to it.
+  EdgeList edges;
+  LatticeThenPath(8, 1, &edges);  // the lattice 0 .. 511 and the edge 511-512
+  EdgeList second;
+  LatticeThenPath(8, 0, &second);
+  for (auto [a, b] : second) edges.emplace_back(512 + a, 512 + b);
+  const Adjacency graph = AdjacencyFromEdges(1024, edges);
+  std::vector<PartId> labels = ConsecutiveParts({512, 512});
+  const std::vector<double> work = PartFactorWork(graph, labels, 2);
+  ASSERT_GT(work[0], 1.2 * work[1]);
+
+  const FactorBalanceResult result = BalanceFactorWork(graph, &labels, 2, {.tolerance = 0.03});
+  EXPECT_GT(std::count(labels.begin(), labels.end(), PartId{1}), 512);
+  EXPECT_LT(result.after, result.before);
+  EXPECT_EQ(result.part_work, PartFactorWork(graph, labels, 2));
 }
 
 TEST(FactorWorkTest, UnlabelledVerticesCountInNoPart) {
   const Adjacency graph = AdjacencyFromEdges(3, {{0, 1}, {1, 2}});
   const std::vector<PartId> labels = {0, kNoPart, 0};
   const std::vector<double> work = PartFactorWork(graph, labels, 1);
-  EXPECT_DOUBLE_EQ(work[0], 2 + 2 * kFactorWorkPerVertexWork * DgsVertexWork(1));
+  // Two one-pose pieces, which border no other piece and so factor once per stage.
+  EXPECT_DOUBLE_EQ(work[0], 0.5 * (1 + 1) + 2 * kFactorWorkPerVertexWork * DgsVertexWork(1));
 }
 
 TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
@@ -166,9 +203,10 @@ TEST(FactorWorkTest, APieceTheBatchWouldCutOffGoesWithIt) {
 }
 
 TEST(FactorWorkTest, APartNearlyAsHeavyAsTheHeaviestDoesNotStopTheRefinement) {
-  // Two lattices joined by a path: the second lattice, with one pose more, is the heaviest part,
-  // the first nearly as heavy. A move out of the second into the path leaves the maximum at the
-  // first and the mean lower; it is taken, and then the first gives poses to the path too.
+  // Two lattices joined by a path, and a tail after the second: the second lattice, with one
+  // pose more, is the heaviest part, the first nearly as heavy (both border a part after them in
+  // the turns, so both factor twice). A move out of the second leaves the maximum at the first
+  // and the mean lower; it is taken, and then the first gives poses to the path too.
   EdgeList edges;
   LatticeThenPath(8, 400, &edges);  // the lattice 0 .. 511, the path 512 .. 911
   const VertexIndex second = 912;
@@ -176,20 +214,23 @@ TEST(FactorWorkTest, APartNearlyAsHeavyAsTheHeaviestDoesNotStopTheRefinement) {
   LatticeThenPath(8, 1, &lattice);  // 513 poses: a lattice and one pose more
   for (auto [a, b] : lattice) edges.emplace_back(second + a, second + b);
   edges.emplace_back(911, second);
-  const std::size_t n = second + 513;
+  const VertexIndex tail = second + 513;
+  const std::size_t n = tail + 400;
+  edges.emplace_back(tail - 1, tail);
+  for (VertexIndex v = tail; v + 1 < n; ++v) edges.emplace_back(v, v + 1);
   const Adjacency graph = AdjacencyFromEdges(n, edges);
-  std::vector<PartId> labels = ConsecutiveParts({512, 400, 513});
-  const std::vector<double> work = PartFactorWork(graph, labels, 3);
+  std::vector<PartId> labels = ConsecutiveParts({512, 400, 513, 400});
+  const std::vector<double> work = PartFactorWork(graph, labels, 4);
   ASSERT_GT(work[2], work[0]);
   ASSERT_LT(work[2], 1.01 * work[0]);
 
-  const FactorBalanceResult result = BalanceFactorWork(graph, &labels, 3, {.tolerance = 0.03});
-  // Both lattices gave poses to the path's part, until it reached the size cap.
+  const FactorBalanceResult result = BalanceFactorWork(graph, &labels, 4, {.tolerance = 0.03});
+  // Both lattices gave poses to their lighter neighbours.
   const auto size = [&](PartId p) { return std::count(labels.begin(), labels.end(), p); };
   EXPECT_LT(size(0), 512);
   EXPECT_LT(size(2), 513);
   EXPECT_LT(result.after, result.before);
-  EXPECT_EQ(ComponentsByPart(n, edges, labels, 3), (std::vector<std::uint32_t>{1, 1, 1}));
+  EXPECT_EQ(ComponentsByPart(n, edges, labels, 4), (std::vector<std::uint32_t>{1, 1, 1, 1}));
 }
 
 TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {

@@ -195,10 +195,10 @@ TEST(IncrementalPartitionerTest, FactorRefinementsKeepTheBalanceBetweenRepartiti
   const IncrementalPartitioner after_repartitions_only = StreamThrough(stream, options);
   options.factor_refine_interval = 5;
   const IncrementalPartitioner refined = StreamThrough(stream, options);
-  // Once the four parts average 200 poses: at 5, 10, …, 45 keyframes after the repartitions at
-  // 800, 850 and 900 keyframes, and 5, …, 30 after the last, at 950.
+  // At every fifth keyframe from the first repartition's (50) on, 55, 60, …, 980, but for the
+  // 18 where a repartition (100, 150, …, 950) balanced the parts already.
   EXPECT_EQ(refined.statistics().repartitions, 19u);
-  EXPECT_EQ(refined.statistics().factor_refinements, 3u * 9u + 6u);
+  EXPECT_EQ(refined.statistics().factor_refinements, (980u - 55u) / 5u + 1u - 18u);
   EXPECT_GT(refined.statistics().refinement_migrations, 0u);
   EXPECT_EQ(after_repartitions_only.statistics().factor_refinements, 0u);
   EXPECT_EQ(after_repartitions_only.statistics().refinement_migrations, 0u);

@@ -5,6 +5,7 @@
 
 #include <bdpgo/core/elimination.hpp>
 #include <bdpgo/core/rng.hpp>
+#include <bdpgo/core/turn_order.hpp>
 #include <bdpgo/io/generators.hpp>
 #include <bdpgo/partition/connectivity_fixer.hpp>
 #include <bdpgo/solver/dgs.hpp>
@@ -390,6 +391,29 @@ TEST(DgsTest, ReportsEachRobotsPosesAndEdgeEnds) {
   };
   EXPECT_EQ(s.robot_factor_flops, (std::vector<double>{chain_flops(3), chain_flops(2)}));
   EXPECT_GT(chain_flops(3), chain_flops(2));
+}
+
+TEST(DgsTest, ABlockWhoseNeighboursGoFirstFactorsOncePerStage) {
+  // The chain 0–…–5, robot 0 owning {0, 1} and {4, 5}, robot 1 {2, 3}: the blocks take turns in
+  // that order, and only {4, 5} borders no block after it. With flagged initialization its first
+  // sweep already sees every separator, so it factors once in each of the two stages; the
+  // others factor twice, first without the separators to later blocks, then with them.
+  const PoseGraph<3> graph = Chain(6);
+  const std::vector<RobotId> owner = {0, 0, 1, 1, 0, 0};
+  const std::vector<std::uint32_t> block_of = {0, 0, 1, 1, 2, 2};
+  const std::vector<std::vector<VertexIndex>> borrowed = {{2}, {1, 4}, {3}};
+  const std::vector<bool> has_anchor = {true, false, false};
+  const BlockBorders borders{.block_of = block_of, .borrowed = borrowed, .has_anchor = has_anchor};
+  const std::vector<std::uint32_t> order = BlockTurnOrder(borders);
+  ASSERT_EQ(order, (std::vector<std::uint32_t>{0, 1, 2}));
+  ASSERT_EQ(FactorsOncePerStage(borders, order), (std::vector<bool>{false, false, true}));
+
+  const DgsResult<3> flagged = testing::ValueOrDie(SolveDgs(graph, owner, 2, Tight()));
+  EXPECT_EQ(flagged.summary.distributed.robot_factorizations, (std::vector<int>{4 + 2, 4}));
+  DgsOptions unflagged = Tight();
+  unflagged.flagged_initialization = false;
+  const DgsResult<3> every = testing::ValueOrDie(SolveDgs(graph, owner, 2, unflagged));
+  EXPECT_EQ(every.summary.distributed.robot_factorizations, (std::vector<int>{2 + 2, 2}));
 }
 
 TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {

@@ -17,8 +17,11 @@ using EliminationOrder = std::vector<VertexIndex>;
 // allocate, a valid if slower order).
 EliminationOrder ApproximateMinimumDegreeOrder(const Adjacency& adjacency);
 
-// Σ_j c_j², with c_j the non-zeros of column j of the Cholesky factor of the vertex graph's
-// pattern eliminated in `order`: proportional to the flops of a block factorization.
+// Per vertex, the non-zeros c of its column in the Cholesky factor of the vertex graph's pattern
+// eliminated in `order` (the diagonal included).
+std::vector<double> FactorColumnCounts(const Adjacency& adjacency, const EliminationOrder& order);
+
+// Σ_j c_j² over FactorColumnCounts: proportional to the flops of a block factorization.
 double FactorizationFlops(const Adjacency& adjacency, const EliminationOrder& order);
 
 // The strict lower triangle of a symmetric matrix's pattern, by rows, in the elimination order:

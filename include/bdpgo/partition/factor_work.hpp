@@ -5,12 +5,14 @@
 // have updated, once for all) and back-substitutes with that factor every sweep, so its time
 // follows its factor's fill, which balancing pose counts or edge ends does not control: on
 // Cubicle's full graph ten parts within 6 % in poses and edge ends had AMD factors of 99k to
-// 273k block flops, and robot times of 13 to 32 ms. The prediction is the flops of the AMD
-// factor of the part's internal graph plus kFactorWorkPerVertexWork for each unit of
-// DgsVertexWork (the linearization and the sweeps' per-pose and per-edge terms). The constant was
-// fitted on the robots' measured times under Cubicle's protocol: with each robot's factorization
-// count known, time ∝ flops × (factorizations / 2) + 9.8 × VertexWork to 1.6 % rms within a solve
-// (docs/partition.md); the prediction counts every part as factoring twice per stage.
+// 273k block flops, and robot times of 13 to 32 ms. The prediction is, for each piece of the part
+// (a DGS block), the flops of the AMD factor of its internal graph, halved where every block the
+// piece borders takes its turn before it (it then factors once per stage: core/turn_order.hpp),
+// plus kFactorWorkPerVertexWork for each unit of DgsVertexWork (the linearization and the
+// sweeps' per-pose and per-edge terms). Which pieces factor once depends on the labels of every
+// part, so the prediction is of a whole labelling. Against the robots' measured times under the
+// protocol it leaves 2–3 % rms within a solve, against 7 % when every piece is counted as
+// factoring twice (docs/partition.md).
 #pragma once
 
 #include <span>
@@ -30,7 +32,8 @@ constexpr double DgsVertexWork(std::size_t degree) {
   return 3.0 + 2.0 * static_cast<double>(degree);
 }
 
-// Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part.
+// Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part. The gauge
+// anchors are taken as DGS's default ones, the first vertex of each connected component.
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
                                    std::size_t num_parts);

@@ -55,10 +55,11 @@ struct IncrementalOptions {
   // pose counts within what that needs, at most max_size_imbalance) instead of the count;
   // repartition.work_tolerance is not used there.
   FactorBalanceOptions factor_balance;
-  // With the factor balance, once parts average 200 poses: also refine the labels FENNEL has
-  // grown (BalanceFactorWork, no repartition) every this many keyframes after a repartition,
-  // since its placements drift the parts' predicted work from the balance left there
-  // (docs/partition.md). 0: after repartitions only.
+  // With the factor balance: also refine the labels FENNEL has grown (BalanceFactorWork, no
+  // repartition) at every keyframe count that is a multiple of this, once a repartition has
+  // run, since its placements drift the parts' predicted work from the balance left there, and
+  // which parts factor once depends on the labels of the moment (docs/partition.md). A divisor
+  // of the solve interval refines just before every solve. 0: after repartitions only.
   std::size_t factor_refine_interval = 5;
 
   // The paper's rule: a repartition every dn = 100 keyframes only, FENNEL's load limit

@@ -45,6 +45,10 @@ struct DistributedStatistics {
   // DGS, per robot: the flops Σ c_j² of its factors over its blocks (pose blocks as the units, in
   // the fill-reducing orders it chose), which its factorizations' times follow; empty for ASAPP.
   std::vector<double> robot_factor_flops;
+  // DGS, per robot: the factorizations of its blocks' local matrices over all stages (with
+  // flagged initialization two per block and stage, or one where every neighbouring block takes
+  // its turn before it: core/turn_order.hpp); empty for ASAPP.
+  std::vector<int> robot_factorizations;
   // Per robot (as robot_time_s), the time of each of its steps: DGS rounds (each stage's set-up,
   // the sweeps, the exchange and the retraction), ASAPP gradient steps.
   StepTimes step_time_s;
