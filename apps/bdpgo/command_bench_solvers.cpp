@@ -380,6 +380,7 @@ int RunBenchSolver(BenchSolverOptions options) {
         Status::InvalidArgument(fmt::format("--seeds = {} must be at least 1", options.seeds)));
   }
   options.distributed.solver = options.solver;
+  MatchDgsFactorizations(options.distributed.dgs, &options.partitioner);
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
   if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);

@@ -156,6 +156,7 @@ int RunDistributedSolve(SolveOptions options) {
       options.asapp_weights == "unit" ? ChordalWeighting::kUnit : ChordalWeighting::kSeSync;
   options.distributed.asapp.latency_s = 1e-3 * options.latency_ms;
   UseSolverDefaults(options.solver, &options.partitioner);
+  MatchDgsFactorizations(options.distributed.dgs, &options.partitioner);
   if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
     return ReportError(s);
   if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);

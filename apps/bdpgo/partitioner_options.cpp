@@ -42,13 +42,20 @@ void UseSolverDefaults(const std::string& solver, PartitionerOptions* options) {
   options->work_model = WorkModelFor(solver);
 }
 
+void MatchDgsFactorizations(const solver::DgsOptions& dgs, PartitionerOptions* options) {
+  options->incremental.factor_balance.flagged_pose_stage =
+      dgs.flagged_initialization && !dgs.translation_stage;
+}
+
 std::string DescribeBalance(const partition::IncrementalOptions& options) {
   if (options.factor_balance.tolerance > 0.0) {
     return fmt::format(
         ", parts balanced by their predicted DGS work (--factor-tolerance {:g}, "
-        "--factor-refine-every {})",
+        "--factor-refine-every {}{})",
         options.factor_balance.tolerance,
-        options.factor_refine_interval);
+        options.factor_refine_interval,
+        options.factor_balance.flagged_pose_stage ? ""
+                                                  : "; every block factoring its pose stage once");
   }
   if (options.repartition.part_size != partition::PartSize::kWork) return "";
   return options.repartition.work_model == partition::WorkModel::kDgs

@@ -10,6 +10,7 @@
 #include <bdpgo/io/g2o.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
 #include <bdpgo/sim/scenario.hpp>
+#include <bdpgo/solver/dgs.hpp>
 
 namespace bdpgo::cli {
 
@@ -50,6 +51,11 @@ PartBalance DefaultBalance(const std::string& solver);
 
 // Sets `solver`'s default balance and work model on `options`, before FinishPartitionerOptions.
 void UseSolverDefaults(const std::string& solver, PartitionerOptions* options);
+
+// The factor balance predicts how DGS factors (FactorBalanceOptions::flagged_pose_stage): with
+// its translation stage or without flagged initialization every block factors its pose stage
+// once.
+void MatchDgsFactorizations(const solver::DgsOptions& dgs, PartitionerOptions* options);
 
 // ", parts sized by their DGS work" (or ASAPP work) for work-sized parts, ", parts balanced by
 // their predicted DGS work (--factor-tolerance T)" for factor-balanced ones, else nothing: for a

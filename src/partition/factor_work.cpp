@@ -100,8 +100,9 @@ class InducedGraphs {
 // changes with any move that changes the order, so the work of every part is evaluated anew.
 class TurnAwareWork {
  public:
-  explicit TurnAwareWork(const Adjacency& graph)
+  TurnAwareWork(const Adjacency& graph, bool flagged_pose_stage)
       : graph_(graph),
+        flagged_pose_stage_(flagged_pose_stage),
         block_of_(graph.num_vertices(), kOutside),
         stamp_(graph.num_vertices(), kOutside),
         is_anchor_(graph.num_vertices(), false) {
@@ -124,7 +125,9 @@ class TurnAwareWork {
     const std::vector<std::vector<VertexIndex>> borrowed = Borrowed();
     const BlockBorders borders{
         .block_of = block_of_, .borrowed = borrowed, .has_anchor = has_anchor_};
-    const std::vector<bool> once = FactorsOncePerStage(borders, BlockTurnOrder(borders));
+    const std::vector<bool> once = flagged_pose_stage_
+                                       ? FactorsOncePerStage(borders, BlockTurnOrder(borders))
+                                       : std::vector<bool>(borrowed.size(), true);
     std::vector<double> work(members.size());
     for (std::size_t p = 0; p < members.size(); ++p)
       work[p] = kFactorWorkPerVertexWork * shapes[p].vertex_work;
@@ -194,6 +197,7 @@ class TurnAwareWork {
   }
 
   const Adjacency& graph_;
+  bool flagged_pose_stage_;
   std::vector<std::uint32_t> block_of_;  // kOutside between calls
   std::vector<std::uint32_t> stamp_;     // kOutside between calls
   std::vector<bool> is_anchor_;
@@ -251,7 +255,7 @@ class FactorBalancer {
         labels_(*labels),
         options_(options),
         induced_(graph),
-        turns_(graph),
+        turns_(graph, options.flagged_pose_stage),
         members_(MembersOf(*labels, num_parts)) {
     for (const std::vector<VertexIndex>& members : members_)
       shapes_.push_back(induced_.Shape(members));
@@ -469,13 +473,14 @@ class FactorBalancer {
 
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
-                                   std::size_t num_parts) {
+                                   std::size_t num_parts,
+                                   bool flagged_pose_stage) {
   BDPGO_ASSERT(labels.size() == graph.num_vertices(), "one label per vertex");
   InducedGraphs induced(graph);
   const std::vector<std::vector<VertexIndex>> members = MembersOf(labels, num_parts);
   std::vector<PartShape> shapes;
   for (const std::vector<VertexIndex>& part : members) shapes.push_back(induced.Shape(part));
-  return TurnAwareWork(graph).Work(labels, members, shapes);
+  return TurnAwareWork(graph, flagged_pose_stage).Work(labels, members, shapes);
 }
 
 Status FactorBalanceOptions::Validate() const {
@@ -498,7 +503,9 @@ FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
   BDPGO_ASSERT(options.Validate().ok(), "validate FactorBalanceOptions first");
   BDPGO_ASSERT(labels->size() == graph.num_vertices() && num_parts >= 1, "one label per vertex");
   if (num_parts == 1 || labels->empty()) {
-    return {.before = 1.0, .after = 1.0, .part_work = PartFactorWork(graph, *labels, num_parts)};
+    return {.before = 1.0,
+            .after = 1.0,
+            .part_work = PartFactorWork(graph, *labels, num_parts, options.flagged_pose_stage)};
   }
   return FactorBalancer(graph, labels, num_parts, options).Run();
 }

@@ -93,6 +93,11 @@ TEST(FactorWorkTest, EachPieceOfAPartFactorsAsItsPlaceInTheTurnsAllows) {
   const double middle_pair = 2 * DgsVertexWork(2);
   EXPECT_DOUBLE_EQ(work[0], 5 + 0.5 * 5 + kFactorWorkPerVertexWork * 2 * end_pair);
   EXPECT_DOUBLE_EQ(work[1], 5 + kFactorWorkPerVertexWork * middle_pair);
+  // Where DGS factors every block's pose stage once (its translation stage), every piece counts
+  // at half its flops.
+  const std::vector<double> unflagged = PartFactorWork(graph, labels, 2, false);
+  EXPECT_DOUBLE_EQ(unflagged[0], 0.5 * (5 + 5) + kFactorWorkPerVertexWork * 2 * end_pair);
+  EXPECT_DOUBLE_EQ(unflagged[1], 0.5 * 5 + kFactorWorkPerVertexWork * middle_pair);
 }
 
 TEST(FactorWorkTest, ThePartThatFactorsOnceTakesMorePoses) {

@@ -33,10 +33,12 @@ constexpr double DgsVertexWork(std::size_t degree) {
 }
 
 // Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part. The gauge
-// anchors are taken as DGS's default ones, the first vertex of each connected component.
+// anchors are taken as DGS's default ones, the first vertex of each connected component. With
+// `flagged_pose_stage` false every piece counts as factoring once (see FactorBalanceOptions).
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
-                                   std::size_t num_parts);
+                                   std::size_t num_parts,
+                                   bool flagged_pose_stage = true);
 
 struct FactorBalanceOptions {
   // Move vertices until the heaviest part's predicted work is within (1 + tolerance) × the mean.
@@ -47,6 +49,11 @@ struct FactorBalanceOptions {
   // Cubicle's repartitions (docs/partition.md).
   double max_size_imbalance = 1.3;
   std::size_t max_rounds = 256;  // trials of a batch move, ≥ 1
+  // DGS starts its pose stage, where nearly all its factorization flops are, flagged: a block
+  // factors it twice unless every block it borders goes before it in the turns. False where
+  // every block factors it once (DGS's translation stage, or every separator from the first
+  // sweep), and every piece counts at half its flops.
+  bool flagged_pose_stage = true;
   [[nodiscard]] Status Validate() const;
 };
 
