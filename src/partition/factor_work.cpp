@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <bdpgo/core/assert.hpp>
 #include <bdpgo/core/elimination.hpp>
 #include <bdpgo/core/turn_order.hpp>
 #include <bdpgo/partition/factor_work.hpp>
@@ -132,7 +133,9 @@ class TurnAwareWork {
     for (std::size_t p = 0; p < members.size(); ++p)
       work[p] = kFactorWorkPerVertexWork * shapes[p].vertex_work;
     for (std::uint32_t b = 0; b < once.size(); ++b) {
-      const double flops = shapes[block_part_[b]].piece_flops[block_piece_[b]];
+      const std::vector<double>& pieces = shapes[block_part_[b]].piece_flops;
+      BDPGO_ASSERT(block_piece_[b] < pieces.size(), "the shapes are of the same labels");
+      const double flops = pieces[block_piece_[b]];
       work[block_part_[b]] += once[b] ? 0.5 * flops : flops;
     }
     for (VertexIndex v : block_vertices_) block_of_[v] = kOutside;
