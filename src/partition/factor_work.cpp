@@ -122,16 +122,21 @@ class TurnAwareWork {
   std::vector<double> Work(std::span<const PartId> labels,
                            const std::vector<std::vector<VertexIndex>>& members,
                            const std::vector<PartShape>& shapes) {
+    std::vector<double> work(members.size());
+    for (std::size_t p = 0; p < members.size(); ++p)
+      work[p] = kFactorWorkPerVertexWork * shapes[p].vertex_work;
+    if (!flagged_pose_stage_) {
+      // Every piece factors once: no turn order to find.
+      for (std::size_t p = 0; p < members.size(); ++p) {
+        for (double flops : shapes[p].piece_flops) work[p] += 0.5 * flops;
+      }
+      return work;
+    }
     LabelBlocks(labels, members);
     const std::vector<std::vector<VertexIndex>> borrowed = Borrowed();
     const BlockBorders borders{
         .block_of = block_of_, .borrowed = borrowed, .has_anchor = has_anchor_};
-    const std::vector<bool> once = flagged_pose_stage_
-                                       ? FactorsOncePerStage(borders, BlockTurnOrder(borders))
-                                       : std::vector<bool>(borrowed.size(), true);
-    std::vector<double> work(members.size());
-    for (std::size_t p = 0; p < members.size(); ++p)
-      work[p] = kFactorWorkPerVertexWork * shapes[p].vertex_work;
+    const std::vector<bool> once = FactorsOncePerStage(borders, BlockTurnOrder(borders));
     for (std::uint32_t b = 0; b < once.size(); ++b) {
       const std::vector<double>& pieces = shapes[block_part_[b]].piece_flops;
       BDPGO_ASSERT(block_piece_[b] < pieces.size(), "the shapes are of the same labels");

@@ -22,11 +22,11 @@ constexpr EnumNames<PartitionMethod, 4> kMethodNames = {{
 // A pose's weight in a density-weighted repartition when its part's predicted work per pose is
 // the graph's mean; integers for METIS and Scotch, fine enough that densities 2 % apart differ.
 constexpr double kDensityWeightScale = 64.0;
-// The density-weighted repartition and the refinements between repartitions wait until parts
-// average this many poses: in smaller parts a part's work density says more about its shape (its
-// pieces, its boundary) than about the fill of its region, and on Intel (parts under 125 poses)
-// those repartitions left more pieces per part and a slower DGS, and the refinements lowered
-// utilization by 0.5 points (docs/partition.md).
+// The density-weighted repartition waits until parts average this many poses: in smaller parts a
+// part's work density says more about its shape (its pieces, its boundary) than about the fill
+// of its region, and on Intel (parts under 125 poses) those repartitions left more pieces per
+// part and a slower DGS (docs/partition.md). The refinements between repartitions run at every
+// size.
 constexpr std::size_t kDensityRepartitionMinPartSize = 200;
 
 RepartitionOptions RepartitionOptionsFor(const IncrementalOptions& options) {
