@@ -132,11 +132,14 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       command->add_option("--factor-tolerance",
                           o.factor_balance.tolerance,
                           fmt::format("After each repartition, move poses until every part's "
-                                      "predicted DGS work (its AMD factor's flops + {:g} per work "
-                                      "unit) is within this fraction of the mean (0: off) [0; {:g} "
-                                      "when DGS solves, unless --balance, --work-tolerance or "
+                                      "predicted DGS work (its AMD factor's flops, plus {:g} per "
+                                      "work unit in 3D or {:g} in 2D and {:g} per block) is "
+                                      "within this fraction of the mean (0: off) [0; {:g} when "
+                                      "DGS solves, unless --balance, --work-tolerance or "
                                       "--paper-rule balances otherwise]",
-                                      partition::kFactorWorkPerVertexWork,
+                                      partition::DgsWorkWeightsAt(3).per_vertex_work,
+                                      partition::DgsWorkWeightsAt(2).per_vertex_work,
+                                      partition::DgsWorkWeightsAt(3).per_block,
                                       kDgsFactorTolerance)),
       command
           ->add_option("--factor-refine-every",

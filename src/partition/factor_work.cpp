@@ -101,9 +101,10 @@ class InducedGraphs {
 // changes with any move that changes the order, so the work of every part is evaluated anew.
 class TurnAwareWork {
  public:
-  TurnAwareWork(const Adjacency& graph, bool flagged_pose_stage)
+  TurnAwareWork(const Adjacency& graph, bool flagged_pose_stage, int dimension)
       : graph_(graph),
         flagged_pose_stage_(flagged_pose_stage),
+        weights_(DgsWorkWeightsAt(dimension)),
         block_of_(graph.num_vertices(), kOutside),
         stamp_(graph.num_vertices(), kOutside),
         is_anchor_(graph.num_vertices(), false) {
@@ -123,8 +124,10 @@ class TurnAwareWork {
                            const std::vector<std::vector<VertexIndex>>& members,
                            const std::vector<PartShape>& shapes) {
     std::vector<double> work(members.size());
-    for (std::size_t p = 0; p < members.size(); ++p)
-      work[p] = kFactorWorkPerVertexWork * shapes[p].vertex_work;
+    for (std::size_t p = 0; p < members.size(); ++p) {
+      work[p] = weights_.per_vertex_work * shapes[p].vertex_work +
+                weights_.per_block * shapes[p].components();
+    }
     if (!flagged_pose_stage_) {
       // Every piece factors once: no turn order to find.
       for (std::size_t p = 0; p < members.size(); ++p) {
@@ -206,6 +209,7 @@ class TurnAwareWork {
 
   const Adjacency& graph_;
   bool flagged_pose_stage_;
+  DgsWorkWeights weights_;
   std::vector<std::uint32_t> block_of_;  // kOutside between calls
   std::vector<std::uint32_t> stamp_;     // kOutside between calls
   std::vector<bool> is_anchor_;
@@ -263,7 +267,7 @@ class FactorBalancer {
         labels_(*labels),
         options_(options),
         induced_(graph),
-        turns_(graph, options.flagged_pose_stage),
+        turns_(graph, options.flagged_pose_stage, options.dimension),
         members_(MembersOf(*labels, num_parts)) {
     for (const std::vector<VertexIndex>& members : members_)
       shapes_.push_back(induced_.Shape(members));
@@ -482,13 +486,15 @@ class FactorBalancer {
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
                                    std::size_t num_parts,
-                                   bool flagged_pose_stage) {
+                                   bool flagged_pose_stage,
+                                   int dimension) {
   BDPGO_ASSERT(labels.size() == graph.num_vertices(), "one label per vertex");
+  BDPGO_ASSERT(dimension == 2 || dimension == 3, "a pose graph is 2D or 3D");
   InducedGraphs induced(graph);
   const std::vector<std::vector<VertexIndex>> members = MembersOf(labels, num_parts);
   std::vector<PartShape> shapes;
   for (const std::vector<VertexIndex>& part : members) shapes.push_back(induced.Shape(part));
-  return TurnAwareWork(graph, flagged_pose_stage).Work(labels, members, shapes);
+  return TurnAwareWork(graph, flagged_pose_stage, dimension).Work(labels, members, shapes);
 }
 
 Status FactorBalanceOptions::Validate() const {
@@ -501,6 +507,10 @@ Status FactorBalanceOptions::Validate() const {
         "factor balance max_size_imbalance = {:g} must be in [1, 2]", max_size_imbalance));
   }
   if (max_rounds < 1) return Status::InvalidArgument("factor balance max_rounds must be >= 1");
+  if (dimension != 2 && dimension != 3) {
+    return Status::InvalidArgument(
+        fmt::format("factor balance dimension = {} must be 2 or 3", dimension));
+  }
   return Status::Ok();
 }
 
@@ -513,7 +523,8 @@ FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
   if (num_parts == 1 || labels->empty()) {
     return {.before = 1.0,
             .after = 1.0,
-            .part_work = PartFactorWork(graph, *labels, num_parts, options.flagged_pose_stage)};
+            .part_work = PartFactorWork(
+                graph, *labels, num_parts, options.flagged_pose_stage, options.dimension)};
   }
   return FactorBalancer(graph, labels, num_parts, options).Run();
 }

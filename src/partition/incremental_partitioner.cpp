@@ -64,6 +64,13 @@ Status IncrementalOptions::Validate() const {
   }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
   BDPGO_RETURN_IF_ERROR(factor_balance.Validate());
+  if (factor_balance.dimension != repartition.dimension) {
+    return Status::InvalidArgument(fmt::format(
+        "factor_balance.dimension = {} differs from repartition.dimension = {}: set both to the "
+        "pose graph's dimension",
+        factor_balance.dimension,
+        repartition.dimension));
+  }
   if (factor_balance.tolerance > 0.0 && repartition.part_size == PartSize::kWork) {
     return Status::InvalidArgument(
         "the factor balance and part_size work both say what a part's size is; choose one");

@@ -13,6 +13,9 @@ namespace {
 
 using EdgeList = std::vector<std::pair<VertexIndex, VertexIndex>>;
 
+// The prediction's weights in 3D, PartFactorWork's default.
+constexpr DgsWorkWeights kWeights = DgsWorkWeightsAt(3);
+
 // A side³ lattice (vertices 0 .. side³ − 1, 6-connected) followed by a path of `path` vertices
 // hanging off its last vertex: two parts of one size, the lattice's factor far denser.
 Adjacency LatticeThenPath(VertexIndex side, VertexIndex path, EdgeList* edges) {
@@ -66,7 +69,7 @@ std::vector<std::uint32_t> ComponentsByPart(std::size_t n,
   return counts;
 }
 
-TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
+TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWorkAndItsBlock) {
   // A triangle 0-1-2 (part 0) joined by one edge to the pair 3-4 (part 1).
   const Adjacency graph = AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
   const std::vector<PartId> labels = {0, 0, 0, 1, 1};
@@ -76,9 +79,31 @@ TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWork) {
   // triangle holds the gauge anchor (vertex 0), so it takes the first turn and factors twice per
   // stage; the pair's only neighbour goes before it, so it factors once, at half the flops.
   const double triangle_work = DgsVertexWork(2) + DgsVertexWork(2) + DgsVertexWork(3);
-  EXPECT_DOUBLE_EQ(work[0], 9 + 4 + 1 + kFactorWorkPerVertexWork * triangle_work);
+  EXPECT_DOUBLE_EQ(work[0],
+                   9 + 4 + 1 + kWeights.per_vertex_work * triangle_work + kWeights.per_block);
   const double pair_work = DgsVertexWork(2) + DgsVertexWork(1);
-  EXPECT_DOUBLE_EQ(work[1], 0.5 * (4 + 1) + kFactorWorkPerVertexWork * pair_work);
+  EXPECT_DOUBLE_EQ(work[1],
+                   0.5 * (4 + 1) + kWeights.per_vertex_work * pair_work + kWeights.per_block);
+}
+
+TEST(FactorWorkTest, A2dGraphWeighsItsFlopsAgainstItsVertexWorkWithItsOwnWeights) {
+  const Adjacency graph = AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
+  const std::vector<PartId> labels = {0, 0, 0, 1, 1};
+  constexpr DgsWorkWeights kPlanar = DgsWorkWeightsAt(2);
+  // In 2D a block flop weighs more next to a pose's and an edge's terms.
+  ASSERT_LT(kPlanar.per_vertex_work, kWeights.per_vertex_work);
+  const std::vector<double> work = PartFactorWork(graph, labels, 2, true, 2);
+  const double triangle_work = DgsVertexWork(2) + DgsVertexWork(2) + DgsVertexWork(3);
+  EXPECT_DOUBLE_EQ(work[0],
+                   9 + 4 + 1 + kPlanar.per_vertex_work * triangle_work + kPlanar.per_block);
+  const double pair_work = DgsVertexWork(2) + DgsVertexWork(1);
+  EXPECT_DOUBLE_EQ(work[1],
+                   0.5 * (4 + 1) + kPlanar.per_vertex_work * pair_work + kPlanar.per_block);
+  // The refinement predicts with the same weights.
+  std::vector<PartId> refined = labels;
+  const FactorBalanceResult result =
+      BalanceFactorWork(graph, &refined, 2, {.tolerance = 0.03, .dimension = 2});
+  EXPECT_EQ(result.part_work, PartFactorWork(graph, refined, 2, true, 2));
 }
 
 TEST(FactorWorkTest, EachPieceOfAPartFactorsAsItsPlaceInTheTurnsAllows) {
@@ -91,13 +116,18 @@ TEST(FactorWorkTest, EachPieceOfAPartFactorsAsItsPlaceInTheTurnsAllows) {
   // A pair's factor: columns of 2 and 1 entries, 5 flops.
   const double end_pair = DgsVertexWork(1) + DgsVertexWork(2);
   const double middle_pair = 2 * DgsVertexWork(2);
-  EXPECT_DOUBLE_EQ(work[0], 5 + 0.5 * 5 + kFactorWorkPerVertexWork * 2 * end_pair);
-  EXPECT_DOUBLE_EQ(work[1], 5 + kFactorWorkPerVertexWork * middle_pair);
+  // Part 0's two pieces are two blocks.
+  EXPECT_DOUBLE_EQ(work[0],
+                   5 + 0.5 * 5 + kWeights.per_vertex_work * 2 * end_pair + 2 * kWeights.per_block);
+  EXPECT_DOUBLE_EQ(work[1], 5 + kWeights.per_vertex_work * middle_pair + kWeights.per_block);
   // Where DGS factors every block's pose stage once (its translation stage), every piece counts
   // at half its flops.
   const std::vector<double> unflagged = PartFactorWork(graph, labels, 2, false);
-  EXPECT_DOUBLE_EQ(unflagged[0], 0.5 * (5 + 5) + kFactorWorkPerVertexWork * 2 * end_pair);
-  EXPECT_DOUBLE_EQ(unflagged[1], 0.5 * 5 + kFactorWorkPerVertexWork * middle_pair);
+  EXPECT_DOUBLE_EQ(
+      unflagged[0],
+      0.5 * (5 + 5) + kWeights.per_vertex_work * 2 * end_pair + 2 * kWeights.per_block);
+  EXPECT_DOUBLE_EQ(unflagged[1],
+                   0.5 * 5 + kWeights.per_vertex_work * middle_pair + kWeights.per_block);
 }
 
 TEST(FactorWorkTest, ThePartThatFactorsOnceTakesMorePoses) {
@@ -125,7 +155,9 @@ TEST(FactorWorkTest, UnlabelledVerticesCountInNoPart) {
   const std::vector<PartId> labels = {0, kNoPart, 0};
   const std::vector<double> work = PartFactorWork(graph, labels, 1);
   // Two one-pose pieces, which border no other piece and so factor once per stage.
-  EXPECT_DOUBLE_EQ(work[0], 0.5 * (1 + 1) + 2 * kFactorWorkPerVertexWork * DgsVertexWork(1));
+  EXPECT_DOUBLE_EQ(
+      work[0],
+      0.5 * (1 + 1) + 2 * kWeights.per_vertex_work * DgsVertexWork(1) + 2 * kWeights.per_block);
 }
 
 TEST(FactorWorkTest, BalancingMovesWorkFromTheDenseFactorToTheLightPart) {
@@ -268,6 +300,9 @@ TEST(FactorWorkTest, OptionsOutOfRangeAreRefused) {
   EXPECT_FALSE(FactorBalanceOptions{.tolerance = 1.5}.Validate().ok());
   EXPECT_FALSE(FactorBalanceOptions{.max_size_imbalance = 0.9}.Validate().ok());
   EXPECT_FALSE(FactorBalanceOptions{.max_rounds = 0}.Validate().ok());
+  EXPECT_TRUE(FactorBalanceOptions{.dimension = 2}.Validate().ok());
+  const Status four = FactorBalanceOptions{.dimension = 4}.Validate();
+  EXPECT_NE(four.message().find("dimension = 4"), std::string::npos) << four.message();
 }
 
 }  // namespace

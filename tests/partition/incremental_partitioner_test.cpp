@@ -305,6 +305,14 @@ TEST(IncrementalPartitionerTest, OptionsAreValidated) {
   const Status both = options.Validate();
   EXPECT_NE(both.message().find("factor balance"), std::string::npos) << both.message();
   EXPECT_NE(both.message().find("part_size work"), std::string::npos) << both.message();
+  // The factor balance weighs a 2D graph's work as 2D only if it is told so with the rest.
+  options = {};
+  options.repartition.dimension = 2;
+  const Status dimensions = options.Validate();
+  EXPECT_NE(dimensions.message().find("factor_balance.dimension = 3"), std::string::npos)
+      << dimensions.message();
+  options.factor_balance.dimension = 2;
+  EXPECT_TRUE(options.Validate().ok());
   for (const std::string& name : PartitionMethodNames()) {
     PartitionMethod method;
     ASSERT_TRUE(FromString(name, &method));

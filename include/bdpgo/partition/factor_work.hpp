@@ -8,11 +8,11 @@
 // 273k block flops, and robot times of 13 to 32 ms. The prediction is, for each piece of the part
 // (a DGS block), the flops of the AMD factor of its internal graph, halved where every block the
 // piece borders takes its turn before it (it then factors once per stage: core/turn_order.hpp),
-// plus kFactorWorkPerVertexWork for each unit of DgsVertexWork (the linearization and the
-// sweeps' per-pose and per-edge terms). Which pieces factor once depends on the labels of every
-// part, so the prediction is of a whole labelling. Against the robots' measured times under the
-// protocol it leaves 2–3 % rms within a solve, against 7 % when every piece is counted as
-// factoring twice (docs/partition.md).
+// plus DgsWorkWeights::per_vertex_work for each unit of DgsVertexWork (the linearization and the
+// sweeps' per-pose and per-edge terms) and DgsWorkWeights::per_block for each piece (a block's
+// own set-up, steps and messages in every round). Which pieces factor once depends on the labels
+// of every part, so the prediction is of a whole labelling. Against the robots' measured times
+// under the protocol it leaves 3–4.5 % rms within a solve (docs/partition.md).
 #pragma once
 
 #include <span>
@@ -24,21 +24,37 @@
 
 namespace bdpgo::partition {
 
-inline constexpr double kFactorWorkPerVertexWork = 10.0;
+// What the prediction adds to a factorization's block flops, in the same unit. Fitted on the
+// robots' measured times under the protocol (docs/partition.md): in 2D a block flop (of 3 × 3
+// blocks) costs more, next to a pose's and an edge's terms, than in 3D, and in both a block's
+// fixed costs come to about a hundred flops.
+struct DgsWorkWeights {
+  double per_vertex_work = 0.0;  // per unit of DgsVertexWork
+  double per_block = 0.0;        // per piece of a part
+};
+
+// The weights for pose graphs of `dimension` (2 or 3).
+constexpr DgsWorkWeights DgsWorkWeightsAt(int dimension) {
+  return dimension == 2 ? DgsWorkWeights{.per_vertex_work = 5.0, .per_block = 100.0}
+                        : DgsWorkWeights{.per_vertex_work = 10.0, .per_block = 100.0};
+}
 
 // A DGS sweep's terms for a pose with `degree` distinct neighbours, in half terms: 1.5 per pose
-// (its diagonal block) and one per edge end, the units kFactorWorkPerVertexWork was fitted in.
+// (its diagonal block) and one per edge end, the units DgsWorkWeights::per_vertex_work was
+// fitted in.
 constexpr double DgsVertexWork(std::size_t degree) {
   return 3.0 + 2.0 * static_cast<double>(degree);
 }
 
-// Each part's predicted DGS work; unlabelled vertices (kNoPart) count in no part. The gauge
-// anchors are taken as DGS's default ones, the first vertex of each connected component. With
-// `flagged_pose_stage` false every piece counts as factoring once (see FactorBalanceOptions).
+// Each part's predicted DGS work on a pose graph of `dimension` (2 or 3); unlabelled vertices
+// (kNoPart) count in no part. The gauge anchors are taken as DGS's default ones, the first vertex
+// of each connected component. With `flagged_pose_stage` false every piece counts as factoring
+// once (see FactorBalanceOptions).
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
                                    std::size_t num_parts,
-                                   bool flagged_pose_stage = true);
+                                   bool flagged_pose_stage = true,
+                                   int dimension = 3);
 
 struct FactorBalanceOptions {
   // Move vertices until the heaviest part's predicted work is within (1 + tolerance) × the mean.
@@ -54,6 +70,9 @@ struct FactorBalanceOptions {
   // every block factors it once (DGS's translation stage, or every separator from the first
   // sweep), and every piece counts at half its flops.
   bool flagged_pose_stage = true;
+  // The pose graph's dimension, 2 or 3, which picks the prediction's weights (DgsWorkWeightsAt);
+  // the caller that knows the graph sets it.
+  int dimension = 3;
   [[nodiscard]] Status Validate() const;
 };
 
