@@ -69,36 +69,42 @@ std::vector<std::uint32_t> ComponentsByPart(std::size_t n,
   return counts;
 }
 
-TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWorkAndItsBlock) {
-  // A triangle 0-1-2 (part 0) joined by one edge to the pair 3-4 (part 1).
-  const Adjacency graph = AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
-  const std::vector<PartId> labels = {0, 0, 0, 1, 1};
-  const std::vector<double> work = PartFactorWork(graph, labels, 2);
-  ASSERT_EQ(work.size(), 2U);
-  // The triangle's factor has columns of 3, 2, 1 entries in any order; the pair's 2, 1. The
-  // triangle holds the gauge anchor (vertex 0), so it takes the first turn and factors twice per
-  // stage; the pair's only neighbour goes before it, so it factors once, at half the flops.
+// A triangle 0-1-2 (part 0) joined by one edge to the pair 3-4 (part 1).
+Adjacency TriangleThenPair() {
+  return AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
+}
+
+// TriangleThenPair's parts' work under `weights`. The triangle's factor has columns of 3, 2, 1
+// entries in any order; the pair's 2, 1. The triangle holds the gauge anchor (vertex 0), so it
+// takes the first turn and factors twice per stage; the pair's only neighbour goes before it, so
+// it factors once, at half the flops. Each part is one block.
+std::vector<double> TriangleThenPairWork(const DgsWorkWeights& weights) {
   const double triangle_work = DgsVertexWork(2) + DgsVertexWork(2) + DgsVertexWork(3);
-  EXPECT_DOUBLE_EQ(work[0],
-                   9 + 4 + 1 + kWeights.per_vertex_work * triangle_work + kWeights.per_block);
   const double pair_work = DgsVertexWork(2) + DgsVertexWork(1);
-  EXPECT_DOUBLE_EQ(work[1],
-                   0.5 * (4 + 1) + kWeights.per_vertex_work * pair_work + kWeights.per_block);
+  return {9 + 4 + 1 + weights.per_vertex_work * triangle_work + weights.per_block,
+          0.5 * (4 + 1) + weights.per_vertex_work * pair_work + weights.per_block};
+}
+
+TEST(FactorWorkTest, APartsWorkIsItsFactorsFlopsPlusItsVertexWorkAndItsBlock) {
+  const std::vector<PartId> labels = {0, 0, 0, 1, 1};
+  const std::vector<double> work = PartFactorWork(TriangleThenPair(), labels, 2);
+  const std::vector<double> expected = TriangleThenPairWork(kWeights);
+  ASSERT_EQ(work.size(), 2U);
+  EXPECT_DOUBLE_EQ(work[0], expected[0]);
+  EXPECT_DOUBLE_EQ(work[1], expected[1]);
 }
 
 TEST(FactorWorkTest, A2dGraphWeighsItsFlopsAgainstItsVertexWorkWithItsOwnWeights) {
-  const Adjacency graph = AdjacencyFromEdges(5, {{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}});
+  const Adjacency graph = TriangleThenPair();
   const std::vector<PartId> labels = {0, 0, 0, 1, 1};
   constexpr DgsWorkWeights kPlanar = DgsWorkWeightsAt(2);
   // In 2D a block flop weighs more next to a pose's and an edge's terms.
   ASSERT_LT(kPlanar.per_vertex_work, kWeights.per_vertex_work);
   const std::vector<double> work = PartFactorWork(graph, labels, 2, true, 2);
-  const double triangle_work = DgsVertexWork(2) + DgsVertexWork(2) + DgsVertexWork(3);
-  EXPECT_DOUBLE_EQ(work[0],
-                   9 + 4 + 1 + kPlanar.per_vertex_work * triangle_work + kPlanar.per_block);
-  const double pair_work = DgsVertexWork(2) + DgsVertexWork(1);
-  EXPECT_DOUBLE_EQ(work[1],
-                   0.5 * (4 + 1) + kPlanar.per_vertex_work * pair_work + kPlanar.per_block);
+  const std::vector<double> expected = TriangleThenPairWork(kPlanar);
+  ASSERT_EQ(work.size(), 2U);
+  EXPECT_DOUBLE_EQ(work[0], expected[0]);
+  EXPECT_DOUBLE_EQ(work[1], expected[1]);
   // The refinement predicts with the same weights.
   std::vector<PartId> refined = labels;
   const FactorBalanceResult result =
