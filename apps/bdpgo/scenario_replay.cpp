@@ -10,7 +10,6 @@ namespace {
 template <int D>
 partition::IncrementalOptions AtDimension(partition::IncrementalOptions options) {
   options.repartition.dimension = D;
-  options.factor_balance.dimension = D;
   return options;
 }
 

@@ -262,12 +262,13 @@ class FactorBalancer {
   FactorBalancer(const Adjacency& graph,
                  std::vector<PartId>* labels,
                  std::size_t num_parts,
-                 const FactorBalanceOptions& options)
+                 const FactorBalanceOptions& options,
+                 int dimension)
       : graph_(graph),
         labels_(*labels),
         options_(options),
         induced_(graph),
-        turns_(graph, options.flagged_pose_stage, options.dimension),
+        turns_(graph, options.flagged_pose_stage, dimension),
         members_(MembersOf(*labels, num_parts)) {
     for (const std::vector<VertexIndex>& members : members_)
       shapes_.push_back(induced_.Shape(members));
@@ -507,26 +508,24 @@ Status FactorBalanceOptions::Validate() const {
         "factor balance max_size_imbalance = {:g} must be in [1, 2]", max_size_imbalance));
   }
   if (max_rounds < 1) return Status::InvalidArgument("factor balance max_rounds must be >= 1");
-  if (dimension != 2 && dimension != 3) {
-    return Status::InvalidArgument(
-        fmt::format("factor balance dimension = {} must be 2 or 3", dimension));
-  }
   return Status::Ok();
 }
 
 FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,
-                                      const FactorBalanceOptions& options) {
+                                      const FactorBalanceOptions& options,
+                                      int dimension) {
   BDPGO_ASSERT(options.Validate().ok(), "validate FactorBalanceOptions first");
+  BDPGO_ASSERT(dimension == 2 || dimension == 3, "a pose graph is 2D or 3D");
   BDPGO_ASSERT(labels->size() == graph.num_vertices() && num_parts >= 1, "one label per vertex");
   if (num_parts == 1 || labels->empty()) {
     return {.before = 1.0,
             .after = 1.0,
-            .part_work = PartFactorWork(
-                graph, *labels, num_parts, options.flagged_pose_stage, options.dimension)};
+            .part_work =
+                PartFactorWork(graph, *labels, num_parts, options.flagged_pose_stage, dimension)};
   }
-  return FactorBalancer(graph, labels, num_parts, options).Run();
+  return FactorBalancer(graph, labels, num_parts, options, dimension).Run();
 }
 
 }  // namespace bdpgo::partition

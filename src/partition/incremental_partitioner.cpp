@@ -64,13 +64,6 @@ Status IncrementalOptions::Validate() const {
   }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
   BDPGO_RETURN_IF_ERROR(factor_balance.Validate());
-  if (factor_balance.dimension != repartition.dimension) {
-    return Status::InvalidArgument(fmt::format(
-        "factor_balance.dimension = {} differs from repartition.dimension = {}: set both to the "
-        "pose graph's dimension",
-        factor_balance.dimension,
-        repartition.dimension));
-  }
   if (factor_balance.tolerance > 0.0 && repartition.part_size == PartSize::kWork) {
     return Status::InvalidArgument(
         "the factor balance and part_size work both say what a part's size is; choose one");
@@ -138,8 +131,12 @@ void IncrementalPartitioner::RefineFactorWork() {
   const Stopwatch watch;
   const Adjacency adjacency = CurrentAdjacency();
   std::vector<PartId> labels(partition_.labels().begin(), partition_.labels().end());
-  const std::vector<double> predicted_work =
-      BalanceFactorWork(adjacency, &labels, options_.num_parts, options_.factor_balance).part_work;
+  const std::vector<double> predicted_work = BalanceFactorWork(adjacency,
+                                                               &labels,
+                                                               options_.num_parts,
+                                                               options_.factor_balance,
+                                                               options_.repartition.dimension)
+                                                 .part_work;
   statistics_.refinement_migrations += Adopt(adjacency, std::move(labels), predicted_work);
   ++statistics_.factor_refinements;
   statistics_.refinement_time_s += watch.ElapsedSeconds();
@@ -186,9 +183,12 @@ void IncrementalPartitioner::Repartition() {
   RepartitionResult result = RepartitionGraph(adjacency);
   std::vector<double> predicted_work;  // by part, with the factor balance
   if (options_.factor_balance.tolerance > 0.0) {
-    predicted_work =
-        BalanceFactorWork(adjacency, &result.labels, options_.num_parts, options_.factor_balance)
-            .part_work;
+    predicted_work = BalanceFactorWork(adjacency,
+                                       &result.labels,
+                                       options_.num_parts,
+                                       options_.factor_balance,
+                                       options_.repartition.dimension)
+                         .part_work;
   }
   statistics_.migrations += Adopt(adjacency, std::move(result.labels), predicted_work);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);

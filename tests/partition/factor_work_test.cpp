@@ -107,8 +107,7 @@ TEST(FactorWorkTest, A2dGraphWeighsItsFlopsAgainstItsVertexWorkWithItsOwnWeights
   EXPECT_DOUBLE_EQ(work[1], expected[1]);
   // The refinement predicts with the same weights.
   std::vector<PartId> refined = labels;
-  const FactorBalanceResult result =
-      BalanceFactorWork(graph, &refined, 2, {.tolerance = 0.03, .dimension = 2});
+  const FactorBalanceResult result = BalanceFactorWork(graph, &refined, 2, {.tolerance = 0.03}, 2);
   EXPECT_EQ(result.part_work, PartFactorWork(graph, refined, 2, true, 2));
 }
 
@@ -306,9 +305,6 @@ TEST(FactorWorkTest, OptionsOutOfRangeAreRefused) {
   EXPECT_FALSE(FactorBalanceOptions{.tolerance = 1.5}.Validate().ok());
   EXPECT_FALSE(FactorBalanceOptions{.max_size_imbalance = 0.9}.Validate().ok());
   EXPECT_FALSE(FactorBalanceOptions{.max_rounds = 0}.Validate().ok());
-  EXPECT_TRUE(FactorBalanceOptions{.dimension = 2}.Validate().ok());
-  const Status four = FactorBalanceOptions{.dimension = 4}.Validate();
-  EXPECT_NE(four.message().find("dimension = 4"), std::string::npos) << four.message();
 }
 
 }  // namespace

@@ -146,9 +146,10 @@ TEST(IncrementalPartitionerTest, WorkSizedPartsBalanceTheWork) {
             ComputeMetrics(count.CurrentAdjacency(), count.partition()).imbalance);
 }
 
-double FactorWorkImbalance(const IncrementalPartitioner& p) {
-  const std::vector<double> work =
-      PartFactorWork(p.CurrentAdjacency(), p.partition().labels(), p.partition().num_parts());
+// The heaviest part's predicted DGS work over the mean, on a pose graph of `dimension`.
+double FactorWorkImbalance(const IncrementalPartitioner& p, int dimension = 3) {
+  const std::vector<double> work = PartFactorWork(
+      p.CurrentAdjacency(), p.partition().labels(), p.partition().num_parts(), true, dimension);
   double total = 0.0;
   for (double w : work) total += w;
   return *std::max_element(work.begin(), work.end()) * static_cast<double>(work.size()) / total;
@@ -179,6 +180,28 @@ TEST(IncrementalPartitionerTest, FactorBalanceEvensThePredictedDgsWork) {
   const std::span<const std::size_t> sizes = factor.partition().sizes();
   EXPECT_LE(static_cast<double>(*std::max_element(sizes.begin(), sizes.end())),
             by_factor.factor_balance.max_size_imbalance * 1000.0 / 4.0);
+}
+
+TEST(IncrementalPartitionerTest, TheFactorBalanceWeighsA2dGraphsWorkAs2d) {
+  // The dense-core grid stream, balanced as a 3D and as a 2D pose graph.
+  Stream stream = GridStream();
+  for (VertexIndex v = 300; v < 600; ++v) {
+    for (VertexIndex back : {2, 5, 9}) stream.neighbours[v].push_back(v - back);
+  }
+  IncrementalOptions as_3d;
+  as_3d.growth_trigger = 0.0;
+  as_3d.factor_balance.tolerance = 0.03;
+  IncrementalOptions as_2d = as_3d;
+  as_2d.repartition.dimension = 2;
+  const IncrementalPartitioner balanced_3d = StreamThrough(stream, as_3d);
+  const IncrementalPartitioner balanced_2d = StreamThrough(stream, as_2d);
+  // Each ends within the tolerance under its own dimension's weights, by different moves.
+  EXPECT_LE(FactorWorkImbalance(balanced_3d, 3), 1.03);
+  EXPECT_LE(FactorWorkImbalance(balanced_2d, 2), 1.03);
+  EXPECT_NE(std::vector<PartId>(balanced_2d.partition().labels().begin(),
+                                balanced_2d.partition().labels().end()),
+            std::vector<PartId>(balanced_3d.partition().labels().begin(),
+                                balanced_3d.partition().labels().end()));
 }
 
 TEST(IncrementalPartitionerTest, FactorRefinementsKeepTheBalanceBetweenRepartitions) {
@@ -305,14 +328,6 @@ TEST(IncrementalPartitionerTest, OptionsAreValidated) {
   const Status both = options.Validate();
   EXPECT_NE(both.message().find("factor balance"), std::string::npos) << both.message();
   EXPECT_NE(both.message().find("part_size work"), std::string::npos) << both.message();
-  // The factor balance weighs a 2D graph's work as 2D only if it is told so with the rest.
-  options = {};
-  options.repartition.dimension = 2;
-  const Status dimensions = options.Validate();
-  EXPECT_NE(dimensions.message().find("factor_balance.dimension = 3"), std::string::npos)
-      << dimensions.message();
-  options.factor_balance.dimension = 2;
-  EXPECT_TRUE(options.Validate().ok());
   for (const std::string& name : PartitionMethodNames()) {
     PartitionMethod method;
     ASSERT_TRUE(FromString(name, &method));

@@ -70,9 +70,6 @@ struct FactorBalanceOptions {
   // every block factors it once (DGS's translation stage, or every separator from the first
   // sweep), and every piece counts at half its flops.
   bool flagged_pose_stage = true;
-  // The pose graph's dimension, 2 or 3, which picks the prediction's weights (DgsWorkWeightsAt);
-  // the caller that knows the graph sets it.
-  int dimension = 3;
   [[nodiscard]] Status Validate() const;
 };
 
@@ -89,10 +86,12 @@ struct FactorBalanceResult {
 // over the parts above it), never splitting a part into more components than it had (a piece a
 // batch would cut off goes with it) and never growing one past the size cap; ends at the
 // labelling with the lowest heaviest-to-mean ratio it passed through. Deterministic. Options
-// must be valid.
+// must be valid; the work is predicted as PartFactorWork does on a pose graph of `dimension`
+// (2 or 3), which the adjacency does not carry.
 FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,
-                                      const FactorBalanceOptions& options);
+                                      const FactorBalanceOptions& options,
+                                      int dimension = 3);
 
 }  // namespace bdpgo::partition
