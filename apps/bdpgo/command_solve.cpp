@@ -96,26 +96,19 @@ int Solve(const SolveOptions& options, PoseGraph<D>* graph) {
   return summary->IsSolutionUsable() ? kExitOk : kExitFailure;
 }
 
-// The final partition of a scenario's stream, by scenario vertex.
-template <int D>
-std::vector<RobotId> FinalOwners(const sim::Scenario<D>& scenario,
-                                 const partition::IncrementalOptions& options) {
-  ScenarioReplay<D> replay(scenario, options);
-  while (!replay.Done()) replay.Step();
-  const std::vector<partition::PartId> labels = replay.LabelsByScenarioVertex();
-  return {labels.begin(), labels.end()};
-}
-
+// A scenario is solved as the swarm holds it at the end of its stream: the graph in arrival
+// order on the final partition (ReplayedGraph).
 template <int D>
 int SolveScenario(const SolveOptions& options, const sim::Scenario<D>& scenario) {
   const std::size_t robots = options.partitioner.incremental.num_parts;
-  const std::vector<RobotId> owner = FinalOwners(scenario, options.partitioner.incremental);
+  const ReplayedGraph<D> replayed =
+      ReplayAll(scenario, options.partitioner.incremental, options.partitioner.incremental.method);
   Result<DistributedRun<D>> run =
-      SolveDistributed(scenario.graph, owner, robots, options.distributed);
+      SolveDistributed(replayed.graph, replayed.owners, robots, options.distributed);
   if (!run.ok()) return ReportError(run.status());
   std::optional<CentralReference> reference;
   if (!options.no_reference) {
-    Result<CentralReference> central = SolveCentralReference(scenario.graph);
+    Result<CentralReference> central = SolveCentralReference(replayed.graph);
     if (!central.ok()) return ReportError(central.status());
     reference = *central;
   }
@@ -125,7 +118,7 @@ int SolveScenario(const SolveOptions& options, const sim::Scenario<D>& scenario)
   }
   if (!options.output.empty()) {
     PoseGraph<D> solved = scenario.graph;
-    solved.SetPoses(run->poses);
+    solved.SetPoses(replayed.InScenarioOrder(std::span<const Pose<D>>(run->poses)));
     if (const Status s = io::WriteG2oFile(solved, options.output); !s.ok()) return ReportError(s);
   }
   nlohmann::json j = DistributedJson(run->summary, reference);

@@ -87,7 +87,10 @@ ReplayedGraph<D> ReplayAll(const sim::Scenario<D>& scenario,
   options.method = method;
   ScenarioReplay<D> replay(scenario, options);
   while (!replay.Done()) replay.Step();
-  return {replay.DeliveredGraph(), replay.Owners()};
+  std::vector<VertexIndex> scenario_vertex;
+  scenario_vertex.reserve(scenario.stream.size());
+  for (const auto& keyframe : scenario.stream) scenario_vertex.push_back(keyframe.vertex);
+  return {replay.DeliveredGraph(), replay.Owners(), std::move(scenario_vertex)};
 }
 
 template class ScenarioReplay<2>;

@@ -3,8 +3,10 @@
 // benchmarks (the graph and partition every few keyframes) all step through it.
 #pragma once
 
+#include <span>
 #include <vector>
 
+#include <bdpgo/core/assert.hpp>
 #include <bdpgo/partition/incremental_partitioner.hpp>
 #include <bdpgo/partition/metrics.hpp>
 #include <bdpgo/sim/scenario.hpp>
@@ -42,11 +44,24 @@ class ScenarioReplay {
 };
 
 // The whole stream replayed with `method`: the graph of every keyframe and their owners, the
-// input of a distributed solve on the swarm's final partition.
+// input of a distributed solve on the swarm's final partition. The graph is in arrival order, as
+// the swarm holds it: the partitioner predicts DGS's work from that order (its first keyframe
+// anchors the gauge), so a solve of the scenario's file order would anchor and order the blocks
+// elsewhere than the balance assumed.
 template <int D>
 struct ReplayedGraph {
   PoseGraph<D> graph;
   std::vector<RobotId> owners;
+  std::vector<VertexIndex> scenario_vertex;  // by arrival: the vertex in the scenario's graph
+
+  // `by_arrival` (one per vertex of `graph`) in the scenario graph's vertex order.
+  template <typename T>
+  [[nodiscard]] std::vector<T> InScenarioOrder(std::span<const T> by_arrival) const {
+    BDPGO_ASSERT(by_arrival.size() == scenario_vertex.size(), "one value per delivered vertex");
+    std::vector<T> ordered(by_arrival.size());
+    for (std::size_t k = 0; k < by_arrival.size(); ++k) ordered[scenario_vertex[k]] = by_arrival[k];
+    return ordered;
+  }
 };
 template <int D>
 ReplayedGraph<D> ReplayAll(const sim::Scenario<D>& scenario,

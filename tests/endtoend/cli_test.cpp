@@ -124,6 +124,58 @@ TEST_F(CliTest, StrictRejectsWhatIsOtherwiseRepaired) {
   EXPECT_EQ(Run("info --strict " + file).exit_code, 2);
 }
 
+// The id of the first keyframe of a scenario file's stream.
+KeyframeId FirstKeyframe(const std::string& scenario_text) {
+  std::istringstream lines(scenario_text);
+  std::string tag;
+  double time = 0.0;
+  std::uint64_t id = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    if (fields >> tag && tag == "SCENARIO_KEYFRAME" && fields >> time >> id)
+      return KeyframeId::FromRaw(id);
+  }
+  ADD_FAILURE() << "no SCENARIO_KEYFRAME record";
+  return {};
+}
+
+TEST_F(CliTest, SolveOfAScenarioIsTheSwarmsGraphWrittenInTheFilesOrder) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  const std::string scenario = (dir_ / "city.scen").string();
+  const std::string solved = (dir_ / "solved.g2o").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 600 -o " + graph).exit_code, 0);
+  ASSERT_EQ(Run("scenario " + graph + " --robots 4 -o " + scenario).exit_code, 0);
+  const CliRun dgs =
+      Run("solve " + scenario + " --solver dgs --robots 4 --no-reference --json -o " + solved);
+  ASSERT_EQ(dgs.exit_code, 0) << dgs.err;
+  Result<AnyPoseGraph> input = io::ReadG2oFile(scenario);
+  Result<AnyPoseGraph> output = io::ReadG2oFile(solved);
+  ASSERT_TRUE(input.ok() && output.ok());
+  const auto& before = std::get<PoseGraph<2>>(*input);
+  const auto& after = std::get<PoseGraph<2>>(*output);
+  // DGS solves the graph as the swarm holds it, in arrival order, whose first vertex (the
+  // stream's first keyframe, not the file's) is the gauge the partitioner predicted with: it
+  // keeps its initial pose.
+  const std::optional<VertexIndex> first = before.FindVertex(FirstKeyframe(ReadAll(scenario)));
+  ASSERT_TRUE(first.has_value());
+  ASSERT_NE(*first, 0u) << "the stream starts elsewhere than the file";
+  EXPECT_LT(
+      (after.vertex(*first).pose.translation() - before.vertex(*first).pose.translation()).norm(),
+      1e-9);
+  EXPECT_GT((after.vertex(0).pose.translation() - before.vertex(0).pose.translation()).norm(),
+            1e-6);
+  // The solved poses are written back at their own vertices, in the file's order: the written
+  // graph's cost is DGS's final one.
+  ASSERT_EQ(after.num_vertices(), before.num_vertices());
+  for (VertexIndex v = 0; v < before.num_vertices(); ++v)
+    ASSERT_EQ(after.vertex(v).id, before.vertex(v).id) << v;
+  const CliRun again = Run("solve " + solved + " --init file --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const double written = nlohmann::json::parse(again.out)["input_cost_chi2"].get<double>();
+  const double final_cost = nlohmann::json::parse(dgs.out)["final_cost_chi2"].get<double>();
+  EXPECT_NEAR(written, final_cost, 1e-6 * final_cost);
+}
+
 TEST_F(CliTest, GenerateThenSolveWithGroundTruth) {
   const std::string noisy = (dir_ / "grid.g2o").string();
   const CliRun generated = Run("generate grid3d --side 4 --seed 3 --json -o " + noisy);
