@@ -273,8 +273,10 @@ class FactorBalancer {
     for (const std::vector<VertexIndex>& members : members_)
       shapes_.push_back(induced_.Shape(members));
     work_ = turns_.Work(labels_, members_, shapes_);
+    // One pose above the even share at least: below a few poses per part the multiple leaves no
+    // part room to take one, and a part holding two one-pose blocks could not give either away.
     const double per_part = static_cast<double>(graph.num_vertices()) / num_parts;
-    size_cap_ = std::max(static_cast<std::size_t>(std::ceil(per_part)),
+    size_cap_ = std::max(static_cast<std::size_t>(std::ceil(per_part)) + 1,
                          static_cast<std::size_t>(options.max_size_imbalance * per_part));
   }
 

@@ -275,6 +275,31 @@ TEST(FactorWorkTest, APartNearlyAsHeavyAsTheHeaviestDoesNotStopTheRefinement) {
   EXPECT_EQ(ComponentsByPart(n, edges, labels, 4), (std::vector<std::uint32_t>{1, 1, 1, 1}));
 }
 
+TEST(FactorWorkTest, PartsOfAFewPosesCanStillTakeOneMore) {
+  // A path of 20 poses in 10 parts of 2: part 0 holds both ends, two one-pose blocks, whose
+  // fixed costs make it the heaviest by far in 2D. 1.3 × 2 poses leaves no part room for a
+  // third; the cap allows one pose above the even share, and an end joins its neighbouring part.
+  EdgeList edges;
+  for (VertexIndex v = 0; v + 1 < 20; ++v) edges.emplace_back(v, v + 1);
+  const Adjacency graph = AdjacencyFromEdges(20, edges);
+  std::vector<PartId> labels(20, 0);
+  for (VertexIndex v = 1; v < 19; ++v) labels[v] = static_cast<PartId>((v + 1) / 2);
+  ASSERT_EQ(ComponentsByPart(20, edges, labels, 10)[0], 2U);
+
+  const FactorBalanceResult result =
+      BalanceFactorWork(graph, &labels, 10, {.tolerance = 0.03}, /*dimension=*/2);
+  EXPECT_LT(result.after, 0.9 * result.before);
+  const auto size = [&](PartId p) { return std::count(labels.begin(), labels.end(), p); };
+  EXPECT_EQ(size(0), 1);
+  std::size_t grown = 0;
+  for (PartId p = 1; p < 10; ++p) {
+    EXPECT_LE(size(p), 3) << "part " << p;
+    if (size(p) == 3) ++grown;
+  }
+  EXPECT_EQ(grown, 1U);
+  EXPECT_EQ(ComponentsByPart(20, edges, labels, 10), std::vector<std::uint32_t>(10, 1));
+}
+
 TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
   // Two equal paths joined in the middle: their work is equal already.
   EdgeList edges;

@@ -60,9 +60,9 @@ struct FactorBalanceOptions {
   // Move vertices until the heaviest part's predicted work is within (1 + tolerance) × the mean.
   // 0 turns the refinement off. In [0, 1].
   double tolerance = 0.0;
-  // No part grows past this multiple of n/k poses (the lighter parts take the moved poses).
-  // In [1, 2]. At 1.15 the cap stopped the refinement short of its tolerance in most of
-  // Cubicle's repartitions (docs/partition.md).
+  // No part grows past this multiple of n/k poses, or ⌈n/k⌉ + 1 where that is more (parts of a
+  // few poses); the lighter parts take the moved poses. In [1, 2]. At 1.15 the cap stopped the
+  // refinement short of its tolerance in most of Cubicle's repartitions (docs/partition.md).
   double max_size_imbalance = 1.3;
   std::size_t max_rounds = 256;  // trials of a batch move, ≥ 1
   // DGS starts its pose stage, where nearly all its factorization flops are, flagged: a block
