@@ -45,6 +45,16 @@ class InducedGraphs {
     return shape;
   }
 
+  // The components of the members' induced graph, each ascending.
+  std::vector<std::vector<VertexIndex>> Pieces(std::span<const VertexIndex> members) {
+    double vertex_work = 0.0;
+    const bdpgo::Components components = ConnectedComponents(Induce(members, &vertex_work));
+    std::vector<std::vector<VertexIndex>> pieces(components.count);
+    for (std::size_t k = 0; k < members.size(); ++k)
+      pieces[components.label[k]].push_back(members[k]);
+    return pieces;
+  }
+
   // The members in the components of their induced graph beyond its `kept` largest (the first
   // in vertex order among equals), ascending; none when it has at most `kept`.
   std::vector<VertexIndex> BeyondLargestComponents(std::span<const VertexIndex> members,
@@ -318,9 +328,15 @@ class FactorBalancer {
         if (p < work_.size() && p != heavy) borders[p] = true;
       }
     }
+    return LighterAmong(heavy, borders);
+  }
+
+  // The parts `eligible` marks that are lighter than `heavy`, lightest first.
+  [[nodiscard]] std::vector<PartId> LighterAmong(PartId heavy,
+                                                 const std::vector<bool>& eligible) const {
     std::vector<PartId> lighter;
     for (PartId p = 0; p < work_.size(); ++p) {
-      if (borders[p] && work_[p] < work_[heavy]) lighter.push_back(p);
+      if (eligible[p] && work_[p] < work_[heavy]) lighter.push_back(p);
     }
     std::stable_sort(
         lighter.begin(), lighter.end(), [&](PartId a, PartId b) { return work_[a] < work_[b]; });
@@ -370,7 +386,7 @@ class FactorBalancer {
   // refinement stopped above its tolerance in 2 of 3 repartitions (docs/partition.md).
   bool MoveFromHeaviest() {
     const PartId heavy = Heaviest();
-    if (MoveOut(heavy, heavy)) return true;
+    if (MoveOut(heavy, heavy) || MoveFreePiece(heavy)) return true;
     for (PartId middle : LighterNeighbours(heavy)) {
       if (MoveOut(middle, heavy)) return true;
     }
@@ -403,6 +419,43 @@ class FactorBalancer {
     return false;
   }
 
+  // A piece of `heavy` with no edge to another part is a component of the whole graph (early in
+  // a stream, a robot's first keyframes before its path meets another's). It is a block of its
+  // own wherever it goes, so it may go to any lighter part, bordering or not, and add its block
+  // there; a part holding several such pieces borders no part to give them to. Smallest pieces
+  // first, to the lightest parts first.
+  bool MoveFreePiece(PartId heavy) {
+    std::vector<std::vector<VertexIndex>> pieces = induced_.Pieces(members_[heavy]);
+    if (pieces.size() < 2) return false;
+    std::erase_if(pieces, [&](const std::vector<VertexIndex>& piece) { return Borders(piece); });
+    std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) {
+      return a.size() < b.size();
+    });
+    const std::vector<PartId> receivers =
+        LighterAmong(heavy, std::vector<bool>(work_.size(), true));
+    for (const std::vector<VertexIndex>& piece : pieces) {
+      for (PartId to : receivers) {
+        if (members_[to].size() + piece.size() > size_cap_) continue;
+        if (rounds_ >= options_.max_rounds) return false;
+        ++rounds_;
+        const Pair pair{heavy, to, shapes_[heavy].components(), shapes_[to].components(), true};
+        if (TryMove(pair, piece, /*free_piece=*/true)) return true;
+      }
+    }
+    return false;
+  }
+
+  // Whether a vertex of `piece` has a neighbour in another part.
+  [[nodiscard]] bool Borders(std::span<const VertexIndex> piece) const {
+    const PartId part = labels_[piece.front()];
+    return std::ranges::any_of(piece, [&](VertexIndex v) {
+      for (std::uint32_t e = graph_.offsets[v]; e < graph_.offsets[v + 1]; ++e) {
+        if (labels_[graph_.targets[e]] != part) return true;
+      }
+      return false;
+    });
+  }
+
   // A giving part, a receiving one, and their components before the move.
   struct Pair {
     PartId from;
@@ -416,7 +469,7 @@ class FactorBalancer {
   // taking the batch out would split the giver into more components than it had, the pieces
   // beyond its largest go with the batch, which they hang on: refusing such a batch was the most
   // frequent refusal on Cubicle's protocol (docs/partition.md).
-  bool TryMove(const Pair& pair, std::span<const VertexIndex> moved) {
+  bool TryMove(const Pair& pair, std::span<const VertexIndex> moved, bool free_piece = false) {
     const auto [from, to, components, to_components, out_of_heaviest] = pair;
     std::vector<VertexIndex> sorted_moved(moved.begin(), moved.end());
     std::sort(sorted_moved.begin(), sorted_moved.end());
@@ -435,8 +488,9 @@ class FactorBalancer {
     std::vector<VertexIndex> grown;
     std::ranges::merge(members_[to], sorted_moved, std::back_inserter(grown));
     PartShape to_after = induced_.Shape(grown);
-    // A detached piece that is a component of its own need not border `to`.
-    if (to_after.components() > to_components) return false;
+    // A detached piece that is a component of its own need not border `to`; a free piece
+    // (MoveFreePiece) adds its own block.
+    if (to_after.components() > to_components + (free_piece ? 1U : 0U)) return false;
     // Tried in place, since a move can change every part's work; undone unless it improves.
     for (VertexIndex v : sorted_moved) labels_[v] = to;
     std::swap(members_[from], kept);

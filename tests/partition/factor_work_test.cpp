@@ -300,6 +300,27 @@ TEST(FactorWorkTest, PartsOfAFewPosesCanStillTakeOneMore) {
   EXPECT_EQ(ComponentsByPart(20, edges, labels, 10), std::vector<std::uint32_t>(10, 1));
 }
 
+TEST(FactorWorkTest, APieceWithoutNeighboursGoesToALighterPartAnywhere) {
+  // A path of 9 poses in three parts, and three poses with no edge at all (robots whose paths
+  // have not met another's yet), all in part 0: three one-pose blocks, whose fixed costs make it
+  // the heaviest, and no part borders it. The free pieces go to lighter parts, a block each.
+  EdgeList edges;
+  for (VertexIndex v = 0; v + 1 < 9; ++v) edges.emplace_back(v, v + 1);
+  const Adjacency graph = AdjacencyFromEdges(12, edges);
+  std::vector<PartId> labels = {1, 1, 1, 2, 2, 2, 3, 3, 3, 0, 0, 0};
+
+  const FactorBalanceResult result =
+      BalanceFactorWork(graph, &labels, 4, {.tolerance = 0.03}, /*dimension=*/2);
+  EXPECT_LT(result.after, 0.9 * result.before);
+  EXPECT_FALSE(labels[9] == labels[10] && labels[10] == labels[11]);
+  // The path's parts took the free poses as blocks of their own, and stayed in one piece each
+  // besides them (the path's poses rebalance among themselves after).
+  const std::vector<std::uint32_t> path_pieces = ComponentsByPart(9, edges, labels, 4);
+  for (PartId p = 1; p < 4; ++p) EXPECT_EQ(path_pieces[p], 1U) << "part " << p;
+  for (PartId p = 0; p < 4; ++p)
+    EXPECT_LE(std::count(labels.begin(), labels.end(), p), 4) << "part " << p;
+}
+
 TEST(FactorWorkTest, ABalancedPartitionIsLeftAlone) {
   // Two equal paths joined in the middle: their work is equal already.
   EdgeList edges;

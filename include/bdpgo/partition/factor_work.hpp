@@ -81,13 +81,14 @@ struct FactorBalanceResult {
   std::vector<double> part_work;  // each part's predicted work at the end
 };
 
-// Moves batches of boundary vertices from the heaviest part to a lighter neighbouring part while
-// that lowers both the heaviest part and the parts' excess over the mean (Σ (work / mean − 1)²
-// over the parts above it), never splitting a part into more components than it had (a piece a
-// batch would cut off goes with it) and never growing one past the size cap; ends at the
-// labelling with the lowest heaviest-to-mean ratio it passed through. Deterministic. Options
-// must be valid; the work is predicted as PartFactorWork does on a pose graph of `dimension`
-// (2 or 3), which the adjacency does not carry.
+// Moves batches of boundary vertices from the heaviest part to a lighter neighbouring part (or a
+// piece of it that borders no other part, a component of the whole graph, to any lighter part)
+// while that lowers both the heaviest part and the parts' excess over the mean
+// (Σ (work / mean − 1)² over the parts above it), never splitting a part into more components
+// than it had (a piece a batch would cut off goes with it) and never growing one past the size
+// cap; ends at the labelling with the lowest heaviest-to-mean ratio it passed through.
+// Deterministic. Options must be valid; the work is predicted as PartFactorWork does on a pose
+// graph of `dimension` (2 or 3), which the adjacency does not carry.
 FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,
