@@ -59,22 +59,16 @@ class InducedGraphs {
   // in vertex order among equals), ascending; none when it has at most `kept`.
   std::vector<VertexIndex> BeyondLargestComponents(std::span<const VertexIndex> members,
                                                    std::uint32_t kept) {
-    double vertex_work = 0.0;
-    const bdpgo::Components components = ConnectedComponents(Induce(members, &vertex_work));
-    if (components.count <= kept) return {};
-    std::vector<std::size_t> size(components.count, 0);
-    for (std::uint32_t c : components.label) ++size[c];
-    std::vector<std::uint32_t> largest_first(components.count);
-    std::iota(largest_first.begin(), largest_first.end(), 0U);
-    std::stable_sort(largest_first.begin(), largest_first.end(), [&](auto a, auto b) {
-      return size[a] > size[b];
+    std::vector<std::vector<VertexIndex>> pieces = Pieces(members);
+    if (pieces.size() <= kept) return {};
+    // Pieces(...) numbers the components by their first member, so among equals the first stays.
+    std::stable_sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) {
+      return a.size() > b.size();
     });
-    std::vector<bool> keep(components.count, false);
-    for (std::uint32_t k = 0; k < kept; ++k) keep[largest_first[k]] = true;
     std::vector<VertexIndex> beyond;
-    for (std::size_t k = 0; k < members.size(); ++k) {
-      if (!keep[components.label[k]]) beyond.push_back(members[k]);
-    }
+    for (std::size_t k = kept; k < pieces.size(); ++k)
+      beyond.insert(beyond.end(), pieces[k].begin(), pieces[k].end());
+    std::sort(beyond.begin(), beyond.end());
     return beyond;
   }
 
