@@ -531,6 +531,8 @@ bool Agent<D>::SwarmIdle() const {
     if (!peer_front_end_done_[peer] || peer_known_[peer] != store_.known() ||
         !(peer_stamp_[peer] == stamp_) || peer_result_session_[peer] != last_result_->session)
       return false;
+    // A peer's heartbeat can outrun its lost result: stopping then would keep its older poses.
+    if (adopted_session_[peer] != last_result_->session) return false;
   }
   return true;
 }

@@ -181,6 +181,16 @@ int Run(int argc, char** argv) {
                    r["last_session_start_unix"].get<double>() > merge;
     covered &= r["last_session_keyframes"] == r["graph_keyframes"];
   }
+  // Each survivor's estimates of the others' keyframes are the results they sent it: the same
+  // estimates everywhere give the same cost.
+  bool same_estimates = true;
+  for (const json& r : reports) {
+    const double other = r["final_cost"].get<double>();
+    const double mine = first["final_cost"].get<double>();
+    same_estimates &= std::abs(other - mine) <= 1e-9 * std::abs(mine);
+  }
+  checks.Expect(same_estimates,
+                "the survivors end with the same estimates (the same final cost on each)");
   checks.Expect(after_merge, "DPGO ran after the merge on every survivor");
   checks.Expect(covered, "the last session covered every keyframe held");
   std::vector<RobotId> everyone;

@@ -154,6 +154,34 @@ TEST(AgentIdleTest, TheSwarmIsIdleOnlyOnceEveryFrontEndIsDoneAndASessionCoveredA
   }
 }
 
+TEST(AgentIdleTest, ARobotMissingAPeersLastResultIsNotIdleUntilItHasIt) {
+  constexpr std::size_t kRobots = 3;
+  AgentSwarm<2> swarm(kRobots, Quick());
+  Grow(&swarm, kRobots, 0, 10, std::vector<bool>(kRobots, true));
+  // Robot 1's results, repeats and answers to pulls alike, stop reaching robot 0; heartbeats
+  // still tell robot 0 that robot 1 has finished the session.
+  swarm.LoseWhere([](const swarm::Message<2>& m, RobotId to) {
+    return m.sender == 1 && to == 0 && std::holds_alternative<swarm::DpgoDone<2>>(m.payload);
+  });
+  const KeyframeRecord<2> late = testing::LadderKeyframe(1, 10);
+  ASSERT_TRUE(swarm.agent(1).AddLocalKeyframe(late.id, late.pose, late.edges).ok());
+  for (RobotId r = 0; r < kRobots; ++r) swarm.agent(r).FinishFrontEnd();
+  swarm.Run(5.0);
+  ASSERT_EQ(swarm.agent(0).last_completed_session_keyframes(), 31u);
+  EXPECT_FALSE(swarm.agent(0).SwarmIdle()) << "robot 0 would stop with robot 1's older poses";
+  EXPECT_TRUE(swarm.agent(2).SwarmIdle());
+  swarm.LoseWhere({});
+  swarm.Run(2.0);  // the next heartbeat's pull fetches the result
+  EXPECT_TRUE(swarm.agent(0).SwarmIdle());
+  for (SequenceId s = 0; s <= 10; ++s) {
+    const KeyframeId id(1, s);
+    const Pose<2> at_robot0 = *swarm.agent(0).store().Estimate(id);
+    const Pose<2> at_robot1 = *swarm.agent(1).store().Estimate(id);
+    EXPECT_EQ(at_robot0.translation(), at_robot1.translation()) << id.ToString();
+    EXPECT_EQ(at_robot0.rotation(), at_robot1.rotation()) << id.ToString();
+  }
+}
+
 TEST(AgentIdleTest, NoSessionRepeatsAnUnchangedGraph) {
   constexpr std::size_t kRobots = 3;
   AgentSwarm<2> swarm(kRobots, Quick());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -140,6 +141,9 @@ class AgentSwarm {
     for (auto& row : up_) row.assign(row.size(), true);
   }
   void Kill(RobotId r) { alive_[r] = false; }
+  // Loses every delivery for which `lost(message, to)` holds, until set again (empty: none).
+  using LossRule = std::function<bool(const swarm::Message<D>&, RobotId)>;
+  void LoseWhere(LossRule lost) { lost_ = std::move(lost); }
   // Hands a message to a robot as if a peer had sent it.
   void Inject(RobotId to, const swarm::Message<D>& message) { agents_[to]->Receive(message); }
 
@@ -156,6 +160,7 @@ class AgentSwarm {
       for (RobotId to = 0; to < agents_.size(); ++to) {
         if (to == m.sender || !alive_[to] || !up_[m.sender][to]) continue;
         if (m.target != swarm::kBroadcast && m.target != to) continue;
+        if (lost_ && lost_(m, to)) continue;
         agents_[to]->Receive(m);
       }
     }
@@ -180,6 +185,7 @@ class AgentSwarm {
   std::vector<std::unique_ptr<swarm::Agent<D>>> agents_;
   std::vector<std::vector<bool>> up_;
   std::vector<bool> alive_;
+  LossRule lost_;
 };
 
 // Robot r's s-th keyframe is at (s, r) looking along x; its edges are odometry from (r, s − 1)

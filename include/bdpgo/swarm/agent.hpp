@@ -106,9 +106,10 @@ class Agent {
   void FinishFrontEnd() { front_end_done_ = true; }
   [[nodiscard]] bool front_end_done() const { return front_end_done_; }
   // Nothing is left to do in this robot's sub-swarm: every member's front end is done, all hold
-  // the same keyframes and partition, no session runs, and the last one covered every keyframe
-  // and ended on every member. Members see this within a heartbeat of each other, so a process
-  // can exit on it without its leaving start a repartition among the others.
+  // the same keyframes and partition, no session runs, and the last one covered every keyframe,
+  // ended on every member, and every member's result of it has reached this robot. Members see this
+  // within a heartbeat of each other, so a process can exit on it without its leaving start a
+  // repartition among the others.
   [[nodiscard]] bool SwarmIdle() const;
 
   [[nodiscard]] RobotId id() const { return options_.id; }
