@@ -1,4 +1,6 @@
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -38,28 +40,45 @@ std::vector<std::unique_ptr<char[]>> AllocateAndTouch(std::size_t bytes) {
 constexpr std::size_t kRun = std::size_t{48} << 20;
 constexpr long kRunPages = static_cast<long>(kRun / 4096);
 
+// A run of kRun bytes after `prepare`, in a process of its own, passes when its minor faults
+// satisfy `ok`. The heap's state (what an earlier test warmed, kept or freed) belongs to the
+// process, so each measurement starts from a fresh one: gtest's threadsafe death-test style
+// re-executes the test binary for the child, where the default style forks and inherits it.
+template <typename Prepare, typename Ok>
+void ExpectOfAFreshRun(Prepare prepare, Ok ok) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        prepare();
+        const long before = MinorFaults();
+        const auto run = AllocateAndTouch(kRun);
+        const long faults = MinorFaults() - before;
+        std::fprintf(stderr, "the run of %ld pages took %ld minor faults\n", kRunPages, faults);
+        std::_Exit(ok(faults) ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0),
+      "");
+}
+
 TEST(WarmHeapTest, ARunOnAWarmedHeapPaysNoPageFaults) {
-  WarmHeap(kRun + (std::size_t{16} << 20));  // a run's need, with the blocks' slack
-  const long before = MinorFaults();
-  const auto run = AllocateAndTouch(kRun);
-  EXPECT_LT(MinorFaults() - before, kRunPages / 50);
+  // A run's need, with the blocks' slack.
+  ExpectOfAFreshRun([] { WarmHeap(kRun + (std::size_t{16} << 20)); },
+                    [](long faults) { return faults < kRunPages / 50; });
 }
 
 TEST(WarmHeapTest, ARunPastTheWarmedBytesPaysItsFaults) {
   // The control: the same run on a heap warmed for a quarter of it faults in most of its pages,
   // so the test above measures what it claims to.
-  WarmHeap(kRun / 4);
-  const long before = MinorFaults();
-  const auto run = AllocateAndTouch(kRun);
-  EXPECT_GT(MinorFaults() - before, kRunPages / 2);
+  ExpectOfAFreshRun([] { WarmHeap(kRun / 4); }, [](long faults) { return faults > kRunPages / 2; });
 }
 
 TEST(WarmHeapTest, FreedMemoryIsKeptForTheNextRun) {
-  KeepFreedMemory();
-  { const auto first = AllocateAndTouch(kRun); }
-  const long before = MinorFaults();
-  const auto second = AllocateAndTouch(kRun);
-  EXPECT_LT(MinorFaults() - before, kRunPages / 50);
+  ExpectOfAFreshRun(
+      [] {
+        KeepFreedMemory();
+        const auto first = AllocateAndTouch(kRun);
+      },
+      [](long faults) { return faults < kRunPages / 50; });
 }
 
 #endif
