@@ -183,12 +183,10 @@ int Run(int argc, char** argv) {
   }
   // Each survivor's estimates of the others' keyframes are the results they sent it: the same
   // estimates everywhere give the same cost.
+  const double cost = first["final_cost"].get<double>();
   bool same_estimates = true;
-  for (const json& r : reports) {
-    const double other = r["final_cost"].get<double>();
-    const double mine = first["final_cost"].get<double>();
-    same_estimates &= std::abs(other - mine) <= 1e-9 * std::abs(mine);
-  }
+  for (const json& r : reports)
+    same_estimates &= std::abs(r["final_cost"].get<double>() - cost) <= 1e-9 * cost;
   checks.Expect(same_estimates,
                 "the survivors end with the same estimates (the same final cost on each)");
   checks.Expect(after_merge, "DPGO ran after the merge on every survivor");
@@ -205,7 +203,6 @@ int Run(int argc, char** argv) {
         return SimulatedCost(sc, known, events["solve_period"].get<double>(), &optimum);
       },
       *scenario);
-  const double cost = first["final_cost"].get<double>();
   const double gap = std::abs(cost - simulated) / simulated;
   checks.Expect(gap <= 0.01,
                 fmt::format("final cost {:.4f} vs the in-process simulator's {:.4f} "

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <variant>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // Helpers of the swarm tests: sessions and agents wired to each other in-process, with every
-// message delivered in order and nothing lost, so their runs are exact and repeatable.
+// message delivered in order and nothing lost unless a test says what to lose, so their runs are
+// exact and repeatable.
 #pragma once
 
 #include <algorithm>
