@@ -432,8 +432,9 @@ class FactorBalancer {
         if (members_[to].size() + piece.size() > size_cap_) continue;
         if (rounds_ >= options_.max_rounds) return false;
         ++rounds_;
-        const Pair pair{heavy, to, shapes_[heavy].components(), shapes_[to].components(), true};
-        if (TryMove(pair, piece, /*free_piece=*/true)) return true;
+        const Pair pair{
+            heavy, to, shapes_[heavy].components(), shapes_[to].components(), true, true};
+        if (TryMove(pair, piece)) return true;
       }
     }
     return false;
@@ -457,14 +458,15 @@ class FactorBalancer {
     std::uint32_t from_components;
     std::uint32_t to_components;
     bool out_of_heaviest;
+    bool free_piece = false;  // MoveFreePiece's: it may add a block to `to`
   };
 
   // Moves the batch `moved` from `pair.from` to `pair.to` if that improves the balance. Where
   // taking the batch out would split the giver into more components than it had, the pieces
   // beyond its largest go with the batch, which they hang on: refusing such a batch was the most
   // frequent refusal on Cubicle's protocol (docs/partition.md).
-  bool TryMove(const Pair& pair, std::span<const VertexIndex> moved, bool free_piece = false) {
-    const auto [from, to, components, to_components, out_of_heaviest] = pair;
+  bool TryMove(const Pair& pair, std::span<const VertexIndex> moved) {
+    const auto [from, to, components, to_components, out_of_heaviest, free_piece] = pair;
     std::vector<VertexIndex> sorted_moved(moved.begin(), moved.end());
     std::sort(sorted_moved.begin(), sorted_moved.end());
     std::vector<VertexIndex> kept;
