@@ -3,7 +3,9 @@
 #include <functional>
 #include <lcm/lcm-cpp.hpp>
 #include <mutex>
+#include <optional>
 #include <regex>
+#include <span>
 #include <thread>
 
 #include <fmt/format.h>
@@ -148,7 +150,24 @@ struct LcmLink::State {
                   const std::vector<std::uint32_t>* only);
 
   // --- Receiving (the handler thread) ---
+  // A datagram, decoded up to its signed bytes, with the MAC trailer after them.
+  struct ReceivedPacket {
+    std::span<const std::uint8_t> datagram;
+    std::size_t signed_bytes = 0;  // the LCM header and the packet's data
+    packet_t packet;
+    [[nodiscard]] std::size_t trailer_bytes() const { return datagram.size() - signed_bytes; }
+  };
+  // A packet passes each check in turn; each one that fails it counts (and logs) why it is
+  // dropped and returns false (nullopt).
   void OnPacket(const lcm::ReceiveBuffer* buffer, const std::string& channel);
+  std::optional<ReceivedPacket> Decode(std::span<const std::uint8_t> datagram,
+                                       const std::string& channel);
+  bool IsForThisRobot(const packet_t& p, const std::string& channel);  // well addressed, to us
+  bool IsAuthentic(const ReceivedPacket& received, const std::string& channel);
+  bool ComesFromAPeer(const packet_t& p, const std::string& channel);  // not our own echo
+  bool IsFresh(const packet_t& p);                                     // not a replay
+  // A checked packet to its handler: a NACK, a whole message, or a chunk to reassemble.
+  void Route(packet_t p);
   void OnNack(const packet_t& packet);
   void Deliver(const packet_t& packet, std::vector<std::uint8_t> bytes);
   void Run();
@@ -241,82 +260,122 @@ void LcmLink::State::SendChunks(WireKind kind,
 }
 
 void LcmLink::State::OnPacket(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-  const auto* bytes = static_cast<const std::uint8_t*>(buffer->data);
-  const std::size_t length = buffer->data_size;
+  const std::span datagram(static_cast<const std::uint8_t*>(buffer->data), buffer->data_size);
   Count([&](LinkStatistics& s) {
     ++s.packets_received;
-    s.bytes_received += length;
+    s.bytes_received += datagram.size();
   });
+  std::optional<ReceivedPacket> received = Decode(datagram, channel);
+  if (!received) return;
+  const packet_t& p = received->packet;
+  // Authenticated before the own-packet check, so a forgery in our name is counted too.
+  if (!IsForThisRobot(p, channel) || !IsAuthentic(*received, channel) ||
+      !ComesFromAPeer(p, channel) || !IsFresh(p)) {
+    return;
+  }
+  Route(std::move(received->packet));
+}
+
+std::optional<LcmLink::State::ReceivedPacket> LcmLink::State::Decode(
+    std::span<const std::uint8_t> datagram, const std::string& channel) {
   // LCM would allocate `size` bytes before checking them: check against the datagram first.
-  const std::size_t data_size = length >= header_bytes ? BigEndian32(bytes + header_bytes - 4) : 0;
+  const std::size_t length = datagram.size();
+  const std::size_t data_size =
+      length >= header_bytes ? BigEndian32(datagram.data() + header_bytes - 4) : 0;
   if (length < header_bytes || data_size > length - header_bytes) {
-    return Reject(&LinkStatistics::rejected_malformed,
-                  fmt::format("a {}-byte datagram on {} is not a packet", length, channel));
+    Reject(&LinkStatistics::rejected_malformed,
+           fmt::format("a {}-byte datagram on {} is not a packet", length, channel));
+    return std::nullopt;
   }
-  const std::size_t signed_bytes = header_bytes + data_size;
-  const std::size_t trailer = length - signed_bytes;
-  packet_t p;
-  if (p.decode(bytes, 0, static_cast<int>(signed_bytes)) < 0 ||
+  ReceivedPacket received{
+      .datagram = datagram, .signed_bytes = header_bytes + data_size, .packet = {}};
+  const std::size_t trailer = received.trailer_bytes();
+  if (received.packet.decode(datagram.data(), 0, static_cast<int>(received.signed_bytes)) < 0 ||
       (trailer != 0 && trailer != kMacBytes)) {
-    return Reject(&LinkStatistics::rejected_malformed,
-                  fmt::format("a datagram on {} does not decode as a packet", channel));
+    Reject(&LinkStatistics::rejected_malformed,
+           fmt::format("a datagram on {} does not decode as a packet", channel));
+    return std::nullopt;
   }
+  return received;
+}
+
+bool LcmLink::State::IsForThisRobot(const packet_t& p, const std::string& channel) {
   const std::optional<WireKind> kind = KindFromByte(p.kind);
   const bool known_robot = p.sender >= 0 && static_cast<std::size_t>(p.sender) < options.swarm_size;
   const bool known_target =
       p.target == -1 || (p.target >= 0 && static_cast<std::size_t>(p.target) < options.swarm_size);
   if (!kind || Channel(*kind) != channel || !known_robot || !known_target ||
       (p.role != kAgentRole && p.role != kFrontEndRole) || p.incarnation <= 0 || p.sequence <= 0) {
-    return Reject(&LinkStatistics::rejected_malformed,
-                  fmt::format("a packet on {} names robot {} (target {}, role {}, kind {}) "
-                              "outside the swarm's {} robots or the known kinds",
-                              channel,
-                              p.sender,
-                              p.target,
-                              p.role,
-                              p.kind,
-                              options.swarm_size));
+    Reject(&LinkStatistics::rejected_malformed,
+           fmt::format("a packet on {} names robot {} (target {}, role {}, kind {}) "
+                       "outside the swarm's {} robots or the known kinds",
+                       channel,
+                       p.sender,
+                       p.target,
+                       p.role,
+                       p.kind,
+                       options.swarm_size));
+    return false;
   }
-  const auto sender = static_cast<RobotId>(p.sender);
   if (p.target != -1 && static_cast<RobotId>(p.target) != options.robot) {
-    return Count([](LinkStatistics& s) { ++s.ignored_other_target; });
+    Count([](LinkStatistics& s) { ++s.ignored_other_target; });
+    return false;
   }
-  // Authenticated before the own-packet check, so a forgery in our name is counted too.
-  if (options.key &&
-      (trailer != kMacBytes || !options.key->Verify(std::span(bytes, signed_bytes),
-                                                    std::span(bytes + signed_bytes, kMacBytes)))) {
-    return Reject(&LinkStatistics::rejected_unauthenticated,
-                  fmt::format("a packet claiming to be from robot {} on {} has {}",
-                              sender,
-                              channel,
-                              trailer == kMacBytes ? "a wrong MAC" : "no MAC"));
+  return true;
+}
+
+bool LcmLink::State::IsAuthentic(const ReceivedPacket& received, const std::string& channel) {
+  if (!options.key) return true;
+  const std::span datagram = received.datagram;
+  const bool has_mac = received.trailer_bytes() == kMacBytes;
+  if (has_mac && options.key->Verify(datagram.first(received.signed_bytes),
+                                     datagram.subspan(received.signed_bytes, kMacBytes))) {
+    return true;
   }
-  if (sender == options.robot && p.role == options.role) {
-    if (static_cast<std::uint64_t>(p.incarnation) == incarnation)
-      return Count([](LinkStatistics& s) { ++s.ignored_own; });
-    return Reject(&LinkStatistics::rejected_malformed,
-                  fmt::format("another process sends as robot {} on {} (incarnation {}, ours {})",
-                              sender,
-                              channel,
-                              p.incarnation,
-                              incarnation));
+  Reject(&LinkStatistics::rejected_unauthenticated,
+         fmt::format("a packet claiming to be from robot {} on {} has {}",
+                     received.packet.sender,
+                     channel,
+                     has_mac ? "a wrong MAC" : "no MAC"));
+  return false;
+}
+
+bool LcmLink::State::ComesFromAPeer(const packet_t& p, const std::string& channel) {
+  if (static_cast<RobotId>(p.sender) != options.robot || p.role != options.role) return true;
+  if (static_cast<std::uint64_t>(p.incarnation) == incarnation) {
+    Count([](LinkStatistics& s) { ++s.ignored_own; });
+  } else {
+    Reject(&LinkStatistics::rejected_malformed,
+           fmt::format("another process sends as robot {} on {} (incarnation {}, ours {})",
+                       p.sender,
+                       channel,
+                       p.incarnation,
+                       incarnation));
   }
-  const Freshness freshness = window.Accept(sender,
+  return false;
+}
+
+bool LcmLink::State::IsFresh(const packet_t& p) {
+  const Freshness freshness = window.Accept(static_cast<RobotId>(p.sender),
                                             static_cast<std::uint8_t>(p.role),
                                             static_cast<std::uint64_t>(p.incarnation),
                                             static_cast<std::uint64_t>(p.sequence));
-  if (freshness != Freshness::kFresh) {
-    return Reject(&LinkStatistics::rejected_replayed,
-                  fmt::format("robot {} sent packet {} of incarnation {} before ({})",
-                              sender,
-                              p.sequence,
-                              p.incarnation,
-                              freshness == Freshness::kReplayed ? "replayed" : "old incarnation"));
-  }
-  if (*kind == WireKind::kNack) return OnNack(p);
+  if (freshness == Freshness::kFresh) return true;
+  Reject(&LinkStatistics::rejected_replayed,
+         fmt::format("robot {} sent packet {} of incarnation {} before ({})",
+                     p.sender,
+                     p.sequence,
+                     p.incarnation,
+                     freshness == Freshness::kReplayed ? "replayed" : "old incarnation"));
+  return false;
+}
+
+void LcmLink::State::Route(packet_t p) {
+  if (KindFromByte(p.kind) == WireKind::kNack) return OnNack(p);
   if (p.chunk_count == 1 && p.chunk_index == 0 && p.message_size == p.size) {
     return Deliver(p, std::move(p.data));
   }
+  const auto sender = static_cast<RobotId>(p.sender);
   if (p.chunk_count < 1 || p.chunk_index < 0 || p.message_size < 0) {
     return Reject(
         &LinkStatistics::rejected_malformed,
