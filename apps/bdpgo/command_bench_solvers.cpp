@@ -370,63 +370,54 @@ std::string DescribeSeeds(const BenchSolverOptions& options) {
                      first + static_cast<std::uint64_t>(options.seeds) - 1);
 }
 
-int RunBenchSolver(BenchSolverOptions options) {
-  if (options.solve_every < 1) {
-    return ReportError(Status::InvalidArgument(
-        fmt::format("--solve-every = {} must be at least 1", options.solve_every)));
+// Checks the options and completes what they imply (the solver's, the partitioner's defaults).
+Status FinishBenchSolverOptions(BenchSolverOptions* options) {
+  if (options->solve_every < 1) {
+    return Status::InvalidArgument(
+        fmt::format("--solve-every = {} must be at least 1", options->solve_every));
   }
-  if (options.seeds < 1) {
-    return ReportError(
-        Status::InvalidArgument(fmt::format("--seeds = {} must be at least 1", options.seeds)));
-  }
-  options.distributed.solver = options.solver;
-  MatchDgsFactorizations(options.distributed.dgs, &options.partitioner);
-  if (const Status s = FinishPartitionerOptions(&options.partitioner); !s.ok())
-    return ReportError(s);
-  if (const Status s = options.distributed.dgs.Validate(); !s.ok()) return ReportError(s);
-  if (const Status s = options.distributed.asapp.Validate(); !s.ok()) return ReportError(s);
-  Result<std::vector<BenchmarkDataset>> datasets =
-      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
-  if (!datasets.ok()) return ReportError(datasets.status());
-  Table protocol = ProtocolTable(options.solver);
-  Table full = FullGraphTable();
-  Progress progress(CountSolves(*datasets, options));
-  for (const BenchmarkDataset& dataset : *datasets) {
-    if (const Status s = RunDataset(dataset, options, &progress, &protocol, &full); !s.ok())
-      return ReportError(s);
-  }
-  if (!options.csv.empty()) {
-    if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
-  }
-  const bool with_full = options.full_graph && options.solver == "dgs";
-  constexpr int kClockNoiseSlices = 10000;
-  const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
-  if (options.common.json) {
-    nlohmann::json j = {
-        {"machine", DescribeMachine()},
-        {"clock_noise",
-         {{"slices", noise.slices},
-          {"median_us", noise.median_s * 1e6},
-          {"p99_us", noise.p99_s * 1e6},
-          {"interrupted_fraction", noise.interrupted_fraction},
-          {"reading_cost_us", noise.reading_cost_s * 1e6},
-          {"wall_reading_cost_us", noise.wall_reading_cost_s * 1e6}}},
-        {"solver", options.solver},
-        {"coarse_correction", options.distributed.dgs.coarse_correction},
-        {"translation_stage", options.distributed.dgs.translation_stage},
-        {"flagged_initialization", options.distributed.dgs.flagged_initialization},
-        {"timing_repeats", options.distributed.dgs.timing_repeats},
-        {"robots", options.partitioner.scenario.robots},
-        {"seeds",
-         {options.partitioner.scenario.seed,
-          options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
-        {"solve_every", options.solve_every},
-        {"rows", protocol.ToJson()}};
-    j.update(BalanceJson(options.partitioner.incremental));
-    if (with_full) j["full_graph"] = full.ToJson();
-    PrintJson(j);
-    return kExitOk;
-  }
+  if (options->seeds < 1)
+    return Status::InvalidArgument(fmt::format("--seeds = {} must be at least 1", options->seeds));
+  options->distributed.solver = options->solver;
+  MatchDgsFactorizations(options->distributed.dgs, &options->partitioner);
+  BDPGO_RETURN_IF_ERROR(FinishPartitionerOptions(&options->partitioner));
+  BDPGO_RETURN_IF_ERROR(options->distributed.dgs.Validate());
+  return options->distributed.asapp.Validate();
+}
+
+void PrintBenchJson(const BenchSolverOptions& options,
+                    const ClockNoise& noise,
+                    const Table& protocol,
+                    const Table* full) {
+  nlohmann::json j = {
+      {"machine", DescribeMachine()},
+      {"clock_noise",
+       {{"slices", noise.slices},
+        {"median_us", noise.median_s * 1e6},
+        {"p99_us", noise.p99_s * 1e6},
+        {"interrupted_fraction", noise.interrupted_fraction},
+        {"reading_cost_us", noise.reading_cost_s * 1e6},
+        {"wall_reading_cost_us", noise.wall_reading_cost_s * 1e6}}},
+      {"solver", options.solver},
+      {"coarse_correction", options.distributed.dgs.coarse_correction},
+      {"translation_stage", options.distributed.dgs.translation_stage},
+      {"flagged_initialization", options.distributed.dgs.flagged_initialization},
+      {"timing_repeats", options.distributed.dgs.timing_repeats},
+      {"robots", options.partitioner.scenario.robots},
+      {"seeds",
+       {options.partitioner.scenario.seed,
+        options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
+      {"solve_every", options.solve_every},
+      {"rows", protocol.ToJson()}};
+  j.update(BalanceJson(options.partitioner.incremental));
+  if (full != nullptr) j["full_graph"] = full->ToJson();
+  PrintJson(j);
+}
+
+void PrintBenchTables(const BenchSolverOptions& options,
+                      const ClockNoise& noise,
+                      const Table& protocol,
+                      const Table* full) {
   fmt::print(
       "Table {}: {}{} per solve, a solve every {} keyframes{}, {} robots{}, {}\nMachine: {} "
       "(robots' CPU time; time = the critical path)\nClock: {}\n\n{}",
@@ -443,10 +434,35 @@ int RunBenchSolver(BenchSolverOptions options) {
       DescribeMachine(),
       DescribeClockNoise(noise, options.solver, options.distributed.dgs.timing_repeats),
       protocol.ToMarkdown());
-  if (with_full) {
+  if (full != nullptr) {
     fmt::print("\nThe full graphs (Proposed partition, seed {}):\n\n{}",
                options.partitioner.scenario.seed,
-               full.ToMarkdown());
+               full->ToMarkdown());
+  }
+}
+
+int RunBenchSolver(BenchSolverOptions options) {
+  if (const Status s = FinishBenchSolverOptions(&options); !s.ok()) return ReportError(s);
+  Result<std::vector<BenchmarkDataset>> datasets =
+      LoadBenchmarkDatasets(options.data_dir, options.grid_side);
+  if (!datasets.ok()) return ReportError(datasets.status());
+  Table protocol = ProtocolTable(options.solver);
+  Table full = FullGraphTable();
+  Progress progress(CountSolves(*datasets, options));
+  for (const BenchmarkDataset& dataset : *datasets) {
+    if (const Status s = RunDataset(dataset, options, &progress, &protocol, &full); !s.ok())
+      return ReportError(s);
+  }
+  if (!options.csv.empty()) {
+    if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
+  }
+  const Table* full_graph = options.full_graph && options.solver == "dgs" ? &full : nullptr;
+  constexpr int kClockNoiseSlices = 10000;
+  const ClockNoise noise = MeasureClockNoise(kClockNoiseSlices);
+  if (options.common.json) {
+    PrintBenchJson(options, noise, protocol, full_graph);
+  } else {
+    PrintBenchTables(options, noise, protocol, full_graph);
   }
   return kExitOk;
 }
