@@ -98,6 +98,74 @@ Status CheckOptions(const AgentCommandOptions& o) {
   return Status::Ok();
 }
 
+// The run's record from its start, and the start announced (with a warning for an open swarm).
+AgentRun StartRun(const AgentCommandOptions& options,
+                  const SteadyClock& clock,
+                  bool authenticated,
+                  int dimension,
+                  std::uint64_t incarnation) {
+  AgentRun run;
+  run.started = clock.Now();
+  run.unix_minus_steady =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() -
+      run.started;
+  run.authenticated = authenticated;
+  if (!authenticated) {
+    spdlog::warn(
+        "robot {}: NO --swarm-key: the swarm is open, anyone on {} can send keyframes "
+        "and partitions",
+        options.id,
+        options.link.url);
+  }
+  spdlog::info("robot {} of {} ({}D) on {} (incarnation {})",
+               options.id,
+               options.robots,
+               dimension,
+               options.link.url,
+               incarnation);
+  return run;
+}
+
+// Feeds the agent the network's messages and its front end's keyframes, and ticks it, until a
+// signal or (with --idle-exit) a swarm idle for long enough; writes the status report on the way.
+template <int D>
+void RunUntilExit(const AgentCommandOptions& options,
+                  const SteadyClock& clock,
+                  net_lcm::LcmTransport<D>& transport,
+                  swarm::Agent<D>& agent,
+                  AgentRun* run) {
+  FrontEndFeed<D> feed;
+  double idle_since = -1.0;
+  double next_status = run->started;
+  const std::filesystem::path out = options.out;
+  while (true) {
+    net_lcm::Inbox<D> inbox = transport.Take(std::chrono::milliseconds(10));
+    for (const swarm::Message<D>& message : inbox.messages) agent.Receive(message);
+    for (net_lcm::FrontEndKeyframe<D>& k : inbox.keyframes) feed.Add(std::move(k));
+    if (inbox.end) feed.End(*inbox.end);
+    feed.Apply(&agent, run);
+    agent.Tick();
+    const double now = clock.Now();
+    if (run->partitions.empty() || !(run->partitions.back().stamp == agent.partition_stamp()))
+      run->partitions.push_back(
+          {agent.partition_stamp(), agent.partition_members(), now + run->unix_minus_steady});
+    if (g_stop_requested.load()) {
+      run->exit_reason = "signal";
+      return;
+    }
+    idle_since = agent.SwarmIdle() ? (idle_since < 0.0 ? now : idle_since) : -1.0;
+    if (options.idle_exit_s > 0.0 && idle_since >= 0.0 && now - idle_since >= options.idle_exit_s) {
+      run->exit_reason = "idle";
+      return;
+    }
+    if (!out.empty() && options.status_period_s > 0.0 && now >= next_status) {
+      next_status = now + options.status_period_s;
+      if (Status s = WriteReport(AgentReportJson(agent, transport, *run, now), out); !s.ok())
+        spdlog::error("{}", s.message());
+    }
+  }
+}
+
 template <int D>
 int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
   Result<std::unique_ptr<net_lcm::LcmLink>> link = net_lcm::LcmLink::Create(link_options);
@@ -108,58 +176,10 @@ int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
   agent_options.incarnation = incarnation;
   const SteadyClock clock;
   swarm::Agent<D> agent(agent_options, transport, clock);
-  AgentRun run;
-  run.started = clock.Now();
-  run.unix_minus_steady =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() -
-      run.started;
-  run.authenticated = link_options.key.has_value();
-  if (!run.authenticated) {
-    spdlog::warn(
-        "robot {}: NO --swarm-key: the swarm is open, anyone on {} can send keyframes "
-        "and partitions",
-        options.id,
-        options.link.url);
-  }
-  spdlog::info("robot {} of {} ({}D) on {} (incarnation {})",
-               options.id,
-               options.robots,
-               D,
-               options.link.url,
-               incarnation);
+  AgentRun run = StartRun(options, clock, link_options.key.has_value(), D, incarnation);
   std::signal(SIGTERM, RequestStop);
   std::signal(SIGINT, RequestStop);
-
-  FrontEndFeed<D> feed;
-  double idle_since = -1.0;
-  double next_status = run.started;
-  const std::filesystem::path out = options.out;
-  while (true) {
-    net_lcm::Inbox<D> inbox = transport.Take(std::chrono::milliseconds(10));
-    for (const swarm::Message<D>& message : inbox.messages) agent.Receive(message);
-    for (net_lcm::FrontEndKeyframe<D>& k : inbox.keyframes) feed.Add(std::move(k));
-    if (inbox.end) feed.End(*inbox.end);
-    feed.Apply(&agent, &run);
-    agent.Tick();
-    const double now = clock.Now();
-    if (run.partitions.empty() || !(run.partitions.back().stamp == agent.partition_stamp()))
-      run.partitions.push_back(
-          {agent.partition_stamp(), agent.partition_members(), now + run.unix_minus_steady});
-    if (g_stop_requested.load()) {
-      run.exit_reason = "signal";
-      break;
-    }
-    idle_since = agent.SwarmIdle() ? (idle_since < 0.0 ? now : idle_since) : -1.0;
-    if (options.idle_exit_s > 0.0 && idle_since >= 0.0 && now - idle_since >= options.idle_exit_s) {
-      run.exit_reason = "idle";
-      break;
-    }
-    if (!out.empty() && options.status_period_s > 0.0 && now >= next_status) {
-      next_status = now + options.status_period_s;
-      if (Status s = WriteReport(AgentReportJson(agent, transport, run, now), out); !s.ok())
-        spdlog::error("{}", s.message());
-    }
-  }
+  RunUntilExit(options, clock, transport, agent, &run);
   const nlohmann::json report = AgentReportJson(agent, transport, run, clock.Now());
   spdlog::info(
       "robot {}: exits ({}): {} keyframes, epoch {}, {} sessions, cost {:.6g}, {} "
@@ -171,9 +191,9 @@ int RunAgent(AgentCommandOptions options, net_lcm::LinkOptions link_options) {
       agent.statistics().sessions_completed,
       report["final_cost"].get<double>(),
       report["rejected_messages"].get<std::size_t>());
-  if (!out.empty()) {
-    if (Status s = WriteAgentState(agent, out); !s.ok()) return ReportError(s);
-    if (Status s = WriteReport(report, out); !s.ok()) return ReportError(s);
+  if (!options.out.empty()) {
+    if (Status s = WriteAgentState(agent, options.out); !s.ok()) return ReportError(s);
+    if (Status s = WriteReport(report, options.out); !s.ok()) return ReportError(s);
   }
   return kExitOk;
 }
