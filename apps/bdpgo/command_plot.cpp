@@ -241,15 +241,13 @@ Status PlotMetrics(const sim::Scenario<D>& scenario, const PlotOptions& options)
   return svg.Write(options.output);
 }
 
-// The paper's Fig. 4: the swarm splits over an ad hoc network; each sub-swarm's graph at the end,
-// a row per method, keyframes coloured by the robot that made them, the rest of the graph faint.
+// The scenario's swarm run over an ad hoc network of the options' range, once per method.
 template <int D>
-Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& options) {
-  const Layout layout = LayOut(scenario);
-  const std::vector<swarm::AgentMethod> methods = {swarm::AgentMethod::kBaseline,
-                                                   swarm::AgentMethod::kProposed};
+Result<std::vector<sim::SimulationReport>> SimulateSplits(
+    const sim::Scenario<D>& scenario,
+    const PlotOptions& options,
+    const std::vector<swarm::AgentMethod>& methods) {
   std::vector<sim::SimulationReport> reports;
-  std::size_t columns = 1;
   for (swarm::AgentMethod method : methods) {
     sim::SimulationOptions simulation;
     simulation.agent.method = method;
@@ -259,9 +257,56 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
     simulation.central_reference = false;
     Result<sim::SimulationReport> report = sim::SimulateSwarm(scenario, simulation, {});
     if (!report.ok()) return report.status();
-    columns = std::max(columns, report->subswarms.size());
     reports.push_back(std::move(*report));
   }
+  return reports;
+}
+
+// One sub-swarm's panel: the graph it holds, its keyframes coloured by the robot that made them,
+// the rest faint.
+template <int D>
+void DrawSubswarm(const sim::Scenario<D>& scenario,
+                  const Layout& layout,
+                  const sim::SubswarmReport& sub,
+                  const Panel& panel,
+                  Svg* svg) {
+  const std::size_t total = scenario.graph.num_vertices();
+  std::vector<bool> held(total, false);
+  for (KeyframeId id : sub.keyframe_ids) {
+    if (const std::optional<VertexIndex> v = scenario.graph.FindVertex(id)) held[*v] = true;
+  }
+  for (const Edge<D>& e : scenario.graph.edges()) {
+    const bool in = held[e.from] && held[e.to];
+    svg->Line(panel.X(layout.points[e.from].x),
+              panel.Y(layout.points[e.from].y),
+              panel.X(layout.points[e.to].x),
+              panel.Y(layout.points[e.to].y),
+              in ? "#555555" : "#dddddd",
+              in ? 0.5 : 0.4,
+              in ? 0.6 : 0.5);
+  }
+  for (VertexIndex v = 0; v < total; ++v) {
+    if (held[v])
+      svg->Circle(panel.X(layout.points[v].x),
+                  panel.Y(layout.points[v].y),
+                  1.6,
+                  PartColour(scenario.graph.vertex(v).id.robot()));
+  }
+  panel.Axes(svg, "x (m)", "y (m)");
+}
+
+// The paper's Fig. 4: the swarm splits over an ad hoc network; each sub-swarm's graph at the end,
+// a row per method.
+template <int D>
+Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+  const Layout layout = LayOut(scenario);
+  const std::vector<swarm::AgentMethod> methods = {swarm::AgentMethod::kBaseline,
+                                                   swarm::AgentMethod::kProposed};
+  Result<std::vector<sim::SimulationReport>> reports = SimulateSplits(scenario, options, methods);
+  if (!reports.ok()) return reports.status();
+  std::size_t columns = 1;
+  for (const sim::SimulationReport& report : *reports)
+    columns = std::max(columns, report.subswarms.size());
   constexpr double kPanel = 300.0;
   constexpr double kMargin = 60.0;
   const double width = kMargin + static_cast<double>(columns) * (kPanel + kMargin);
@@ -276,14 +321,11 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
            15,
            "middle",
            true);
-  const std::size_t total = scenario.graph.num_vertices();
-  for (std::size_t m = 0; m < reports.size(); ++m) {
+  for (std::size_t m = 0; m < reports->size(); ++m) {
     const double top = 70 + static_cast<double>(m) * (kPanel + 90);
-    for (std::size_t c = 0; c < reports[m].subswarms.size(); ++c) {
-      const sim::SubswarmReport& sub = reports[m].subswarms[c];
+    for (std::size_t c = 0; c < (*reports)[m].subswarms.size(); ++c) {
+      const sim::SubswarmReport& sub = (*reports)[m].subswarms[c];
       const double left = kMargin + static_cast<double>(c) * (kPanel + kMargin);
-      const Panel panel(
-          left, top, kPanel, kPanel, layout.lo.x, layout.hi.x, layout.lo.y, layout.hi.y);
       std::string members;
       for (RobotId r : sub.members) members += (members.empty() ? "" : ",") + std::to_string(r);
       svg.Text(left + kPanel / 2,
@@ -292,32 +334,16 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
                            swarm::ToString(methods[m]),
                            members,
                            sub.keyframes,
-                           total),
+                           scenario.graph.num_vertices()),
                11,
                "middle",
                true);
-      std::vector<bool> held(total, false);
-      for (KeyframeId id : sub.keyframe_ids) {
-        if (const std::optional<VertexIndex> v = scenario.graph.FindVertex(id)) held[*v] = true;
-      }
-      for (const Edge<D>& e : scenario.graph.edges()) {
-        const bool in = held[e.from] && held[e.to];
-        svg.Line(panel.X(layout.points[e.from].x),
-                 panel.Y(layout.points[e.from].y),
-                 panel.X(layout.points[e.to].x),
-                 panel.Y(layout.points[e.to].y),
-                 in ? "#555555" : "#dddddd",
-                 in ? 0.5 : 0.4,
-                 in ? 0.6 : 0.5);
-      }
-      for (VertexIndex v = 0; v < total; ++v) {
-        if (held[v])
-          svg.Circle(panel.X(layout.points[v].x),
-                     panel.Y(layout.points[v].y),
-                     1.6,
-                     PartColour(scenario.graph.vertex(v).id.robot()));
-      }
-      panel.Axes(&svg, "x (m)", "y (m)");
+      DrawSubswarm(
+          scenario,
+          layout,
+          sub,
+          Panel(left, top, kPanel, kPanel, layout.lo.x, layout.hi.x, layout.lo.y, layout.hi.y),
+          &svg);
     }
   }
   DrawRobotLegend(
@@ -331,13 +357,20 @@ struct Budgeted {
   double cost = 0.0;
 };
 
+// The two curves of a convergence plot, DGS's and ASAPP's, and the central solve they approach.
+struct ConvergenceCurves {
+  std::vector<std::vector<Budgeted>> curves;  // DGS's, then ASAPP's
+  CentralReference central;
+};
+
 // Cost against time for DGS and ASAPP on the scenario's final graph and Proposed partition: each
 // DGS point is a run of its own with more sweeps per stage, the ASAPP points are one run's
 // checkpoints in simulated seconds; the time is what the swarm would take (DGS: the critical
 // path; ASAPP: its DGS start plus the simulated time), the cost the chordal one with SE-Sync
-// weights, as a gap to the central F*.
+// weights.
 template <int D>
-Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+Result<ConvergenceCurves> MeasureConvergence(const sim::Scenario<D>& scenario,
+                                             const PlotOptions& options) {
   const partition::IncrementalOptions& incremental = options.partitioner.incremental;
   const ReplayedGraph<D> replayed =
       ReplayAll(scenario, incremental, partition::PartitionMethod::kProposed);
@@ -345,7 +378,7 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
   const std::vector<RobotId>& owners = replayed.owners;
   Result<CentralReference> central = SolveCentralReference(graph);
   if (!central.ok()) return central.status();
-  std::vector<std::vector<Budgeted>> curves(2);
+  ConvergenceCurves result{.curves = std::vector<std::vector<Budgeted>>(2), .central = *central};
   for (int sweeps : {1, 2, 3, 5, 8, 13, 21, 34, 55, 100}) {
     DistributedOptions o;
     o.dgs.weighting = ChordalWeighting::kSeSync;
@@ -353,7 +386,7 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
     o.dgs.rotation_threshold = o.dgs.pose_threshold = 1e-12;  // spend the whole budget
     Result<DistributedRun<D>> r = SolveDistributed(graph, owners, incremental.num_parts, o);
     if (!r.ok()) return r.status();
-    curves[0].push_back({r->summary.time_s, r->summary.final.chordal});
+    result.curves[0].push_back({r->summary.time_s, r->summary.final.chordal});
   }
   // One ASAPP run, its cost recorded along the way; the time adds its DGS start.
   DistributedOptions o;
@@ -367,14 +400,20 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
   if (!r.ok()) return r.status();
   const double start_s = r->summary.initialization_time_s;
   for (const auto& [time_s, costs] : r->checkpoints)
-    curves[1].push_back({start_s + time_s, costs.chordal});
-  curves[1].push_back({start_s + r->summary.time_s, r->summary.final.chordal});
-  const double optimum = central->optimum_chordal;
+    result.curves[1].push_back({start_s + time_s, costs.chordal});
+  result.curves[1].push_back({start_s + r->summary.time_s, r->summary.final.chordal});
+  return result;
+}
+
+// The curves as gaps to the central F*, on log–log axes, with the central solve's point.
+Status DrawConvergence(const ConvergenceCurves& measured, const PlotOptions& options) {
+  const CentralReference& central = measured.central;
+  const double optimum = central.optimum_chordal;
   const auto gap = [&](double cost) {
     return std::log10(std::max((cost - optimum) / optimum, 1e-6));
   };
-  double min_x = std::log10(central->time_s), max_x = min_x, min_y = -6.0, max_y = -6.0;
-  for (const auto& curve : curves) {
+  double min_x = std::log10(central.time_s), max_x = min_x, min_y = -6.0, max_y = -6.0;
+  for (const auto& curve : measured.curves) {
     for (const Budgeted& p : curve) {
       min_x = std::min(min_x, std::log10(p.time_s));
       max_x = std::max(max_x, std::log10(p.time_s));
@@ -389,7 +428,7 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
            24,
            fmt::format("{}: cost against time, {} robots (Proposed partition)",
                        std::filesystem::path(options.path).filename().string(),
-                       incremental.num_parts),
+                       options.partitioner.incremental.num_parts),
            15,
            "middle",
            true);
@@ -403,9 +442,9 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
                     max_y + 0.2,
                     Panel::Aspect::kFill);
   const char* names[] = {"DGS (sweeps per stage)", "ASAPP (simulated s)"};
-  for (std::size_t c = 0; c < curves.size(); ++c) {
+  for (std::size_t c = 0; c < measured.curves.size(); ++c) {
     std::vector<std::pair<double, double>> line;
-    for (const Budgeted& p : curves[c]) {
+    for (const Budgeted& p : measured.curves[c]) {
       line.emplace_back(panel.X(std::log10(p.time_s)), panel.Y(gap(p.cost)));
       svg.Circle(line.back().first, line.back().second, 3, PartColour(c));
     }
@@ -413,11 +452,18 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
     svg.Rect(kMargin + kChart + 20, 70 + 20.0 * static_cast<double>(c), 14, 4, PartColour(c));
     svg.Text(kMargin + kChart + 38, 76 + 20.0 * static_cast<double>(c), names[c], 11);
   }
-  svg.Circle(panel.X(std::log10(central->time_s)), panel.Y(-6.0), 4, "#000000");
+  svg.Circle(panel.X(std::log10(central.time_s)), panel.Y(-6.0), 4, "#000000");
   svg.Circle(kMargin + kChart + 27, 112, 4, "#000000");
   svg.Text(kMargin + kChart + 38, 116, "central (Ceres; reaches F*)", 11);
   panel.Axes(&svg, "log10 time (s)", "log10 (F - F*) / F*");
   return svg.Write(options.output);
+}
+
+template <int D>
+Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& options) {
+  Result<ConvergenceCurves> measured = MeasureConvergence(scenario, options);
+  if (!measured.ok()) return measured.status();
+  return DrawConvergence(*measured, options);
 }
 
 int RunPlot(PlotOptions options) {
