@@ -131,7 +131,6 @@ Status PlotConvergence(const sim::Scenario<D>& scenario, const PlotOptions& opti
   return DrawConvergence(*measured, options);
 }
 
-
 template Status PlotConvergence<2>(const sim::Scenario<2>&, const PlotOptions&);
 template Status PlotConvergence<3>(const sim::Scenario<3>&, const PlotOptions&);
 

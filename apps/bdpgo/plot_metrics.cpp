@@ -75,7 +75,6 @@ Status PlotMetrics(const sim::Scenario<D>& scenario, const PlotOptions& options)
   return svg.Write(options.output);
 }
 
-
 template Status PlotMetrics<2>(const sim::Scenario<2>&, const PlotOptions&);
 template Status PlotMetrics<3>(const sim::Scenario<3>&, const PlotOptions&);
 

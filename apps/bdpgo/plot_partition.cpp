@@ -110,7 +110,6 @@ Status PlotPartition(const sim::Scenario<D>& scenario, const PlotOptions& option
   return svg.Write(options.output);
 }
 
-
 template Status PlotPartition<2>(const sim::Scenario<2>&, const PlotOptions&);
 template Status PlotPartition<3>(const sim::Scenario<3>&, const PlotOptions&);
 

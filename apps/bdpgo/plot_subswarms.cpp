@@ -127,7 +127,6 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
   return svg.Write(options.output);
 }
 
-
 template Status PlotSubswarms<2>(const sim::Scenario<2>&, const PlotOptions&);
 template Status PlotSubswarms<3>(const sim::Scenario<3>&, const PlotOptions&);
 
