@@ -2,11 +2,11 @@
 // graph.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "distributed_solve.hpp"
+#include "plot_layout.hpp"
 #include "plots.hpp"
 #include "scenario_replay.hpp"
 #include "svg.hpp"
@@ -87,14 +87,11 @@ Status DrawConvergence(const ConvergenceCurves& measured, const PlotOptions& opt
   constexpr double kChart = 420.0;
   constexpr double kMargin = 70.0;
   Svg svg(kChart + 2 * kMargin + 140, kChart + 140);
-  svg.Text((kChart + 2 * kMargin + 140) / 2,
-           24,
-           fmt::format("{}: cost against time, {} robots (Proposed partition)",
-                       std::filesystem::path(options.path).filename().string(),
-                       options.partitioner.incremental.num_parts),
-           15,
-           "middle",
-           true);
+  DrawTitle(&svg,
+            (kChart + 2 * kMargin + 140) / 2,
+            options.path,
+            fmt::format("cost against time, {} robots (Proposed partition)",
+                        options.partitioner.incremental.num_parts));
   const Panel panel(kMargin,
                     50,
                     kChart,

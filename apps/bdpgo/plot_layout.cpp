@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
@@ -42,6 +43,15 @@ Layout LayOut(const sim::Scenario<D>& scenario) {
     layout.hi = {std::max(layout.hi.x, p.x), std::max(layout.hi.y, p.y)};
   }
   return layout;
+}
+
+void DrawTitle(Svg* svg, double centre_x, const std::string& path, const std::string& what) {
+  svg->Text(centre_x,
+            24,
+            fmt::format("{}: {}", std::filesystem::path(path).filename().string(), what),
+            15,
+            "middle",
+            true);
 }
 
 void DrawRobotLegend(Svg* svg, double left, double top, std::size_t robots, const char* note) {

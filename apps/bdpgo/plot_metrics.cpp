@@ -1,11 +1,11 @@
 // `bdpgo plot --kind metrics`: the partition metrics over a scenario's run, a line per method.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "partition_run.hpp"
+#include "plot_layout.hpp"
 #include "plots.hpp"
 #include "svg.hpp"
 
@@ -40,14 +40,11 @@ Status PlotMetrics(const sim::Scenario<D>& scenario, const PlotOptions& options)
   constexpr double kMargin = 70.0;
   const double width = kMargin + 3 * (kChart + kMargin);
   Svg svg(width, 70 + kChart + 75);
-  svg.Text(width / 2,
-           24,
-           fmt::format("{}: partition metrics over the run, {} robots",
-                       std::filesystem::path(options.path).filename().string(),
-                       options.partitioner.incremental.num_parts),
-           15,
-           "middle",
-           true);
+  DrawTitle(&svg,
+            width / 2,
+            options.path,
+            fmt::format("partition metrics over the run, {} robots",
+                        options.partitioner.incremental.num_parts));
   const double keyframes = static_cast<double>(scenario.graph.num_vertices());
   for (std::size_t c = 0; c < 3; ++c) {
     double top = 0.0;

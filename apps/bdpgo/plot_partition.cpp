@@ -2,7 +2,6 @@
 // coloured by part in the style of the paper's Fig. 3, with Baseline and Proposed side by side by
 // default.
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -81,15 +80,12 @@ Status PlotPartition(const sim::Scenario<D>& scenario, const PlotOptions& option
   const double legend_rows = std::ceil(static_cast<double>(robots) / 10.0);
   const double width = kMargin + static_cast<double>(methods.size()) * (kPanel + kMargin);
   Svg svg(width, 110.0 + kPanel + 40.0 + 18.0 * legend_rows);
-  svg.Text(width / 2,
-           24,
-           fmt::format("{}: {} keyframes, {} robots — final partition",
-                       std::filesystem::path(options.path).filename().string(),
-                       scenario.graph.num_vertices(),
-                       robots),
-           15,
-           "middle",
-           true);
+  DrawTitle(
+      &svg,
+      width / 2,
+      options.path,
+      fmt::format(
+          "{} keyframes, {} robots — final partition", scenario.graph.num_vertices(), robots));
   for (std::size_t m = 0; m < methods.size(); ++m) {
     const PanelData data = PartitionWith(scenario, options.partitioner.incremental, methods[m]);
     const double left = kMargin + static_cast<double>(m) * (kPanel + kMargin);

@@ -2,7 +2,6 @@
 // network.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -89,14 +88,10 @@ Status PlotSubswarms(const sim::Scenario<D>& scenario, const PlotOptions& option
   const std::size_t robots = options.partitioner.incremental.num_parts;
   Svg svg(std::max(width, kMargin + 900.0),
           60 + 2 * (kPanel + 90) + 20 * std::ceil(static_cast<double>(robots) / 10.0));
-  svg.Text(width / 2,
-           24,
-           fmt::format("{}: sub-swarms at the end, ad hoc network, range {:g} m",
-                       std::filesystem::path(options.path).filename().string(),
-                       options.range_m),
-           15,
-           "middle",
-           true);
+  DrawTitle(&svg,
+            width / 2,
+            options.path,
+            fmt::format("sub-swarms at the end, ad hoc network, range {:g} m", options.range_m));
   for (std::size_t m = 0; m < reports->size(); ++m) {
     const double top = 70 + static_cast<double>(m) * (kPanel + 90);
     for (std::size_t c = 0; c < (*reports)[m].subswarms.size(); ++c) {
