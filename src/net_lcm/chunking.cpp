@@ -55,7 +55,7 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
   ExpireCompleted(now);
   if (completed_.contains(key)) {
     ++statistics_.duplicates;
-    return std::optional<std::vector<std::uint8_t>>();
+    return NoMessage();
   }
   auto it = pending_.find(key);
   if (Status s = Check(chunk, it == pending_.end() ? nullptr : &it->second); !s.ok()) {
@@ -63,40 +63,63 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
     return s;
   }
   if (it == pending_.end()) {
-    if (pending_bytes_ + chunk.message_size > options_.max_pending_bytes) {
-      ++statistics_.rejected;
-      return Status::FailedPrecondition(
-          fmt::format("{} bytes of unfinished messages already", pending_bytes_));
-    }
-    Pending fresh;
-    fresh.message_size = chunk.message_size;
-    fresh.chunks.resize(chunk.count);
-    fresh.received.assign(chunk.count, false);
-    fresh.missing = chunk.count;
-    fresh.last_asked = chunk.count - 1;
-    fresh.started = now;
-    pending_bytes_ += chunk.message_size;
-    it = pending_.emplace(key, std::move(fresh)).first;
+    Result<PendingIt> started = Start(key, chunk, now);
+    if (!started.ok()) return started.status();
+    it = *started;
   }
   Pending& p = it->second;
   p.last_activity = now;
   if (p.received[chunk.index]) {
     ++statistics_.duplicates;
-    return std::optional<std::vector<std::uint8_t>>();
+    return NoMessage();
   }
-  if (p.bytes + chunk.data.size() > p.message_size) {
-    ++statistics_.rejected;
-    return Status::InvalidArgument("chunks that add up to more than their message");
-  }
-  p.received[chunk.index] = true;
-  p.chunks[chunk.index].assign(chunk.data.begin(), chunk.data.end());
-  p.bytes += chunk.data.size();
-  if (--p.missing > 0) {
+  BDPGO_RETURN_IF_ERROR(Store(chunk, &p));
+  if (p.missing > 0) {
     // Chunks go out in order, and so do the answers to a NACK: with the last one asked for
     // here, the gaps left are losses. Ask at once rather than after a silence.
     if (chunk.index == p.last_asked) p.last_activity = now - options_.nack_delay_s;
-    return std::optional<std::vector<std::uint8_t>>();
+    return NoMessage();
   }
+  Result<std::vector<std::uint8_t>> message = Finish(it, key, now);
+  if (!message.ok()) return message.status();
+  return NoMessage(std::move(*message));
+}
+
+Result<Reassembler::PendingIt> Reassembler::Start(const MessageKey& key,
+                                                  const Chunk& chunk,
+                                                  double now) {
+  if (pending_bytes_ + chunk.message_size > options_.max_pending_bytes) {
+    ++statistics_.rejected;
+    return Status::FailedPrecondition(
+        fmt::format("{} bytes of unfinished messages already", pending_bytes_));
+  }
+  Pending fresh;
+  fresh.message_size = chunk.message_size;
+  fresh.chunks.resize(chunk.count);
+  fresh.received.assign(chunk.count, false);
+  fresh.missing = chunk.count;
+  fresh.last_asked = chunk.count - 1;
+  fresh.started = now;
+  pending_bytes_ += chunk.message_size;
+  return pending_.emplace(key, std::move(fresh)).first;
+}
+
+Status Reassembler::Store(const Chunk& chunk, Pending* pending) {
+  if (pending->bytes + chunk.data.size() > pending->message_size) {
+    ++statistics_.rejected;
+    return Status::InvalidArgument("chunks that add up to more than their message");
+  }
+  pending->received[chunk.index] = true;
+  pending->chunks[chunk.index].assign(chunk.data.begin(), chunk.data.end());
+  pending->bytes += chunk.data.size();
+  --pending->missing;
+  return Status::Ok();
+}
+
+Result<std::vector<std::uint8_t>> Reassembler::Finish(PendingIt it,
+                                                      const MessageKey& key,
+                                                      double now) {
+  const Pending& p = it->second;
   if (p.bytes != p.message_size) {
     ++statistics_.rejected;
     Forget(it);
@@ -109,7 +132,7 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
   completed_.emplace(key, now);
   completed_order_.emplace_back(now, key);
   ++statistics_.completed;
-  return std::optional<std::vector<std::uint8_t>>(std::move(message));
+  return message;
 }
 
 std::vector<Nack> Reassembler::DueNacks(double now) {

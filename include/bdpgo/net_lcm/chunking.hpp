@@ -90,8 +90,21 @@ class Reassembler {
     int nack_rounds = 0;
     std::uint32_t last_asked = 0;  // the last chunk of the message, then of the last NACK
   };
+  using PendingIt = std::map<MessageKey, Pending>::iterator;
+  // The result of a chunk that completes nothing (a duplicate, or one of a message still
+  // missing chunks).
+  using NoMessage = std::optional<std::vector<std::uint8_t>>;
+
   Status Check(const Chunk& chunk, const Pending* pending) const;
-  void Forget(std::map<MessageKey, Pending>::iterator it);
+  // Starts the message `chunk` is the first arrival of, or an error when the limit on
+  // unfinished messages' bytes leaves no room for it.
+  Result<PendingIt> Start(const MessageKey& key, const Chunk& chunk, double now);
+  // Stores a chunk not received before; an error when it overflows its message.
+  Status Store(const Chunk& chunk, Pending* pending);
+  // The message of `it`, whose chunks have all come, or an error when they add up to less
+  // than it; forgets it either way.
+  Result<std::vector<std::uint8_t>> Finish(PendingIt it, const MessageKey& key, double now);
+  void Forget(PendingIt it);
   void ExpireCompleted(double now);
 
   ReassemblyOptions options_;
