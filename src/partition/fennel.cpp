@@ -67,18 +67,9 @@ std::size_t Fennel::capacity() const {
   return LoadLimit(options_.nu, expected_vertices_, num_parts_);
 }
 
-PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
-                      std::span<const std::size_t> sizes,
-                      const std::vector<bool>& eligible,
-                      const PlacementWork& work) const {
-  BDPGO_ASSERT(sizes.size() == num_parts_, "one size per part");
-  BDPGO_ASSERT(work.parts.empty() || work.parts.size() == num_parts_, "one work per part");
-  BDPGO_ASSERT(eligible.empty() || eligible.size() == num_parts_, "one eligibility flag per part");
-  std::vector<std::size_t> neighbours_in(num_parts_, 0);
-  for (PartId p : neighbour_parts) {
-    if (p != kNoPart && p < num_parts_) ++neighbours_in[p];
-  }
-  const double a = alpha();
+std::vector<bool> Fennel::FullParts(std::span<const std::size_t> sizes,
+                                    const std::vector<bool>& eligible,
+                                    const PlacementWork& work) const {
   const double placed =
       static_cast<double>(std::accumulate(sizes.begin(), sizes.end(), std::size_t{0}));
   const std::size_t cap = options_.capacity_from_current_size
@@ -94,13 +85,29 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
                      (std::accumulate(work.parts.begin(), work.parts.end(), 0.0) + work.vertex) /
                      static_cast<double>(num_parts_)
                : 0.0;
-  const auto full = [&](PartId p) {
-    if (sizes[p] >= cap) return true;
-    if (cap_work && work.parts[p] + work.vertex > work_cap) return true;
-    return options_.max_imbalance > 0.0 &&
-           static_cast<double>(sizes[p] + 1) >
-               options_.max_imbalance * static_cast<double>(smallest_size);
-  };
+  std::vector<bool> full(num_parts_, false);
+  for (PartId p = 0; p < num_parts_; ++p) {
+    full[p] = sizes[p] >= cap || (cap_work && work.parts[p] + work.vertex > work_cap) ||
+              (options_.max_imbalance > 0.0 &&
+               static_cast<double>(sizes[p] + 1) >
+                   options_.max_imbalance * static_cast<double>(smallest_size));
+  }
+  return full;
+}
+
+PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
+                      std::span<const std::size_t> sizes,
+                      const std::vector<bool>& eligible,
+                      const PlacementWork& work) const {
+  BDPGO_ASSERT(sizes.size() == num_parts_, "one size per part");
+  BDPGO_ASSERT(work.parts.empty() || work.parts.size() == num_parts_, "one work per part");
+  BDPGO_ASSERT(eligible.empty() || eligible.size() == num_parts_, "one eligibility flag per part");
+  std::vector<std::size_t> neighbours_in(num_parts_, 0);
+  for (PartId p : neighbour_parts) {
+    if (p != kNoPart && p < num_parts_) ++neighbours_in[p];
+  }
+  const double a = alpha();
+  const std::vector<bool> full = FullParts(sizes, eligible, work);
   PartId best = kNoPart;
   double best_score = 0.0;
   PartId smallest = kNoPart;  // the fallback when every eligible part is full
@@ -113,7 +120,7 @@ PartId Fennel::Choose(std::span<const PartId> neighbour_parts,
   for (PartId p = 0; p < num_parts_; ++p) {
     if (!eligible.empty() && !eligible[p]) continue;
     if (smallest == kNoPart || sizes[p] < sizes[smallest]) smallest = p;
-    if (full(p)) continue;
+    if (full[p]) continue;
     const double penalty =
         a * options_.gamma * std::pow(static_cast<double>(sizes[p]), options_.gamma - 1.0);
     const double score = static_cast<double>(neighbours_in[p]) - penalty;

@@ -65,6 +65,12 @@ class Fennel {
                               const PlacementWork& work = {}) const;
 
  private:
+  // Per part, whether it may take no more vertices: at the load limit, past the work cap, or
+  // one vertex past max_imbalance × the smallest eligible part.
+  [[nodiscard]] std::vector<bool> FullParts(std::span<const std::size_t> sizes,
+                                            const std::vector<bool>& eligible,
+                                            const PlacementWork& work) const;
+
   std::size_t num_parts_;
   FennelOptions options_;
   double expected_vertices_ = 1.0;
