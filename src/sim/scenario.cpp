@@ -106,6 +106,8 @@ Status ScenarioOptions::Validate() const {
   return Status::Ok();
 }
 
+namespace {
+
 template <int D>
 Result<std::vector<Pose<D>>> OdometryPoses(const PoseGraph<D>& dataset,
                                            const ScenarioOptions& options,
@@ -115,10 +117,11 @@ Result<std::vector<Pose<D>>> OdometryPoses(const PoseGraph<D>& dataset,
   return solver::ChordalInitialization(dataset, ChordalWeighting::kSeSync);
 }
 
+// Whether the dataset (and the ground truth, if given) can make the scenario `options` ask for.
 template <int D>
-Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
-                                 const ScenarioOptions& options,
-                                 const PoseGraph<D>* ground_truth) {
+Status CheckScenarioInputs(const PoseGraph<D>& dataset,
+                           const ScenarioOptions& options,
+                           const PoseGraph<D>* ground_truth) {
   BDPGO_RETURN_IF_ERROR(options.Validate());
   const std::size_t n = dataset.num_vertices();
   const std::size_t needed = static_cast<std::size_t>(options.robots) * options.min_path_length;
@@ -134,45 +137,68 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
     return Status::InvalidArgument(fmt::format(
         "the ground truth has {} vertices, the dataset {}", ground_truth->num_vertices(), n));
   }
-  Rng rng(options.seed);
-  const Adjacency adjacency = BuildAdjacency(dataset);
-  const std::vector<VertexIndex> order = TraversalOrder(adjacency, &rng);
-  Scenario<D> scenario;
-  scenario.options = options;
-  scenario.path_lengths = PathLengths(n, options, &rng);
+  return Status::Ok();
+}
 
-  // Vertices, robot by robot along the traversal order.
-  std::vector<VertexIndex> scenario_index(n);
-  std::vector<double> time(n);
-  const double span = static_cast<double>(*std::max_element(scenario.path_lengths.begin(),
-                                                            scenario.path_lengths.end())) /
-                      options.rate;
+// Where each dataset vertex went in the scenario's graph, and when each keyframe comes.
+struct PathPlacement {
+  std::vector<VertexIndex> scenario_index;  // by dataset vertex
+  std::vector<double> time;                 // by scenario vertex, seconds
+};
+
+// The vertices, robot by robot along the traversal order, each path's keyframes evenly spaced
+// over the time the longest path takes.
+template <int D>
+PathPlacement AddPathVertices(const PoseGraph<D>& dataset,
+                              const std::vector<VertexIndex>& order,
+                              Scenario<D>* scenario) {
+  const std::size_t n = dataset.num_vertices();
+  PathPlacement placement{std::vector<VertexIndex>(n), std::vector<double>(n)};
+  const double span = static_cast<double>(*std::max_element(scenario->path_lengths.begin(),
+                                                            scenario->path_lengths.end())) /
+                      scenario->options.rate;
   std::size_t position = 0;
-  for (RobotId robot = 0; robot < scenario.path_lengths.size(); ++robot) {
-    const std::size_t length = scenario.path_lengths[robot];
+  for (RobotId robot = 0; robot < scenario->path_lengths.size(); ++robot) {
+    const std::size_t length = scenario->path_lengths[robot];
     for (std::size_t k = 0; k < length; ++k, ++position) {
       const VertexIndex source = order[position];
       const VertexIndex v =
-          *scenario.graph.AddVertex(KeyframeId(robot, k), dataset.vertex(source).pose);
-      scenario_index[source] = v;
-      scenario.source_vertex.push_back(source);
-      time[v] = static_cast<double>(k + 1) * span / static_cast<double>(length);
+          *scenario->graph.AddVertex(KeyframeId(robot, k), dataset.vertex(source).pose);
+      placement.scenario_index[source] = v;
+      scenario->source_vertex.push_back(source);
+      placement.time[v] = static_cast<double>(k + 1) * span / static_cast<double>(length);
     }
   }
-  // Dataset edges, then the odometry of path steps that have none.
+  return placement;
+}
+
+template <int D>
+Status AddDatasetEdges(const PoseGraph<D>& dataset,
+                       const std::vector<VertexIndex>& scenario_index,
+                       Scenario<D>* scenario) {
   for (const Edge<D>& e : dataset.edges()) {
     Edge<D> renamed = e;
     renamed.from = scenario_index[e.from];
     renamed.to = scenario_index[e.to];
-    renamed.kind =
-        ClassifyEdge(scenario.graph.vertex(renamed.from).id, scenario.graph.vertex(renamed.to).id);
-    BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(renamed).status());
+    renamed.kind = ClassifyEdge(scenario->graph.vertex(renamed.from).id,
+                                scenario->graph.vertex(renamed.to).id);
+    BDPGO_RETURN_IF_ERROR(scenario->graph.AddEdge(renamed).status());
   }
-  Result<std::vector<Pose<D>>> poses = OdometryPoses(dataset, options, ground_truth);
-  if (!poses.ok()) return poses.status();
+  return Status::Ok();
+}
+
+// An odometry edge for each step of a path between dataset vertices that share no edge, measured
+// between their `poses`.
+template <int D>
+Status AddStepOdometry(const PoseGraph<D>& dataset,
+                       const Adjacency& adjacency,
+                       const std::vector<VertexIndex>& order,
+                       const std::vector<VertexIndex>& scenario_index,
+                       const std::vector<Pose<D>>& poses,
+                       Scenario<D>* scenario) {
   const Information<D> odometry_information = MeanOdometryInformation(dataset);
-  position = 0;
-  for (std::size_t length : scenario.path_lengths) {
+  std::size_t position = 0;
+  for (std::size_t length : scenario->path_lengths) {
     for (std::size_t k = 0; k + 1 < length; ++k, ++position) {
       const VertexIndex a = order[position];
       const VertexIndex b = order[position + 1];
@@ -184,24 +210,52 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
       Edge<D> step;
       step.from = scenario_index[a];
       step.to = scenario_index[b];
-      step.measurement = (*poses)[a].Between((*poses)[b]);
+      step.measurement = poses[a].Between(poses[b]);
       step.information = odometry_information;
       step.kind = EdgeKind::kOdometry;
-      BDPGO_RETURN_IF_ERROR(scenario.graph.AddEdge(step).status());
-      ++scenario.added_odometry_edges;
+      BDPGO_RETURN_IF_ERROR(scenario->graph.AddEdge(step).status());
+      ++scenario->added_odometry_edges;
     }
     ++position;  // the step from one robot's last keyframe to the next robot's first is no step
   }
-  // The merged stream, and each edge with the later of its keyframes.
+  return Status::Ok();
+}
+
+// The keyframes merged by time (ties by keyframe id), each edge with the later of its keyframes.
+template <int D>
+void MergeStream(const std::vector<double>& time, Scenario<D>* scenario) {
+  const std::size_t n = time.size();
   std::vector<VertexIndex> by_time(n);
   std::iota(by_time.begin(), by_time.end(), VertexIndex{0});
   std::stable_sort(by_time.begin(), by_time.end(), [&](VertexIndex a, VertexIndex b) {
     if (time[a] != time[b]) return time[a] < time[b];
-    return scenario.graph.vertex(a).id < scenario.graph.vertex(b).id;
+    return scenario->graph.vertex(a).id < scenario->graph.vertex(b).id;
   });
-  scenario.stream.resize(n);
-  for (std::size_t i = 0; i < n; ++i) scenario.stream[i] = {time[by_time[i]], by_time[i], {}};
-  detail::DeliverEdges(&scenario);
+  scenario->stream.resize(n);
+  for (std::size_t i = 0; i < n; ++i) scenario->stream[i] = {time[by_time[i]], by_time[i], {}};
+  detail::DeliverEdges(scenario);
+}
+
+}  // namespace
+
+template <int D>
+Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
+                                 const ScenarioOptions& options,
+                                 const PoseGraph<D>* ground_truth) {
+  BDPGO_RETURN_IF_ERROR(CheckScenarioInputs(dataset, options, ground_truth));
+  Rng rng(options.seed);
+  const Adjacency adjacency = BuildAdjacency(dataset);
+  const std::vector<VertexIndex> order = TraversalOrder(adjacency, &rng);
+  Scenario<D> scenario;
+  scenario.options = options;
+  scenario.path_lengths = PathLengths(dataset.num_vertices(), options, &rng);
+  const PathPlacement placement = AddPathVertices(dataset, order, &scenario);
+  BDPGO_RETURN_IF_ERROR(AddDatasetEdges(dataset, placement.scenario_index, &scenario));
+  Result<std::vector<Pose<D>>> poses = OdometryPoses(dataset, options, ground_truth);
+  if (!poses.ok()) return poses.status();
+  BDPGO_RETURN_IF_ERROR(
+      AddStepOdometry(dataset, adjacency, order, placement.scenario_index, *poses, &scenario));
+  MergeStream(placement.time, &scenario);
   return scenario;
 }
 
