@@ -62,54 +62,76 @@ Result<std::vector<RobotProblem>> SplitIntoRobots(const PoseGraph<D>& graph,
   return problems;
 }
 
+namespace {
+
+// The position of own pose v in problem.own (ascending).
+std::size_t PositionInOwn(const RobotProblem& problem, VertexIndex v) {
+  return static_cast<std::size_t>(std::lower_bound(problem.own.begin(), problem.own.end(), v) -
+                                  problem.own.begin());
+}
+
+// The connected components of a problem's own poses over its internal edges.
+struct OwnComponents {
+  std::vector<int> of;                        // by position in problem.own
+  std::vector<std::vector<VertexIndex>> own;  // each component's poses, ascending
+};
+
 template <int D>
-std::vector<RobotProblem> SplitIntoComponents(const PoseGraph<D>& graph,
-                                              const RobotProblem& problem,
-                                              std::span<const RobotId> owner) {
-  const auto position = [&](VertexIndex v) {
-    return static_cast<std::size_t>(std::lower_bound(problem.own.begin(), problem.own.end(), v) -
-                                    problem.own.begin());
-  };
-  // Components by breadth-first search over the internal edges.
+OwnComponents ComponentsOfOwn(const PoseGraph<D>& graph, const RobotProblem& problem) {
   std::vector<std::vector<std::size_t>> adjacent(problem.own.size());
   for (EdgeIndex e : problem.internal) {
-    const std::size_t a = position(graph.edge(e).from);
-    const std::size_t b = position(graph.edge(e).to);
+    const std::size_t a = PositionInOwn(problem, graph.edge(e).from);
+    const std::size_t b = PositionInOwn(problem, graph.edge(e).to);
     adjacent[a].push_back(b);
     adjacent[b].push_back(a);
   }
-  std::vector<int> component(problem.own.size(), -1);
-  std::vector<RobotProblem> parts;
+  OwnComponents components{std::vector<int>(problem.own.size(), -1), {}};
   for (std::size_t start = 0; start < problem.own.size(); ++start) {
-    if (component[start] >= 0) continue;
-    const int c = static_cast<int>(parts.size());
-    parts.push_back({});
-    parts.back().robot = problem.robot;
+    if (components.of[start] >= 0) continue;
+    const int c = static_cast<int>(components.own.size());
+    std::vector<VertexIndex>& own = components.own.emplace_back();
     std::vector<std::size_t> frontier = {start};
-    component[start] = c;
+    components.of[start] = c;
     while (!frontier.empty()) {
       const std::size_t k = frontier.back();
       frontier.pop_back();
-      parts[static_cast<std::size_t>(c)].own.push_back(problem.own[k]);
+      own.push_back(problem.own[k]);
       for (std::size_t next : adjacent[k]) {
-        if (component[next] < 0) {
-          component[next] = c;
+        if (components.of[next] < 0) {
+          components.of[next] = c;
           frontier.push_back(next);
         }
       }
     }
+    std::sort(own.begin(), own.end());
   }
-  for (RobotProblem& part : parts) std::sort(part.own.begin(), part.own.end());
+  return components;
+}
+
+}  // namespace
+
+template <int D>
+std::vector<RobotProblem> SplitIntoComponents(const PoseGraph<D>& graph,
+                                              const RobotProblem& problem,
+                                              std::span<const RobotId> owner) {
+  OwnComponents components = ComponentsOfOwn(graph, problem);
+  std::vector<RobotProblem> parts(components.own.size());
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    parts[c].robot = problem.robot;
+    parts[c].own = std::move(components.own[c]);
+  }
+  const auto part_of = [&](VertexIndex own_vertex) -> RobotProblem& {
+    return parts[static_cast<std::size_t>(components.of[PositionInOwn(problem, own_vertex)])];
+  };
   for (EdgeIndex e : problem.internal) {
-    RobotProblem& part = parts[static_cast<std::size_t>(component[position(graph.edge(e).from)])];
+    RobotProblem& part = part_of(graph.edge(e).from);
     part.internal.push_back(e);
     if (graph.edge(e).kind == EdgeKind::kAdditional) ++part.additional_edges;
   }
   for (EdgeIndex e : problem.separators) {
     const Edge<D>& edge = graph.edge(e);
     const bool own_from = std::binary_search(problem.own.begin(), problem.own.end(), edge.from);
-    const VertexIndex mine = own_from ? edge.from : edge.to;
-    RobotProblem& part = parts[static_cast<std::size_t>(component[position(mine)])];
+    RobotProblem& part = part_of(own_from ? edge.from : edge.to);
     part.separators.push_back(e);
     part.borrowed.push_back(own_from ? edge.to : edge.from);
     part.neighbours.push_back(owner[own_from ? edge.to : edge.from]);
