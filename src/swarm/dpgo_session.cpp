@@ -365,6 +365,66 @@ struct DpgoSession<D>::State {
 
   // The vertices of a share's keyframes (kInvalidVertex where the sender does not own one). A
   // robot sends the same keyframes sweep after sweep, so the last answer per sender is kept.
+  // The robots owning poses of the session's graph, in a swarm as large as the start names or
+  // its highest owner needs.
+  void FindParticipants() {
+    std::size_t swarm_size = start.known.size();
+    for (RobotId r : session.owner) swarm_size = std::max<std::size_t>(swarm_size, r + 1);
+    participating.assign(swarm_size, false);
+    for (RobotId r : session.owner) participating[r] = true;
+    for (RobotId r = 0; r < swarm_size; ++r) {
+      if (participating[r]) participants.push_back(r);
+    }
+  }
+
+  // Each participant's place in the turns (TurnRanks), from the robot of the gauge anchor.
+  void RankTurns() {
+    const std::size_t swarm_size = participating.size();
+    std::vector<std::vector<std::size_t>> links(swarm_size,
+                                                std::vector<std::size_t>(swarm_size, 0));
+    for (const Edge<D>& e : session.graph.edges()) {
+      const RobotId a = session.owner[e.from];
+      const RobotId b = session.owner[e.to];
+      if (a != b) {
+        ++links[a][b];
+        ++links[b][a];
+      }
+    }
+    if (participants.empty()) return;
+    const std::vector<bool> anchors = solver::GaugeAnchors(session.graph);
+    const auto anchor =
+        static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
+    rank = TurnRanks(links, participants, session.owner[anchor]);
+  }
+
+  // What the session records per robot, empty, and its clock at `now`.
+  void ResetRobotRecords(double now) {
+    const std::size_t swarm_size = participating.size();
+    progress.assign(swarm_size, Progress{});
+    changes[0].resize(swarm_size);
+    changes[1].resize(swarm_size);
+    absent.assign(swarm_size, false);
+    got_exchange.assign(swarm_size, false);
+    resolved.resize(swarm_size);
+    misses.assign(swarm_size, 0);
+    wait_since = now;
+    now_hint = now;
+  }
+
+  // Builds this robot's DGS sub-problem and begins the rotation stage.
+  Status StartLocalSolve(double now) {
+    Result<solver::DgsLocal<D>> local = solver::DgsLocal<D>::Create(
+        session.graph, session.owner, participating.size(), self, options.weighting);
+    if (!local.ok()) return local.status();
+    dgs.emplace(std::move(*local));
+    for (RobotId r : dgs->neighbours()) {
+      if (rank[r] < rank[self]) earlier_neighbours.push_back(r);
+    }
+    dgs->BeginRotationStage();
+    Advance(now);
+    return Status::Ok();
+  }
+
   const std::vector<VertexIndex>& Resolve(RobotId sender, const std::vector<KeyframeId>& ids) {
     Resolved& cached = resolved[sender];
     if (cached.keyframes == ids) return cached.vertices;
@@ -425,52 +485,16 @@ Result<std::unique_ptr<DpgoSession<D>>> DpgoSession<D>::Create(const DpgoStart& 
   s->session = std::move(graph);
   s->options = options;
   s->broadcast = std::move(broadcast);
-  std::size_t swarm_size = start.known.size();
-  for (RobotId r : s->session.owner) swarm_size = std::max<std::size_t>(swarm_size, r + 1);
-  s->participating.assign(swarm_size, false);
-  for (RobotId r : s->session.owner) s->participating[r] = true;
-  for (RobotId r = 0; r < swarm_size; ++r) {
-    if (s->participating[r]) s->participants.push_back(r);
-  }
-  std::vector<std::vector<std::size_t>> links(swarm_size, std::vector<std::size_t>(swarm_size, 0));
-  for (const Edge<D>& e : s->session.graph.edges()) {
-    const RobotId a = s->session.owner[e.from];
-    const RobotId b = s->session.owner[e.to];
-    if (a != b) {
-      ++links[a][b];
-      ++links[b][a];
-    }
-  }
-  if (!s->participants.empty()) {
-    const std::vector<bool> anchors = solver::GaugeAnchors(s->session.graph);
-    const auto anchor =
-        static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
-    s->rank = TurnRanks(links, s->participants, s->session.owner[anchor]);
-  }
-  s->progress.assign(swarm_size, Progress{});
-  s->changes[0].resize(swarm_size);
-  s->changes[1].resize(swarm_size);
-  s->absent.assign(swarm_size, false);
-  s->got_exchange.assign(swarm_size, false);
-  s->resolved.resize(swarm_size);
-  s->misses.assign(swarm_size, 0);
-  s->wait_since = now;
-  s->now_hint = now;
+  s->FindParticipants();
+  s->RankTurns();
+  s->ResetRobotRecords(now);
   auto session = std::unique_ptr<DpgoSession>(new DpgoSession(std::move(s)));
   State& st = *session->state_;
-  if (self >= swarm_size || !st.participating[self]) {
+  if (self >= st.participating.size() || !st.participating[self]) {
     st.Finish();  // nothing of ours to optimize
     return session;
   }
-  Result<solver::DgsLocal<D>> local = solver::DgsLocal<D>::Create(
-      st.session.graph, st.session.owner, swarm_size, self, options.weighting);
-  if (!local.ok()) return local.status();
-  st.dgs.emplace(std::move(*local));
-  for (RobotId r : st.dgs->neighbours()) {
-    if (st.rank[r] < st.rank[self]) st.earlier_neighbours.push_back(r);
-  }
-  st.dgs->BeginRotationStage();
-  st.Advance(now);
+  BDPGO_RETURN_IF_ERROR(st.StartLocalSolve(now));
   return session;
 }
 
