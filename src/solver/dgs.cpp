@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -109,6 +110,21 @@ class DgsRun {
     timer_.Scale(clock_.CpuShare());
     statistics->robots = robots_with_poses_;
     statistics->critical_path_s = timer_.critical_path_s();
+    ReportRobots(statistics);
+    statistics->comm_bytes = bytes_;
+    statistics->additional_edges = additional_edges_;
+    return Status::Ok();
+  }
+
+  [[nodiscard]] const std::vector<Pose<D>>& poses() const { return poses_; }
+  [[nodiscard]] const std::vector<RotationMatrix<D>>& stage1_rotations() const {
+    return stage1_rotations_;
+  }
+
+ private:
+  // The per-robot statistics of the robots with poses: their times (each round's and the
+  // total), their parts' loads, their factors and their sweeps.
+  void ReportRobots(DistributedStatistics* statistics) const {
     std::vector<bool> has_poses(num_robots_, false);
     std::vector<double> factor_flops(num_robots_, 0.0);
     std::vector<int> factorizations(num_robots_, 0);
@@ -129,17 +145,8 @@ class DgsRun {
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->DgsSweeps());
     }
-    statistics->comm_bytes = bytes_;
-    statistics->additional_edges = additional_edges_;
-    return Status::Ok();
   }
 
-  [[nodiscard]] const std::vector<Pose<D>>& poses() const { return poses_; }
-  [[nodiscard]] const std::vector<RotationMatrix<D>>& stage1_rotations() const {
-    return stage1_rotations_;
-  }
-
- private:
   // Each robot does `work` once, timed, in one round.
   template <typename Work>
   void Round(Work work) {
@@ -489,6 +496,26 @@ Status TimeByTheMedianRun(const PoseGraph<D>& graph,
   return Status::Ok();
 }
 
+// The Summary's message: the sweeps of each stage, the robots, how the run ended and the wall
+// time it took in this process.
+std::string DgsMessage(const DistributedStatistics& statistics,
+                       const DgsOptions& options,
+                       bool converged,
+                       double wall_s) {
+  return fmt::format(
+      "{} rotation{} {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process{}",
+      statistics.rotation_iterations,
+      options.translation_stage
+          ? fmt::format(", {} translation and", statistics.translation_iterations)
+          : std::string(" and"),
+      statistics.pose_iterations,
+      statistics.robots,
+      converged ? "both stages met their change thresholds" : "stopped at the sweep limit",
+      wall_s,
+      options.timing_repeats > 1 ? fmt::format(" over {} timing runs", options.timing_repeats)
+                                 : std::string());
+}
+
 }  // namespace
 
 template <int D>
@@ -527,18 +554,7 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
   summary.iterations = summary.distributed.DgsSweeps();
   summary.time_s = summary.distributed.critical_path_s;
   summary.termination = converged ? TerminationType::kConverged : TerminationType::kNoConvergence;
-  summary.message = fmt::format(
-      "{} rotation{} {} pose sweeps over {} robots ({}); {:.3f} s of wall time in-process{}",
-      summary.distributed.rotation_iterations,
-      options.translation_stage
-          ? fmt::format(", {} translation and", summary.distributed.translation_iterations)
-          : std::string(" and"),
-      summary.distributed.pose_iterations,
-      summary.distributed.robots,
-      converged ? "both stages met their change thresholds" : "stopped at the sweep limit",
-      wall.ElapsedSeconds(),
-      options.timing_repeats > 1 ? fmt::format(" over {} timing runs", options.timing_repeats)
-                                 : std::string());
+  summary.message = DgsMessage(summary.distributed, options, converged, wall.ElapsedSeconds());
   return result;
 }
 
