@@ -84,16 +84,7 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
   BDPGO_ASSERT(robot < options_.num_parts, "robot out of range");
   const auto v = static_cast<VertexIndex>(neighbours_.size());
   neighbours_.emplace_back();
-  for (VertexIndex w : neighbours) {
-    BDPGO_ASSERT(w <= v, "edges arrive with their later keyframe");
-    if (w == v) continue;
-    auto& mine = neighbours_[v];
-    const auto at = std::lower_bound(mine.begin(), mine.end(), w);
-    if (at != mine.end() && *at == w) continue;
-    mine.insert(at, w);
-    neighbours_[w].push_back(v);  // v is the newest vertex: the list stays sorted
-    part_work_[partition_.part(w)] += static_cast<double>(kWorkPerEdgeEnd);
-  }
+  Link(v, neighbours);
   statistics_.edges += neighbours.size();
   ++statistics_.keyframes;
 
@@ -106,16 +97,33 @@ void IncrementalPartitioner::AddKeyframe(RobotId robot, std::span<const VertexIn
 
   if (options_.method == PartitionMethod::kBaseline) return;
   ++since_repartition_;
+  if (RepartitionDue()) {
+    Repartition();
+  } else if (RefinementDue()) {
+    RefineFactorWork();
+  }
+}
+
+void IncrementalPartitioner::Link(VertexIndex v, std::span<const VertexIndex> neighbours) {
+  auto& mine = neighbours_[v];
+  for (VertexIndex w : neighbours) {
+    BDPGO_ASSERT(w <= v, "edges arrive with their later keyframe");
+    if (w == v) continue;
+    const auto at = std::lower_bound(mine.begin(), mine.end(), w);
+    if (at != mine.end() && *at == w) continue;
+    mine.insert(at, w);
+    neighbours_[w].push_back(v);  // v is the newest vertex: the list stays sorted
+    part_work_[partition_.part(w)] += static_cast<double>(kWorkPerEdgeEnd);
+  }
+}
+
+bool IncrementalPartitioner::RepartitionDue() const {
   const bool interval_reached = since_repartition_ >= options_.repartition_interval;
   const bool grown =
       options_.growth_trigger > 0.0 && since_repartition_ >= options_.num_parts &&
       static_cast<double>(since_repartition_) >=
           options_.growth_trigger * static_cast<double>(statistics_.keyframes - since_repartition_);
-  if (interval_reached || grown) {
-    Repartition();
-  } else if (RefinementDue()) {
-    RefineFactorWork();
-  }
+  return interval_reached || grown;
 }
 
 bool IncrementalPartitioner::RefinementDue() const {

@@ -104,6 +104,11 @@ class IncrementalPartitioner {
  private:
   PartId Place(RobotId robot, VertexIndex v);
   void Repartition();
+  // Records new vertex v's edges to `neighbours` (earlier vertices, repeats and v itself
+  // ignored) in both adjacency lists, and their ends' work in the neighbours' parts.
+  void Link(VertexIndex v, std::span<const VertexIndex> neighbours);
+  // Whether dn keyframes have come since the last repartition, or the growth trigger's share.
+  [[nodiscard]] bool RepartitionDue() const;
   [[nodiscard]] bool RefinementDue() const;
   // Whether parts of a graph of `vertices` poses average enough poses for the work density to
   // say something about their fill (kDensityRepartitionMinPartSize).
