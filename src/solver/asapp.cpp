@@ -183,6 +183,21 @@ Result<std::vector<Pose<D>>> StartingPoses(const PoseGraph<D>& graph,
   return std::move(dgs->poses);
 }
 
+// The run's statistics into `statistics`, whose sweep counts of the DGS that initialized the run
+// (StartingPoses) stay.
+template <int D>
+void CollectKeepingDgsSweeps(const AsappRun<D>& run,
+                             std::vector<detail::Variable<D>>* values,
+                             DistributedStatistics* statistics) {
+  const int dgs_rotation = statistics->rotation_iterations;
+  const int dgs_translation = statistics->translation_iterations;
+  const int dgs_pose = statistics->pose_iterations;
+  run.Collect(values, statistics);
+  statistics->rotation_iterations = dgs_rotation;
+  statistics->translation_iterations = dgs_translation;
+  statistics->pose_iterations = dgs_pose;
+}
+
 }  // namespace
 
 const char* ToString(StepTiming timing) { return NameOf(kTimingNames, timing); }
@@ -253,9 +268,7 @@ Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
   std::vector<detail::Variable<D>> start_values(graph.num_vertices());
   for (VertexIndex v = 0; v < graph.num_vertices(); ++v)
     start_values[v] = {(*start)[v].rotation(), (*start)[v].translation()};
-  const std::vector<bool> anchors = GaugeAnchors(graph);
-  const auto anchor =
-      static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
+  const VertexIndex anchor = FirstGaugeAnchor(graph);
   // The robots' values rounded to SE(d) in the first anchor's frame (poses no robot owns keep
   // their start).
   const auto rounded = [&](const std::vector<detail::Variable<D>>& values) {
@@ -269,13 +282,7 @@ Result<AsappResult<D>> SolveAsapp(const PoseGraph<D>& graph,
     result.checkpoints.push_back({t, rounded(values)});
   });
   std::vector<detail::Variable<D>> values = start_values;
-  const int dgs_rotation = summary.distributed.rotation_iterations;
-  const int dgs_translation = summary.distributed.translation_iterations;
-  const int dgs_pose = summary.distributed.pose_iterations;
-  run.Collect(&values, &summary.distributed);
-  summary.distributed.rotation_iterations = dgs_rotation;
-  summary.distributed.translation_iterations = dgs_translation;
-  summary.distributed.pose_iterations = dgs_pose;
+  CollectKeepingDgsSweeps(run, &values, &summary.distributed);
   result.poses = rounded(values);
   summary.final = EvaluateCosts<D>(graph, result.poses);
   const auto& its = summary.distributed.robot_iterations;

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -146,6 +148,14 @@ std::vector<bool> GaugeAnchors(const PoseGraph<D>& graph) {
 }
 
 template <int D>
+VertexIndex FirstGaugeAnchor(const PoseGraph<D>& graph) {
+  const std::vector<bool> anchors = GaugeAnchors(graph);
+  const auto first = std::find(anchors.begin(), anchors.end(), true);
+  return first == anchors.end() ? kInvalidVertex
+                                : static_cast<VertexIndex>(first - anchors.begin());
+}
+
+template <int D>
 Result<std::vector<Pose<D>>> ChordalInitialization(const PoseGraph<D>& graph,
                                                    ChordalWeighting weighting) {
   const Unknowns unknowns = NumberUnknowns(GaugeAnchors(graph));
@@ -164,6 +174,8 @@ Result<std::vector<Pose<D>>> ChordalInitialization(const PoseGraph<D>& graph,
 
 template std::vector<bool> GaugeAnchors<2>(const PoseGraph<2>&);
 template std::vector<bool> GaugeAnchors<3>(const PoseGraph<3>&);
+template VertexIndex FirstGaugeAnchor<2>(const PoseGraph<2>&);
+template VertexIndex FirstGaugeAnchor<3>(const PoseGraph<3>&);
 template Result<std::vector<Pose<2>>> ChordalInitialization<2>(const PoseGraph<2>&,
                                                                ChordalWeighting);
 template Result<std::vector<Pose<3>>> ChordalInitialization<3>(const PoseGraph<3>&,

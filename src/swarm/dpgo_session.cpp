@@ -391,10 +391,7 @@ struct DpgoSession<D>::State {
       }
     }
     if (participants.empty()) return;
-    const std::vector<bool> anchors = solver::GaugeAnchors(session.graph);
-    const auto anchor =
-        static_cast<VertexIndex>(std::find(anchors.begin(), anchors.end(), true) - anchors.begin());
-    rank = TurnRanks(links, participants, session.owner[anchor]);
+    rank = TurnRanks(links, participants, session.owner[solver::FirstGaugeAnchor(session.graph)]);
   }
 
   // What the session records per robot, empty, and its clock at `now`.

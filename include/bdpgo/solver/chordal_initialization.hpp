@@ -19,6 +19,10 @@ namespace bdpgo::solver {
 // One bool per vertex: the vertices that hold the gauge as described above.
 template <int D>
 std::vector<bool> GaugeAnchors(const PoseGraph<D>& graph);
+// The first vertex GaugeAnchors marks (kInvalidVertex for an empty graph): the anchor whose frame
+// the others' poses are expressed in.
+template <int D>
+VertexIndex FirstGaugeAnchor(const PoseGraph<D>& graph);
 
 // The initialized poses, by dense index. Fails only if a linear system is singular, which the
 // anchors rule out for valid graphs.
