@@ -104,5 +104,18 @@ TEST(ChordalInitializationTest, FixedVerticesAreTheAnchors) {
   EXPECT_TRUE(IsApprox(poses[1] * RotationAboutZ(0.1, Eigen::Vector3d(1, 0, 0)), poses[2], 1e-12));
 }
 
+TEST(ChordalInitializationTest, TheFirstAnchorIsTheLowestVertexHoldingTheGauge) {
+  EXPECT_EQ(FirstGaugeAnchor(PoseGraph<3>()), kInvalidVertex);
+  // The component {0, 1, 2} is held by its FIX-ed vertex 2, the component {3, 4} by vertex 3.
+  PoseGraph<3> graph = GraphWithVertices(5);
+  AddEdge(&graph, 0, 1, RotationAboutZ(0.1, Eigen::Vector3d(1, 0, 0)));
+  AddEdge(&graph, 1, 2, RotationAboutZ(0.1, Eigen::Vector3d(1, 0, 0)));
+  AddEdge(&graph, 3, 4, RotationAboutZ(0.1, Eigen::Vector3d(1, 0, 0)));
+  graph.SetFixed(2, true);
+  EXPECT_EQ(FirstGaugeAnchor(graph), 2U);
+  graph.SetFixed(2, false);
+  EXPECT_EQ(FirstGaugeAnchor(graph), 0U);
+}
+
 }  // namespace
 }  // namespace bdpgo::solver
