@@ -140,12 +140,9 @@ Status ReadPose(FieldReader& reader, ReadReport* report, Pose<D>* pose) {
   return ReadRotation<D>(reader, report, &pose->mutable_rotation());
 }
 
-// Reads Ω, as an upper triangle or a full row-major matrix, and checks it.
+// Reads Ω's values, as an upper triangle or a full row-major matrix (which must be symmetric).
 template <int D>
-Status ReadInformation(FieldReader& reader,
-                       const ReadOptions& options,
-                       ReadReport* report,
-                       Information<D>* info) {
+Status ReadInformationValues(FieldReader& reader, Information<D>* info) {
   constexpr int n = kTangentDim<D>;
   constexpr std::size_t kTriangle = n * (n + 1) / 2;
   constexpr std::size_t kFull = n * n;
@@ -157,7 +154,9 @@ Status ReadInformation(FieldReader& reader,
         (*info)(c, r) = (*info)(r, c);
       }
     }
-  } else if (count == kFull) {
+    return Status::Ok();
+  }
+  if (count == kFull) {
     for (int r = 0; r < n; ++r) {
       for (int c = 0; c < n; ++c)
         BDPGO_RETURN_IF_ERROR(reader.Number("information", &(*info)(r, c)));
@@ -166,15 +165,23 @@ Status ReadInformation(FieldReader& reader,
     if ((*info - info->transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale) {
       return reader.Error("information matrix is not symmetric");
     }
-  } else {
-    return reader.Error(
-        fmt::format("expected {} information values (upper triangle) or {} (full matrix), found {}",
-                    kTriangle,
-                    kFull,
-                    count));
+    return Status::Ok();
   }
-  if (info->llt().info() == Eigen::Success) return Status::Ok();
+  return reader.Error(
+      fmt::format("expected {} information values (upper triangle) or {} (full matrix), found {}",
+                  kTriangle,
+                  kFull,
+                  count));
+}
 
+// Keeps a positive definite Ω; otherwise, unless options.strict, keeps its translation and
+// rotation blocks alone where those are positive definite, and counts the repair.
+template <int D>
+Status RequirePositiveDefinite(FieldReader& reader,
+                               const ReadOptions& options,
+                               ReadReport* report,
+                               Information<D>* info) {
+  if (info->llt().info() == Eigen::Success) return Status::Ok();
   Information<D> block_diagonal = Information<D>::Zero();
   block_diagonal.template topLeftCorner<D, D>() = info->template topLeftCorner<D, D>();
   constexpr int kRot = kRotationDim<D>;
@@ -190,6 +197,16 @@ Status ReadInformation(FieldReader& reader,
   *info = block_diagonal;
   ++report->repaired_information;
   return Status::Ok();
+}
+
+// Reads Ω and checks it.
+template <int D>
+Status ReadInformation(FieldReader& reader,
+                       const ReadOptions& options,
+                       ReadReport* report,
+                       Information<D>* info) {
+  BDPGO_RETURN_IF_ERROR(ReadInformationValues<D>(reader, info));
+  return RequirePositiveDefinite<D>(reader, options, report, info);
 }
 
 template <int D>
@@ -312,17 +329,20 @@ Status ParseRecords(std::istream& in,
   return Status::Ok();
 }
 
+namespace {
+
+// The records' vertices, by their ids in the file.
 template <int D>
-Result<PoseGraph<D>> AssembleGraph(const RawRecords<D>& raw,
-                                   const std::vector<RawFix>& fixes,
-                                   Result<KeyframeId> (*key_to_id)(std::uint64_t),
-                                   ReadReport* report) {
-  const bool edge_only = raw.vertices.empty();
-  const RawRecords<D> records = edge_only ? WithVerticesFromEdges(raw) : raw;
-  PoseGraph<D> graph;
-  std::unordered_map<std::uint64_t, const RawVertex<D>*> defined;
+using DefinedVertices = std::unordered_map<std::uint64_t, const RawVertex<D>*>;
+
+// Adds the vertices, each id once, into *defined too.
+template <int D>
+Status AddRawVertices(const RawRecords<D>& records,
+                      Result<KeyframeId> (*key_to_id)(std::uint64_t),
+                      PoseGraph<D>* graph,
+                      DefinedVertices<D>* defined) {
   for (const RawVertex<D>& v : records.vertices) {
-    const auto [it, inserted] = defined.emplace(v.id, &v);
+    const auto [it, inserted] = defined->emplace(v.id, &v);
     if (!inserted) {
       return Status::ParseError(fmt::format("{}: duplicate vertex id {} (first defined at {})",
                                             v.where.ToString(),
@@ -331,8 +351,17 @@ Result<PoseGraph<D>> AssembleGraph(const RawRecords<D>& raw,
     }
     Result<KeyframeId> id = key_to_id(v.id);
     if (!id.ok()) return Status::ParseError(v.where.ToString() + ": " + id.status().message());
-    BDPGO_RETURN_IF_ERROR(graph.AddVertex(*id, v.pose).status());
+    BDPGO_RETURN_IF_ERROR(graph->AddVertex(*id, v.pose).status());
   }
+  return Status::Ok();
+}
+
+// Adds the edges, each between defined vertices.
+template <int D>
+Status AddRawEdges(const RawRecords<D>& records,
+                   const DefinedVertices<D>& defined,
+                   Result<KeyframeId> (*key_to_id)(std::uint64_t),
+                   PoseGraph<D>* graph) {
   for (const RawEdge<D>& e : records.edges) {
     for (std::uint64_t end : {e.from, e.to}) {
       if (!defined.contains(end)) {
@@ -345,20 +374,46 @@ Result<PoseGraph<D>> AssembleGraph(const RawRecords<D>& raw,
       }
     }
     Edge<D> edge;
-    edge.from = *graph.FindVertex(*key_to_id(e.from));
-    edge.to = *graph.FindVertex(*key_to_id(e.to));
+    edge.from = *graph->FindVertex(*key_to_id(e.from));
+    edge.to = *graph->FindVertex(*key_to_id(e.to));
     edge.measurement = e.measurement;
     edge.information = e.information;
-    edge.kind = ClassifyEdge(graph.vertex(edge.from).id, graph.vertex(edge.to).id);
-    BDPGO_RETURN_IF_ERROR(graph.AddEdge(edge).status());
+    edge.kind = ClassifyEdge(graph->vertex(edge.from).id, graph->vertex(edge.to).id);
+    BDPGO_RETURN_IF_ERROR(graph->AddEdge(edge).status());
   }
+  return Status::Ok();
+}
+
+// Fixes the vertices the FIX records name, each a defined one.
+template <int D>
+Status ApplyFixes(const std::vector<RawFix>& fixes,
+                  const DefinedVertices<D>& defined,
+                  Result<KeyframeId> (*key_to_id)(std::uint64_t),
+                  PoseGraph<D>* graph) {
   for (const RawFix& fix : fixes) {
     if (!defined.contains(fix.id)) {
       return Status::ParseError(fmt::format(
           "{}: FIX names vertex {}, which the file does not define", fix.where.ToString(), fix.id));
     }
-    graph.SetFixed(*graph.FindVertex(*key_to_id(fix.id)), true);
+    graph->SetFixed(*graph->FindVertex(*key_to_id(fix.id)), true);
   }
+  return Status::Ok();
+}
+
+}  // namespace
+
+template <int D>
+Result<PoseGraph<D>> AssembleGraph(const RawRecords<D>& raw,
+                                   const std::vector<RawFix>& fixes,
+                                   Result<KeyframeId> (*key_to_id)(std::uint64_t),
+                                   ReadReport* report) {
+  const bool edge_only = raw.vertices.empty();
+  const RawRecords<D> records = edge_only ? WithVerticesFromEdges(raw) : raw;
+  PoseGraph<D> graph;
+  DefinedVertices<D> defined;
+  BDPGO_RETURN_IF_ERROR(AddRawVertices(records, key_to_id, &graph, &defined));
+  BDPGO_RETURN_IF_ERROR(AddRawEdges(records, defined, key_to_id, &graph));
+  BDPGO_RETURN_IF_ERROR(ApplyFixes(fixes, defined, key_to_id, &graph));
   if (edge_only) {
     ComposeInitialValues(&graph);
     report->composed_initial_values = true;
