@@ -44,8 +44,10 @@ double MedianOf(std::vector<double>* values) {
 
 }  // namespace
 
-void TakeMedianStepTimes(std::span<const StepTimes> runs, DistributedStatistics* statistics) {
-  BDPGO_ASSERT(!runs.empty(), "the median of at least one run");
+namespace {
+
+// Each robot's time in each round as the median of the runs' times there.
+StepTimes MedianStepTimes(std::span<const StepTimes> runs) {
   const std::size_t robots = runs.front().size();
   const std::size_t rounds = robots == 0 ? 0 : runs.front().front().size();
   for (const StepTimes& run : runs) {
@@ -61,12 +63,27 @@ void TakeMedianStepTimes(std::span<const StepTimes> runs, DistributedStatistics*
       median[r][k] = MedianOf(&times);
     }
   }
-  statistics->critical_path_s = 0.0;
+  return median;
+}
+
+// Σ over rounds of the slowest robot's time in that round.
+double CriticalPath(const StepTimes& step_times) {
+  const std::size_t rounds = step_times.empty() ? 0 : step_times.front().size();
+  double path = 0.0;
   for (std::size_t k = 0; k < rounds; ++k) {
     double slowest = 0.0;
-    for (std::size_t r = 0; r < robots; ++r) slowest = std::max(slowest, median[r][k]);
-    statistics->critical_path_s += slowest;
+    for (const std::vector<double>& robot : step_times) slowest = std::max(slowest, robot[k]);
+    path += slowest;
   }
+  return path;
+}
+
+}  // namespace
+
+void TakeMedianStepTimes(std::span<const StepTimes> runs, DistributedStatistics* statistics) {
+  BDPGO_ASSERT(!runs.empty(), "the median of at least one run");
+  StepTimes median = MedianStepTimes(runs);
+  statistics->critical_path_s = CriticalPath(median);
   statistics->robot_time_s.clear();
   for (const std::vector<double>& robot : median)
     statistics->robot_time_s.push_back(std::accumulate(robot.begin(), robot.end(), 0.0));
