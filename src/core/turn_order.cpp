@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <limits>
 #include <utility>
 
 #include <bdpgo/core/assert.hpp>
@@ -7,40 +6,54 @@
 
 namespace bdpgo {
 
+namespace {
+
+// The blocks not yet ordered that border ordered ones, the most bordering first (ties: lower
+// index).
+std::vector<std::uint32_t> BorderingUnordered(const BlockBorders& blocks,
+                                              const std::vector<bool>& ordered) {
+  std::vector<std::pair<std::size_t, std::uint32_t>> bordering;  // (count, block)
+  for (std::uint32_t b = 0; b < ordered.size(); ++b) {
+    if (ordered[b]) continue;
+    std::size_t count = 0;
+    for (VertexIndex v : blocks.borrowed[b]) count += ordered[blocks.block_of[v]] ? 1 : 0;
+    if (count > 0) bordering.emplace_back(count, b);
+  }
+  std::sort(bordering.begin(), bordering.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  std::vector<std::uint32_t> next;
+  next.reserve(bordering.size());
+  for (const auto& [count, b] : bordering) next.push_back(b);
+  return next;
+}
+
+// Where the order starts again when no unordered block borders an ordered one: the first
+// unordered block with an anchor, else the first unordered block.
+std::uint32_t NextStart(const BlockBorders& blocks, const std::vector<bool>& ordered) {
+  for (std::uint32_t b = 0; b < ordered.size(); ++b) {
+    if (!ordered[b] && blocks.has_anchor[b]) return b;
+  }
+  const auto first = std::find(ordered.begin(), ordered.end(), false);
+  BDPGO_ASSERT(first != ordered.end(), "a block is left to order");
+  return static_cast<std::uint32_t>(first - ordered.begin());
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> BlockTurnOrder(const BlockBorders& blocks) {
   const std::size_t n = blocks.borrowed.size();
   BDPGO_ASSERT(blocks.has_anchor.size() == n, "one anchor flag per block");
   std::vector<bool> ordered(n, false);
   std::vector<std::uint32_t> order;
   order.reserve(n);
-  const auto append = [&](std::uint32_t b) {
-    ordered[b] = true;
-    order.push_back(b);
-  };
   while (order.size() < n) {
-    std::vector<std::pair<std::size_t, std::uint32_t>> bordering;  // (count, block)
-    for (std::uint32_t b = 0; b < n; ++b) {
-      if (ordered[b]) continue;
-      std::size_t count = 0;
-      for (VertexIndex v : blocks.borrowed[b]) count += ordered[blocks.block_of[v]] ? 1 : 0;
-      if (count > 0) bordering.emplace_back(count, b);
+    std::vector<std::uint32_t> next = BorderingUnordered(blocks, ordered);
+    if (next.empty()) next.push_back(NextStart(blocks, ordered));
+    for (std::uint32_t b : next) {
+      ordered[b] = true;
+      order.push_back(b);
     }
-    if (!bordering.empty()) {
-      std::sort(bordering.begin(), bordering.end(), [](const auto& a, const auto& b) {
-        return a.first != b.first ? a.first > b.first : a.second < b.second;
-      });
-      for (const auto& [count, b] : bordering) append(b);
-      continue;
-    }
-    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-    std::uint32_t start = kNone;
-    for (std::uint32_t b = 0; b < n && start == kNone; ++b) {
-      if (!ordered[b] && blocks.has_anchor[b]) start = b;
-    }
-    for (std::uint32_t b = 0; b < n && start == kNone; ++b) {
-      if (!ordered[b]) start = b;
-    }
-    append(start);
   }
   return order;
 }
