@@ -9,6 +9,39 @@ bool Within(KeyframeId id, std::span<const std::uint64_t> snapshot) {
   return id.robot() < snapshot.size() && id.sequence() < snapshot[id.robot()];
 }
 
+// Gives each keyframe of a part that is not a member (kBroadcast in *owner: its robot is out of
+// reach) to the part of its first neighbour that has one, or to the first member.
+template <int D>
+void GiveOutOfReachToNeighbours(const PoseGraph<D>& graph,
+                                const std::vector<RobotId>& members,
+                                std::vector<RobotId>* owner) {
+  const Adjacency adjacency = BuildAdjacency(graph);
+  for (VertexIndex v = 0; v < owner->size(); ++v) {
+    if ((*owner)[v] != kBroadcast) continue;
+    RobotId chosen = members.front();
+    for (std::uint32_t k = adjacency.offsets[v]; k < adjacency.offsets[v + 1]; ++k) {
+      const RobotId part = (*owner)[adjacency.targets[k]];
+      if (part != kBroadcast) {
+        chosen = part;
+        break;
+      }
+    }
+    (*owner)[v] = chosen;
+  }
+}
+
+// The digest of every keyframe's id and owner, in the session graph's order.
+template <int D>
+std::uint64_t OwnershipDigest(const SessionGraph<D>& session) {
+  std::vector<std::uint64_t> words;
+  words.reserve(2 * session.owner.size());
+  for (VertexIndex v = 0; v < session.owner.size(); ++v) {
+    words.push_back(session.graph.vertex(v).id.raw());
+    words.push_back(session.owner[v]);
+  }
+  return Digest(words);
+}
+
 }  // namespace
 
 std::uint64_t Digest(std::span<const std::uint64_t> words) {
@@ -200,27 +233,8 @@ std::optional<SessionGraph<D>> KeyframeStore<D>::BuildSession(
     session.owner.push_back(std::binary_search(members.begin(), members.end(), part) ? part
                                                                                      : kBroadcast);
   }
-  // Keyframes of parts that are not members (robots out of reach) go to a neighbour's part.
-  const Adjacency adjacency = BuildAdjacency(session.graph);
-  for (VertexIndex v = 0; v < session.owner.size(); ++v) {
-    if (session.owner[v] != kBroadcast) continue;
-    RobotId chosen = members.front();
-    for (std::uint32_t k = adjacency.offsets[v]; k < adjacency.offsets[v + 1]; ++k) {
-      const RobotId part = session.owner[adjacency.targets[k]];
-      if (part != kBroadcast) {
-        chosen = part;
-        break;
-      }
-    }
-    session.owner[v] = chosen;
-  }
-  std::vector<std::uint64_t> words;
-  words.reserve(2 * session.owner.size());
-  for (VertexIndex v = 0; v < session.owner.size(); ++v) {
-    words.push_back(session.graph.vertex(v).id.raw());
-    words.push_back(session.owner[v]);
-  }
-  session.ownership_digest = Digest(words);
+  GiveOutOfReachToNeighbours(session.graph, members, &session.owner);
+  session.ownership_digest = OwnershipDigest(session);
   return session;
 }
 
