@@ -55,7 +55,7 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
   ExpireCompleted(now);
   if (completed_.contains(key)) {
     ++statistics_.duplicates;
-    return NoMessage();
+    return MaybeMessage();
   }
   auto it = pending_.find(key);
   if (Status s = Check(chunk, it == pending_.end() ? nullptr : &it->second); !s.ok()) {
@@ -71,18 +71,18 @@ Result<std::optional<std::vector<std::uint8_t>>> Reassembler::Add(const MessageK
   p.last_activity = now;
   if (p.received[chunk.index]) {
     ++statistics_.duplicates;
-    return NoMessage();
+    return MaybeMessage();
   }
   BDPGO_RETURN_IF_ERROR(Store(chunk, &p));
   if (p.missing > 0) {
     // Chunks go out in order, and so do the answers to a NACK: with the last one asked for
     // here, the gaps left are losses. Ask at once rather than after a silence.
     if (chunk.index == p.last_asked) p.last_activity = now - options_.nack_delay_s;
-    return NoMessage();
+    return MaybeMessage();
   }
   Result<std::vector<std::uint8_t>> message = Finish(it, key, now);
   if (!message.ok()) return message.status();
-  return NoMessage(std::move(*message));
+  return MaybeMessage(std::move(*message));
 }
 
 Result<Reassembler::PendingIt> Reassembler::Start(const MessageKey& key,

@@ -379,6 +379,7 @@ struct DpgoSession<D>::State {
 
   // Each participant's place in the turns (TurnRanks), from the robot of the gauge anchor.
   void RankTurns() {
+    if (participants.empty()) return;
     const std::size_t swarm_size = participating.size();
     std::vector<std::vector<std::size_t>> links(swarm_size,
                                                 std::vector<std::size_t>(swarm_size, 0));
@@ -390,7 +391,6 @@ struct DpgoSession<D>::State {
         ++links[b][a];
       }
     }
-    if (participants.empty()) return;
     rank = TurnRanks(links, participants, session.owner[solver::FirstGaugeAnchor(session.graph)]);
   }
 

@@ -91,9 +91,9 @@ class Reassembler {
     std::uint32_t last_asked = 0;  // the last chunk of the message, then of the last NACK
   };
   using PendingIt = std::map<MessageKey, Pending>::iterator;
-  // The result of a chunk that completes nothing (a duplicate, or one of a message still
+  // What a chunk gives: the whole message it completes, or none (a repeat, or a message still
   // missing chunks).
-  using NoMessage = std::optional<std::vector<std::uint8_t>>;
+  using MaybeMessage = std::optional<std::vector<std::uint8_t>>;
 
   Status Check(const Chunk& chunk, const Pending* pending) const;
   // Starts the message `chunk` is the first arrival of, or an error when the limit on
