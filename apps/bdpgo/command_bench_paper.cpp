@@ -85,7 +85,7 @@ void AddBenchPaperCommand(CLI::App* bench, int* exit_code) {
   CLI::App* command = bench->add_subcommand(
       "paper",
       "The paper's whole evaluation into docs/results.md: Tables I-III, the network split, plots\n"
-      "  e.g. bdpgo bench paper --data-dir ../shared/datasets   (about 45 minutes; resumable)\n"
+      "  e.g. bdpgo bench paper --data-dir ../shared/datasets   (about 70 minutes; resumable)\n"
       "       bdpgo bench paper --quick --out /tmp/check          (a few minutes: does it all "
       "run?)");
   command->add_option("--data-dir", options->data_dir, "Folder with the g2o datasets")
