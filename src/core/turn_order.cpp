@@ -8,24 +8,26 @@ namespace bdpgo {
 
 namespace {
 
-// The blocks not yet ordered that border ordered ones, the most bordering first (ties: lower
-// index).
-std::vector<std::uint32_t> BorderingUnordered(const BlockBorders& blocks,
-                                              const std::vector<bool>& ordered) {
+// Appends to `order` the blocks not yet ordered that border ordered ones, the most bordering
+// first (ties: lower index), and marks them ordered; returns how many it appended.
+std::size_t AppendBordering(const BlockBorders& blocks,
+                            std::vector<bool>* ordered,
+                            std::vector<std::uint32_t>* order) {
   std::vector<std::pair<std::size_t, std::uint32_t>> bordering;  // (count, block)
-  for (std::uint32_t b = 0; b < ordered.size(); ++b) {
-    if (ordered[b]) continue;
+  for (std::uint32_t b = 0; b < ordered->size(); ++b) {
+    if ((*ordered)[b]) continue;
     std::size_t count = 0;
-    for (VertexIndex v : blocks.borrowed[b]) count += ordered[blocks.block_of[v]] ? 1 : 0;
+    for (VertexIndex v : blocks.borrowed[b]) count += (*ordered)[blocks.block_of[v]] ? 1 : 0;
     if (count > 0) bordering.emplace_back(count, b);
   }
   std::sort(bordering.begin(), bordering.end(), [](const auto& a, const auto& b) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
-  std::vector<std::uint32_t> next;
-  next.reserve(bordering.size());
-  for (const auto& [count, b] : bordering) next.push_back(b);
-  return next;
+  for (const auto& [count, b] : bordering) {
+    (*ordered)[b] = true;
+    order->push_back(b);
+  }
+  return bordering.size();
 }
 
 // Where the order starts again when no unordered block borders an ordered one: the first
@@ -48,12 +50,10 @@ std::vector<std::uint32_t> BlockTurnOrder(const BlockBorders& blocks) {
   std::vector<std::uint32_t> order;
   order.reserve(n);
   while (order.size() < n) {
-    std::vector<std::uint32_t> next = BorderingUnordered(blocks, ordered);
-    if (next.empty()) next.push_back(NextStart(blocks, ordered));
-    for (std::uint32_t b : next) {
-      ordered[b] = true;
-      order.push_back(b);
-    }
+    if (AppendBordering(blocks, &ordered, &order) > 0) continue;
+    const std::uint32_t start = NextStart(blocks, ordered);
+    ordered[start] = true;
+    order.push_back(start);
   }
   return order;
 }
