@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -284,8 +285,8 @@ Status RunFullGraph(const sim::Scenario<D>& scenario,
         SolveDistributed(graph, std::vector<RobotId>(graph.num_vertices(), 0), 1, distributed);
     if (!one.ok()) return one.status();
     const auto gap = [&](const DistributedRun<D>& run) {
-      return 100.0 * (run.summary.final.chordal - central->optimum_chordal) /
-             central->optimum_chordal;
+      const std::optional<double> relative = central->Gap(run.summary.final.chordal);
+      return relative ? nlohmann::json(100.0 * *relative) : nlohmann::json("-");
     };
     const double many_ms = 1e3 * many->summary.time_s;
     const double one_ms = 1e3 * one->summary.time_s;

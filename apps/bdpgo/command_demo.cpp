@@ -81,14 +81,15 @@ void PrintSwarm(const nlohmann::json& rows) {
              "sweeps",
              "gap to F* %");
   for (const nlohmann::json& r : rows) {
-    fmt::print("  {:<10} {:>9.2f} {:>7.3f} {:>12.2f} {:>8.1f} {:>10} {:>12.3f}\n",
+    const nlohmann::json& gap = r["chordal_gap"];  // null where F* is zero but for round-off
+    fmt::print("  {:<10} {:>9.2f} {:>7.3f} {:>12.2f} {:>8.1f} {:>10} {:>12}\n",
                r["partition"].get<std::string>(),
                r["imbalance"].get<double>(),
                r["cut"].get<double>(),
                r["time_ms"].get<double>(),
                100.0 * r["utilization"].get<double>(),
                r["iterations"].get<int>(),
-               100.0 * r["chordal_gap"].get<double>());
+               gap.is_null() ? std::string("-") : fmt::format("{:.3f}", 100.0 * gap.get<double>()));
   }
 }
 

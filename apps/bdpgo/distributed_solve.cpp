@@ -1,11 +1,13 @@
 #include "distributed_solve.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include <bdpgo/core/clock.hpp>
+#include <bdpgo/core/costs.hpp>
 #include <bdpgo/partition/connectivity_fixer.hpp>
 #include <bdpgo/solver/central.hpp>
 
@@ -121,6 +123,34 @@ void AddDgsVariantFlags(CLI::App* command, DistributedOptions* options) {
                     "from them with every separator (one factorization; not the paper's DGS)");
 }
 
+namespace {
+
+// The chordal cost of residuals of 100 round-off errors of the graph's largest coordinate on
+// every edge, weighted as F* weighs them. A noise-free graph's optimum lies far below it (a tree
+// of Intel's 149 odometry edges: residuals of a tenth of one, rms); noise lies above it unless it
+// is itself within a hundred round-off errors.
+template <int D>
+double RoundOffFloor(const PoseGraph<D>& graph) {
+  double extent = 1.0;  // metres; a rotation's entries are at most 1
+  for (VertexIndex v = 0; v < graph.num_vertices(); ++v)
+    extent =
+        std::max(extent, graph.vertex(v).pose.translation().template lpNorm<Eigen::Infinity>());
+  const double residual = 100.0 * std::numeric_limits<double>::epsilon() * extent;
+  double weight = 0.0;
+  for (EdgeIndex e = 0; e < graph.num_edges(); ++e) {
+    const ChordalWeight w = EdgeWeight(graph.edge(e), ChordalWeighting::kSeSync);
+    weight += w.kappa + w.tau;
+  }
+  return weight * residual * residual;
+}
+
+}  // namespace
+
+std::optional<double> CentralReference::Gap(double cost) const {
+  if (optimum_chordal <= round_off_floor) return std::nullopt;
+  return (cost - optimum_chordal) / optimum_chordal;
+}
+
 template <int D>
 Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph) {
   PoseGraph<D> copy = graph;
@@ -128,7 +158,9 @@ Result<CentralReference> SolveCentralReference(const PoseGraph<D>& graph) {
   central.cost = solver::CostType::kChordal;
   Result<solver::Summary> summary = solver::SolveCentral(&copy, central);
   if (!summary.ok()) return summary.status();
-  return CentralReference{summary->final.chordal, summary->time_s + summary->initialization_time_s};
+  return CentralReference{summary->final.chordal,
+                          summary->time_s + summary->initialization_time_s,
+                          RoundOffFloor(graph)};
 }
 
 nlohmann::json DistributedJson(const solver::Summary& summary,
@@ -170,8 +202,9 @@ nlohmann::json DistributedJson(const solver::Summary& summary,
   if (reference) {
     j["optimum_chordal"] = reference->optimum_chordal;
     j["central_time_ms"] = 1e3 * reference->time_s;
-    j["chordal_gap"] = (summary.final.chordal - reference->optimum_chordal) /
-                       std::max(reference->optimum_chordal, 1e-300);
+    // null where F* is zero but for round-off (PrintDistributedSummary says so).
+    const std::optional<double> gap = reference->Gap(summary.final.chordal);
+    j["chordal_gap"] = gap ? nlohmann::json(*gap) : nlohmann::json(nullptr);
   }
   return j;
 }
@@ -214,10 +247,13 @@ void PrintDistributedSummary(const nlohmann::json& j) {
              j["comm_bytes"].get<std::size_t>(),
              j["additional_edges"].get<std::size_t>());
   if (j.contains("optimum_chordal")) {
-    fmt::print("  central optimum F* {:.6g} in {:.1f} ms; gap {:.3g} %\n",
+    const nlohmann::json& gap = j["chordal_gap"];
+    fmt::print("  central optimum F* {:.6g} in {:.1f} ms; {}\n",
                j["optimum_chordal"].get<double>(),
                j["central_time_ms"].get<double>(),
-               100.0 * j["chordal_gap"].get<double>());
+               gap.is_null() ? std::string("F* is zero but for round-off (the edges agree), so "
+                                           "there is no relative gap")
+                             : fmt::format("gap {:.3g} %", 100.0 * gap.get<double>()));
   }
 }
 

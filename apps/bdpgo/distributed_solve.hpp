@@ -46,6 +46,13 @@ struct DistributedOptions {
 struct CentralReference {
   double optimum_chordal = 0.0;
   double time_s = 0.0;  // Ceres LM, one thread, from the chordal initialization
+  // An F* at or below this is zero but for round-off: the graph's edges agree (a noise-free
+  // graph), and a gap relative to it would be one round-off error over another.
+  double round_off_floor = 0.0;
+
+  // (F − F*)/F*, the relative gap of a chordal cost F to the optimum; none where F* is zero but
+  // for round-off.
+  [[nodiscard]] std::optional<double> Gap(double cost) const;
 };
 
 template <int D>

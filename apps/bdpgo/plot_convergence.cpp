@@ -71,10 +71,14 @@ Result<ConvergenceCurves> MeasureConvergence(const sim::Scenario<D>& scenario,
 // The curves as gaps to the central F*, on log–log axes, with the central solve's point.
 Status DrawConvergence(const ConvergenceCurves& measured, const PlotOptions& options) {
   const CentralReference& central = measured.central;
-  const double optimum = central.optimum_chordal;
-  const auto gap = [&](double cost) {
-    return std::log10(std::max((cost - optimum) / optimum, 1e-6));
-  };
+  if (!central.Gap(central.optimum_chordal)) {
+    return Status::InvalidArgument(fmt::format(
+        "{}: the central optimum F* = {:g} is zero but for round-off (the edges agree), so there "
+        "is no gap to F* to draw",
+        options.path,
+        central.optimum_chordal));
+  }
+  const auto gap = [&](double cost) { return std::log10(std::max(*central.Gap(cost), 1e-6)); };
   double min_x = std::log10(central.time_s), max_x = min_x, min_y = -6.0, max_y = -6.0;
   for (const auto& curve : measured.curves) {
     for (const Budgeted& p : curve) {

@@ -468,6 +468,32 @@ TEST_F(CliTest, SolveDistributesOverTheSwarmsPartition) {
   EXPECT_EQ(Run("solve " + graph + " --solver asapp --time-budget 0").exit_code, 2);
 }
 
+// A tree's edges always agree: its optimum F* is zero but for round-off, where a relative gap to
+// it would be one round-off error over another.
+TEST_F(CliTest, NoGapIsReportedToAnOptimumOfRoundOff) {
+  const std::string tree = (dir_ / "tree.g2o").string();
+  {
+    std::ofstream file(tree);
+    // A chain of 12 poses whose values disagree with its measurements; its optimum meets them all.
+    for (int v = 0; v < 12; ++v) file << "VERTEX_SE2 " << v << " " << v << " " << 0.1 * v << " 0\n";
+    for (int v = 0; v + 1 < 12; ++v)
+      file << "EDGE_SE2 " << v << " " << v + 1 << " 0.8 0.3 0.2 100 0 0 100 0 400\n";
+    file << "FIX 0\n";
+  }
+  const CliRun json = Run("solve " + tree + " --solver dgs --robots 2 --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto d = nlohmann::json::parse(json.out);
+  EXPECT_LT(d["optimum_chordal"].get<double>(), 1e-20);
+  EXPECT_TRUE(d["chordal_gap"].is_null());
+  const CliRun text = Run("solve " + tree + " --solver dgs --robots 2");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("F* is zero but for round-off"), std::string::npos) << text.out;
+  const CliRun plot = Run("plot " + tree + " --robots 2 --kind convergence -o " +
+                          (dir_ / "convergence.svg").string());
+  EXPECT_EQ(plot.exit_code, 2);
+  EXPECT_NE(plot.err.find("no gap to F* to draw"), std::string::npos) << plot.err;
+}
+
 TEST_F(CliTest, TheConnectivityFixIsTheUsersChoice) {
   // DGS gives each connected piece of a part its own turn, so it solves an unconnected partition
   // as it is; --connect-parts adds the composed edges the paper's DGS needs, as many as the
