@@ -2,10 +2,15 @@
 
 set(BDPGO_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wshadow)
 
-# Applies the project's warnings and assertion level to a target of ours (never to imported ones).
+# Applies the project's warnings and assertion level to a target of ours (never to imported ones),
+# and in the ASan build gives an executable LeakSanitizer's list of the libraries' leaks.
 function(bdpgo_configure_target target)
   target_compile_options(${target} PRIVATE ${BDPGO_WARNING_FLAGS})
   target_compile_definitions(${target} PUBLIC BDPGO_ASSERTION_LEVEL=${BDPGO_ASSERTION_LEVEL})
+  get_target_property(type ${target} TYPE)
+  if(BDPGO_ENABLE_ASAN AND type STREQUAL "EXECUTABLE")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/lsan_suppressions.cpp)
+  endif()
 endfunction()
 
 # bdpgo_add_module(name SOURCES ... DEPS ...): the library bdpgo_<name> with alias bdpgo::<name>.

@@ -362,6 +362,29 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   EXPECT_EQ(Run("partition " + graph + " --robots 0").exit_code, 2);
 }
 
+// A scenario whose graph has fallen apart into single poses (its edges cut off after the first
+// 20) is partitioned as any other. Scotch's refinement leaks on such graphs; the ASan build passes
+// over that leak of the library (cmake/lsan_suppressions.cpp) and would fail here without it.
+TEST_F(CliTest, PartitionsAGraphThatHasFallenApart) {
+  const std::string graph = (dir_ / "city.g2o").string();
+  const std::string scenario = (dir_ / "city.scenario").string();
+  ASSERT_EQ(Run("generate manhattan2d --poses 150 -o " + graph).exit_code, 0);
+  ASSERT_EQ(Run("scenario " + graph + " --robots 4 -o " + scenario).exit_code, 0);
+  std::istringstream lines(ReadAll(scenario));
+  std::ofstream cut(scenario);
+  int edges = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("EDGE", 0) == 0 && ++edges > 20) continue;
+    cut << line << "\n";
+  }
+  cut.close();
+  const CliRun run = Run("partition " + scenario + " --robots 4 --method proposed --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto p = nlohmann::json::parse(run.out);
+  EXPECT_EQ(p["keyframes"], 150);
+  EXPECT_LT(p["final_cut"].get<double>(), 0.1);  // 20 edges among 150 poses
+}
+
 TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
   const CliRun run = Run("bench partition --grid-side 6 --seeds 2 --json --csv " +
                          (dir_ / "t1.csv").string() + " --data-dir " + dir_.string());
