@@ -127,6 +127,88 @@ TEST(WireCodecTest, WrongDimensionTrailingBytesAndBadFlagsAreErrors) {
   EXPECT_FALSE(DecodePayload<2>(WireKind::kNack, bytes).ok());
 }
 
+// A keyframe with two edges, off the identity in every value.
+template <int D>
+swarm::KeyframeRecord<D> TurnedKeyframe() {
+  const Tangent<D> turn = Tangent<D>::LinSpaced(0.1, 0.6);
+  swarm::KeyframeRecord<D> record;
+  record.id = KeyframeId(1, 3);
+  record.pose = Exp<D>(turn);
+  Information<D> information = Information<D>::Identity();
+  information(0, 1) = information(1, 0) = 0.25;
+  record.edges = {{KeyframeId(1, 2), record.id, Exp<D>(-turn), information},
+                  {KeyframeId(0, 3), record.id, Exp<D>(2 * turn), information}};
+  record.part = 2;
+  record.stamp = {6, 1};
+  return record;
+}
+
+// One message of every kind, with every field set.
+template <int D>
+std::vector<Payload<D>> OneOfEveryKind() {
+  swarm::KeyframeBatch<D> batch;
+  batch.keyframes = {TurnedKeyframe<D>(), swarm::KeyframeRecord<D>{}};
+  const KeyframeId a(0, 4);
+  const KeyframeId b(2, 9);
+  return {swarm::Heartbeat{7, {0, 2, 3}, {5, 0, 9, 1}, {4, 2}, 123, true},
+          batch,
+          swarm::PullRequest{{1, 2, 0}, true, false},
+          swarm::PartitionUpdate{{3, 1}, {0, 2}, {a, b}, {2, 0}},
+          swarm::DpgoStart{9, {2, 0}, {0, 1}, {4, 4}, 0xfeedbeefcafe, swarm::SessionSolver::kAsapp},
+          swarm::PoseShare<D>{
+              5,
+              swarm::SessionStage::kPose,
+              3,
+              0.25,
+              {a},
+              std::vector<double>(swarm::ValuesPerPose<D>(swarm::SessionStage::kPose), 0.5)},
+          swarm::DpgoDone<D>{4, false, {a, b}, {Pose<D>(), batch.keyframes[0].pose}}};
+}
+
+// A message from another robot may come corrupted (or forged past the signature by a robot that
+// holds the key): every byte set to other values, and every prefix, must decode to a message or
+// to an error that names the problem, never read past the bytes (the ASan build checks that).
+// Whatever decodes encodes again to the same bytes: the decoder reads only what the encoder can
+// write, so the agent's checks of a message's values (swarm/messages.hpp) see all of it.
+template <int D>
+void ExpectEveryCorruptionDecodesOrIsNamed() {
+  for (const Payload<D>& payload : OneOfEveryKind<D>()) {
+    const WireKind kind = KindOf<D>(payload);
+    const std::vector<std::uint8_t> bytes = EncodePayload<D>(payload);
+    for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+      Result<Payload<D>> decoded =
+          DecodePayload<D>(kind, std::span<const std::uint8_t>(bytes.data(), cut));
+      ASSERT_FALSE(decoded.ok()) << ChannelSuffix(kind) << " cut at " << cut;
+      EXPECT_FALSE(decoded.status().message().empty());
+    }
+    std::size_t accepted = 0;
+    for (std::size_t at = 0; at < bytes.size(); ++at) {
+      for (const std::uint8_t value : {0x00, 0x01, 0x02, 0x7f, 0x80, 0xfe, 0xff}) {
+        if (value == bytes[at]) continue;
+        std::vector<std::uint8_t> corrupt = bytes;
+        corrupt[at] = value;
+        Result<Payload<D>> decoded = DecodePayload<D>(kind, corrupt);
+        if (!decoded.ok()) {
+          EXPECT_FALSE(decoded.status().message().empty());
+          continue;
+        }
+        ++accepted;
+        EXPECT_EQ(EncodePayload<D>(*decoded), corrupt) << ChannelSuffix(kind) << " byte " << at;
+      }
+    }
+    // Most corruptions change a value, and a value is a message still.
+    EXPECT_GT(accepted, 0u) << ChannelSuffix(kind);
+  }
+}
+
+TEST(WireCodecTest, EveryCorruptionOfA2dMessageDecodesOrIsNamed) {
+  ExpectEveryCorruptionDecodesOrIsNamed<2>();
+}
+
+TEST(WireCodecTest, EveryCorruptionOfA3dMessageDecodesOrIsNamed) {
+  ExpectEveryCorruptionDecodesOrIsNamed<3>();
+}
+
 TEST(WireCodecTest, NacksAndFrontEndMessagesRoundTrip) {
   const Nack nack{3, 1, 99, 12, {0, 5, 7}};
   Result<Nack> n = DecodeNack(EncodeNack(nack));
