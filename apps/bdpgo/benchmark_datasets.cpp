@@ -37,6 +37,23 @@ std::string CpuModel() {
   return "unknown CPU";
 }
 
+// How many runs a DGS solve is timed by (DgsOptions::timing_repeats and timing_budget_s).
+std::string DescribeTimingRuns(const solver::DgsOptions& dgs) {
+  const std::string median = "and a robot's time in each round is the median of the runs'";
+  if (dgs.timing_budget_s > 0.0) {
+    return fmt::format(
+        "; each solve runs as many times as fit in {:g} ms at its first run's wall time, at "
+        "least {} and at most {}, {}",
+        1e3 * dgs.timing_budget_s,
+        dgs.timing_repeats,
+        std::max(dgs.timing_repeats, solver::DgsOptions::kMaxTimingRuns),
+        median);
+  }
+  if (dgs.timing_repeats > 1)
+    return fmt::format("; each solve runs {} times, {}", dgs.timing_repeats, median);
+  return std::string();
+}
+
 }  // namespace
 
 Result<std::vector<BenchmarkDataset>> LoadBenchmarkDatasets(const std::filesystem::path& data_dir,
@@ -76,7 +93,7 @@ std::string DescribeMachine() {
 
 std::string DescribeClockNoise(const ClockNoise& noise,
                                std::string_view solver,
-                               int dgs_timing_repeats) {
+                               const solver::DgsOptions& dgs) {
   const std::string off_the_cpu =
       solver == "asapp"
           ? fmt::format(
@@ -88,11 +105,7 @@ std::string DescribeClockNoise(const ClockNoise& noise,
                 "scaled by the thread's share of the CPU over the solve (the thread CPU clock, "
                 "read at its two ends: a reading costs {:.2f} µs){}",
                 noise.reading_cost_s * 1e6,
-                dgs_timing_repeats > 1
-                    ? fmt::format("; each solve runs {} times, and a robot's time in each round "
-                                  "is the median of the runs'",
-                                  dgs_timing_repeats)
-                    : std::string());
+                DescribeTimingRuns(dgs));
   const std::string timing = fmt::format(
       "{} times each robot's step on the wall clock (a reading costs {:.3f} µs, taken off), {}",
       solver == "asapp" ? "ASAPP" : "DGS",

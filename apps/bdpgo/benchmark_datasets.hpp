@@ -9,6 +9,7 @@
 
 #include <bdpgo/core/clock_noise.hpp>
 #include <bdpgo/core/pose_graph.hpp>
+#include <bdpgo/solver/dgs.hpp>
 
 namespace bdpgo::cli {
 
@@ -31,6 +32,6 @@ std::string DescribeMachine();
 // times a fixed slice of work, for the tables whose times are the robots' measured CPU times.
 std::string DescribeClockNoise(const ClockNoise& noise,
                                std::string_view solver,
-                               int dgs_timing_repeats);
+                               const solver::DgsOptions& dgs);
 
 }  // namespace bdpgo::cli

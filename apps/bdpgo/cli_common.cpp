@@ -37,6 +37,17 @@ Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::Read
   return graph;
 }
 
+CLI::Validator AtLeast(double minimum) {
+  return CLI::Validator(
+      [minimum](const std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value)) return fmt::format("{} is not a number", text);
+        if (!(value >= minimum)) return fmt::format("must be at least {:g}, not {}", minimum, text);
+        return std::string();
+      },
+      fmt::format(">= {:g}", minimum));
+}
+
 void PrintJson(const nlohmann::json& document) { std::cout << document.dump(2) << std::endl; }
 
 std::filesystem::path GroundTruthPathFor(const std::filesystem::path& output) {

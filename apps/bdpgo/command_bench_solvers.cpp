@@ -404,6 +404,7 @@ void PrintBenchJson(const BenchSolverOptions& options,
       {"translation_stage", options.distributed.dgs.translation_stage},
       {"flagged_initialization", options.distributed.dgs.flagged_initialization},
       {"timing_repeats", options.distributed.dgs.timing_repeats},
+      {"timing_budget_s", options.distributed.dgs.timing_budget_s},
       {"robots", options.partitioner.scenario.robots},
       {"seeds",
        {options.partitioner.scenario.seed,
@@ -433,7 +434,7 @@ void PrintBenchTables(const BenchSolverOptions& options,
       DescribeBalance(options.partitioner.incremental),
       DescribeSeeds(options),
       DescribeMachine(),
-      DescribeClockNoise(noise, options.solver, options.distributed.dgs.timing_repeats),
+      DescribeClockNoise(noise, options.solver, options.distributed.dgs),
       protocol.ToMarkdown());
   if (full != nullptr) {
     fmt::print("\nThe full graphs (Proposed partition, seed {}):\n\n{}",
@@ -514,7 +515,7 @@ void AddBenchSolver(CLI::App* bench,
   }
   AddConnectPartsFlag(command, &options->distributed);
   AddDgsVariantFlags(command, &options->distributed);
-  AddTimingRepeatsOption(command, &options->distributed);
+  AddTimingRunsOptions(command, &options->distributed);
   command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });

@@ -195,7 +195,7 @@ void AddDistributedOptions(CLI::App* command, SolveOptions* options) {
       ->capture_default_str();
   AddConnectPartsFlag(command, &options->distributed);
   AddDgsVariantFlags(command, &options->distributed);
-  AddTimingRepeatsOption(command, &options->distributed);
+  AddTimingRunsOptions(command, &options->distributed);
   command->add_option("--weights", options->weights, "DGS edge weights (the paper's DGS: unit)")
       ->check(CLI::IsMember({"unit", "information"}))
       ->capture_default_str();

@@ -11,6 +11,7 @@
 #include <bdpgo/partition/connectivity_fixer.hpp>
 #include <bdpgo/solver/central.hpp>
 
+#include "cli_common.hpp"
 #include "table.hpp"
 
 namespace bdpgo::cli {
@@ -97,13 +98,22 @@ void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options) {
                     "DGS does (bdpgo's needs none)");
 }
 
-void AddTimingRepeatsOption(CLI::App* command, DistributedOptions* options) {
+void AddTimingRunsOptions(CLI::App* command, DistributedOptions* options) {
   command
       ->add_option("--timing-repeats",
                    options->dgs.timing_repeats,
                    "DGS: runs of each solve (the same work and result); each robot's time in "
                    "each round is the median of the runs'")
-      ->check(CLI::PositiveNumber)
+      ->check(AtLeast(1))
+      ->capture_default_str();
+  command
+      ->add_option("--timing-budget",
+                   options->dgs.timing_budget_s,
+                   fmt::format("DGS: more runs for a short solve, as many as fit in this many "
+                               "seconds of wall time at its first run's, up to {} (0: "
+                               "--timing-repeats alone)",
+                               solver::DgsOptions::kMaxTimingRuns))
+      ->check(AtLeast(0))
       ->capture_default_str();
 }
 
@@ -197,6 +207,7 @@ nlohmann::json DistributedJson(const solver::Summary& summary,
       {"final_cost_dgs", summary.final.dgs},
       {"comm_bytes", d.comm_bytes},
       {"additional_edges", d.additional_edges},
+      {"timing_runs", d.timing_runs},
       {"message", summary.message},
   };
   if (reference) {

@@ -22,11 +22,16 @@ namespace bdpgo::cli {
 // runs of one solve differed by 9 % rms, and one run's utilization was 0.79 where the median of
 // three runs' was 0.87 (docs/solvers.md).
 inline constexpr int kCliDgsTimingRepeats = 3;
+// And a short solve by as many runs as fit in 40 ms (DgsOptions::timing_budget_s): Intel's
+// solves, whose runs take about a millisecond, by 15; Manhattan's by about 9; the long solves of
+// the 3D datasets by 3 still.
+inline constexpr double kCliDgsTimingBudgetSeconds = 0.04;
 
 // The library's DGS options, timed as the CLI times them.
 inline solver::DgsOptions CliDgsOptions() {
   solver::DgsOptions dgs;
   dgs.timing_repeats = kCliDgsTimingRepeats;
+  dgs.timing_budget_s = kCliDgsTimingBudgetSeconds;
   return dgs;
 }
 
@@ -74,8 +79,8 @@ Result<DistributedRun<D>> SolveDistributed(const PoseGraph<D>& graph,
 
 // --connect-parts, DistributedOptions::connect_parts.
 void AddConnectPartsFlag(CLI::App* command, DistributedOptions* options);
-// --timing-repeats: DgsOptions::timing_repeats.
-void AddTimingRepeatsOption(CLI::App* command, DistributedOptions* options);
+// --timing-repeats and --timing-budget: DgsOptions::timing_repeats and timing_budget_s.
+void AddTimingRunsOptions(CLI::App* command, DistributedOptions* options);
 // --no-flagged-init, --coarse-correction and --translation-stage: DgsOptions::
 // flagged_initialization, coarse_correction and translation_stage, the variants of DGS beyond the
 // paper's.

@@ -470,21 +470,35 @@ Status DgsOptions::Validate() const {
     return Status::InvalidArgument(
         fmt::format("dgs timing_repeats = {} must be at least 1", timing_repeats));
   }
+  if (!(timing_budget_s >= 0.0) || !std::isfinite(timing_budget_s)) {
+    return Status::InvalidArgument(
+        fmt::format("dgs timing_budget_s = {:g} must be finite and >= 0", timing_budget_s));
+  }
   return Status::Ok();
 }
 
 namespace {
 
-// Runs the solve options.timing_repeats − 1 more times and gives `statistics` (the first run's)
-// the runs' median times (DgsOptions::timing_repeats).
+// The runs to time a solve by whose first run took `first_run_s` of wall time:
+// options.timing_repeats, or as many as fit in options.timing_budget_s, up to kMaxTimingRuns.
+int TimingRuns(const DgsOptions& options, double first_run_s) {
+  if (options.timing_budget_s <= 0.0 || first_run_s <= 0.0) return options.timing_repeats;
+  const double fit = std::min(std::ceil(options.timing_budget_s / first_run_s),
+                              static_cast<double>(DgsOptions::kMaxTimingRuns));
+  return std::max(options.timing_repeats, static_cast<int>(fit));
+}
+
+// Runs the solve `runs` − 1 more times and gives `statistics` (the first run's) the runs' median
+// times (DgsOptions::timing_repeats).
 template <int D>
 Status TimeByTheMedianRun(const PoseGraph<D>& graph,
                           std::span<const RobotId> owner,
                           const std::vector<RobotProblem>& problems,
                           const DgsOptions& options,
+                          int timing_runs,
                           DistributedStatistics* statistics) {
   std::vector<StepTimes> runs{statistics->step_time_s};
-  for (int k = 1; k < options.timing_repeats; ++k) {
+  for (int k = 1; k < timing_runs; ++k) {
     DgsRun<D> again(graph, owner, problems, options);
     DistributedStatistics repeat;
     bool converged = false;
@@ -493,6 +507,7 @@ Status TimeByTheMedianRun(const PoseGraph<D>& graph,
     runs.push_back(std::move(repeat.step_time_s));
   }
   TakeMedianStepTimes(runs, statistics);
+  statistics->timing_runs = timing_runs;
   return Status::Ok();
 }
 
@@ -512,7 +527,7 @@ std::string DgsMessage(const DistributedStatistics& statistics,
       statistics.robots,
       converged ? "both stages met their change thresholds" : "stopped at the sweep limit",
       wall_s,
-      options.timing_repeats > 1 ? fmt::format(" over {} timing runs", options.timing_repeats)
+      statistics.timing_runs > 1 ? fmt::format(" over {} timing runs", statistics.timing_runs)
                                  : std::string());
 }
 
@@ -546,9 +561,10 @@ Result<DgsResult<D>> SolveDgs(const PoseGraph<D>& graph,
     result.poses = run.poses();
     result.stage1_rotations = run.stage1_rotations();
   }
-  if (options.timing_repeats > 1) {
+  const int timing_runs = TimingRuns(options, wall.ElapsedSeconds());
+  if (timing_runs > 1) {
     BDPGO_RETURN_IF_ERROR(
-        TimeByTheMedianRun(graph, owner, *problems, options, &summary.distributed));
+        TimeByTheMedianRun(graph, owner, *problems, options, timing_runs, &summary.distributed));
   }
   summary.final = EvaluateCosts<D>(graph, result.poses);
   summary.iterations = summary.distributed.DgsSweeps();

@@ -668,18 +668,32 @@ TEST_F(CliTest, BenchTablesSayHowTheirSolverTimesTheSteps) {
   EXPECT_NE(dgs.out.find("Clock: DGS times each robot's step on the wall clock"), std::string::npos)
       << dgs.out;
   EXPECT_EQ(dgs.out.find("ASAPP"), std::string::npos) << dgs.out;
-  EXPECT_NE(dgs.out.find("each solve runs 3 times, and a robot's time in each round is the median"),
+  EXPECT_NE(dgs.out.find("each solve runs as many times as fit in 40 ms at its first run's wall "
+                         "time, at least 3 and at most 15, and a robot's time in each round is "
+                         "the median"),
             std::string::npos)
       << dgs.out;
-  const CliRun once =
-      Run("bench dgs --no-full-graph --seeds 1 --timing-repeats 1 --no-flagged-init" + small);
+  const CliRun thrice = Run("bench dgs --no-full-graph --seeds 1 --timing-budget 0" + small);
+  ASSERT_EQ(thrice.exit_code, 0) << thrice.err;
+  EXPECT_NE(thrice.out.find("each solve runs 3 times, and a robot's time in each round is the "
+                            "median"),
+            std::string::npos)
+      << thrice.out;
+  const CliRun once = Run(
+      "bench dgs --no-full-graph --seeds 1 --timing-repeats 1 --timing-budget 0 --no-flagged-init" +
+      small);
   ASSERT_EQ(once.exit_code, 0) << once.err;
   EXPECT_EQ(once.out.find("each solve runs"), std::string::npos) << once.out;
   EXPECT_NE(once.out.find("(DGS with every separator from the first sweep)"), std::string::npos)
       << once.out;
   const CliRun none = Run("bench dgs --no-full-graph --timing-repeats 0" + small);
   EXPECT_EQ(none.exit_code, 2);
-  EXPECT_NE(none.err.find("--timing-repeats"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("--timing-repeats: must be at least 1, not 0"), std::string::npos)
+      << none.err;
+  const CliRun negative = Run("bench dgs --no-full-graph --timing-budget -1" + small);
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("--timing-budget: must be at least 0, not -1"), std::string::npos)
+      << negative.err;
   const CliRun asapp = Run("bench asapp --time-budget 0.01" + small);
   ASSERT_EQ(asapp.exit_code, 0) << asapp.err;
   EXPECT_NE(asapp.out.find("Clock: ASAPP times each robot's step on the wall clock"),

@@ -356,6 +356,30 @@ TEST(DgsTest, TimingRepeatsChangeTheTimesOnly) {
       << none.status().message();
 }
 
+TEST(DgsTest, AShortSolveIsTimedByAsManyRunsAsFitItsBudget) {
+  const PoseGraph<3> graph = SmallGrid(0.05, 0.01);
+  const std::vector<RobotId> owner = Blocks(graph.num_vertices(), 4);
+  DgsOptions options;
+  options.timing_repeats = 3;
+  // A solve of 64 poses takes about a millisecond: a minute fits the most runs, a nanosecond
+  // none beyond the three.
+  options.timing_budget_s = 60.0;
+  const DgsResult<3> many = testing::ValueOrDie(SolveDgs(graph, owner, 4, options));
+  EXPECT_EQ(many.summary.distributed.timing_runs, DgsOptions::kMaxTimingRuns);
+  EXPECT_NE(many.summary.message.find("over 15 timing runs"), std::string::npos)
+      << many.summary.message;
+  options.timing_budget_s = 1e-9;
+  const DgsResult<3> few = testing::ValueOrDie(SolveDgs(graph, owner, 4, options));
+  EXPECT_EQ(few.summary.distributed.timing_runs, 3);
+  for (std::size_t v = 0; v < many.poses.size(); ++v)
+    EXPECT_EQ(many.poses[v].translation(), few.poses[v].translation());
+  options.timing_budget_s = -1.0;
+  const auto negative = SolveDgs(graph, owner, 4, options);
+  ASSERT_FALSE(negative.ok());
+  EXPECT_NE(negative.status().message().find("timing_budget_s = -1"), std::string::npos)
+      << negative.status().message();
+}
+
 TEST(DgsTest, TheMedianRunTakesEachRobotsMedianInEachRound) {
   // Two robots, two rounds; the third run's robot 0 was interrupted in round 1.
   const std::vector<StepTimes> runs = {

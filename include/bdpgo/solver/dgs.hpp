@@ -68,6 +68,13 @@ struct DgsOptions {
   // into it, and the one robot it hits sets the round's length and the utilization's maximum.
   // A benchmark's setting; 1 for a swarm that wants the solution.
   int timing_repeats = 1;
+  // More runs for a short solve: as many as fit in this much wall time at the first run's
+  // length, up to kMaxTimingRuns in all (0: timing_repeats alone). A short solve's steps are a
+  // few microseconds, where an interruption weighs most; a long one's runs agree already. On the
+  // protocol, 9 runs in place of 3 raised Intel's utilization from 91.3 to 92.1 % and Manhattan's
+  // from 93.7 to 94.4, and Cubicle's by 0.1 point and Sphere's by none (docs/solvers.md).
+  double timing_budget_s = 0.0;
+  static constexpr int kMaxTimingRuns = 15;
   [[nodiscard]] Status Validate() const;
 };
 

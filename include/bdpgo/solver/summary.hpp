@@ -60,6 +60,7 @@ struct DistributedStatistics {
   int pose_iterations = 0;           // DGS sweeps of stage 2
   std::size_t comm_bytes = 0;        // 32 bytes per pose sent, as in the paper's scripts
   std::size_t additional_edges = 0;  // of the connectivity fix the graph went through
+  int timing_runs = 1;               // DGS: the runs whose median times these are
 
   // DGS's sweeps over all its stages.
   [[nodiscard]] int DgsSweeps() const {
