@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -37,15 +38,33 @@ Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::Read
   return graph;
 }
 
-CLI::Validator AtLeast(double minimum) {
+namespace {
+
+// A check of a numeric option that says what it must be: "must be <requirement>, not <text>".
+template <typename Holds>
+CLI::Validator NumberCheck(Holds holds, std::string requirement, std::string shown) {
   return CLI::Validator(
-      [minimum](const std::string& text) -> std::string {
+      [holds, requirement](const std::string& text) -> std::string {
         double value = 0.0;
         if (!CLI::detail::lexical_cast(text, value)) return fmt::format("{} is not a number", text);
-        if (!(value >= minimum)) return fmt::format("must be at least {:g}, not {}", minimum, text);
+        if (!holds(value)) return fmt::format("must be {}, not {}", requirement, text);
         return std::string();
       },
-      fmt::format(">= {:g}", minimum));
+      std::move(shown));
+}
+
+}  // namespace
+
+CLI::Validator AtLeast(double minimum) {
+  return NumberCheck([minimum](double value) { return value >= minimum; },
+                     fmt::format("at least {:g}", minimum),
+                     fmt::format(">= {:g}", minimum));
+}
+
+CLI::Validator Above(double bound) {
+  return NumberCheck([bound](double value) { return value > bound; },
+                     fmt::format("above {:g}", bound),
+                     fmt::format("> {:g}", bound));
 }
 
 void PrintJson(const nlohmann::json& document) { std::cout << document.dump(2) << std::endl; }

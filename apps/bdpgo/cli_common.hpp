@@ -31,9 +31,11 @@ int ReportError(const Status& status);
 // Loads a dataset (g2o file or multi-robot folder), printing the reader's warnings on stderr.
 Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::ReadOptions& options);
 
-// Checks that a numeric option is at least `minimum`: "must be at least 1, not 0", where CLI11's
-// own PositiveNumber names a range up to the largest double.
+// Checks that a numeric option is at least `minimum` ("must be at least 1, not 0"), or above
+// `bound` ("must be above 0, not 0"), where CLI11's own PositiveNumber names a range up to the
+// largest double.
 CLI::Validator AtLeast(double minimum);
+CLI::Validator Above(double bound);
 
 // Prints a JSON document on stdout.
 void PrintJson(const nlohmann::json& document);

@@ -70,7 +70,7 @@ void AddPlotCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   command
       ->add_option("--time-budget", options->time_budget_s, "convergence: ASAPP simulated seconds")
-      ->check(CLI::PositiveNumber)
+      ->check(Above(0))
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "OUT.svg, or OUT.png (rsvg-convert)")
       ->required();

@@ -876,6 +876,11 @@ TEST_F(CliTest, PlotDrawsBothPartitionsColouredByRobot) {
   const CliRun bad = Run("plot " + graph + " --robots 4 -o " + (dir_ / "city.pdf").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find(".svg or .png"), std::string::npos) << bad.err;
+  const CliRun no_time =
+      Run("plot " + graph + " --kind convergence --time-budget 0 -o " + convergence);
+  EXPECT_EQ(no_time.exit_code, 2);
+  EXPECT_NE(no_time.err.find("--time-budget: must be above 0, not 0"), std::string::npos)
+      << no_time.err;
 }
 
 }  // namespace
