@@ -67,6 +67,12 @@ CLI::Validator Above(double bound) {
                      fmt::format("> {:g}", bound));
 }
 
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::string& description) {
+  return command->add_option("--seed", *seed, description)
+      ->check(AtLeast(0))
+      ->capture_default_str();
+}
+
 void PrintJson(const nlohmann::json& document) { std::cout << document.dump(2) << std::endl; }
 
 std::filesystem::path GroundTruthPathFor(const std::filesystem::path& output) {

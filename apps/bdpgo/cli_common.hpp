@@ -2,6 +2,7 @@
 // --json output.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -36,6 +37,10 @@ Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::Read
 // largest double.
 CLI::Validator AtLeast(double minimum);
 CLI::Validator Above(double bound);
+
+// --seed: a seed of the command's random choices, refused when negative (CLI11 alone would take
+// −1 for 2^64 − 1).
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::string& description);
 
 // Prints a JSON document on stdout.
 void PrintJson(const nlohmann::json& document);

@@ -251,7 +251,7 @@ void AddAgentCommand(CLI::App* app, int* exit_code) {
                    options->status_period_s,
                    "Seconds between report.json updates; 0: only at exit")
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the repartitions")->capture_default_str();
+  AddSeedOption(command, &options->seed, "Seed of the repartitions");
   AddAgentOptions(command, &options->agent);
   command->callback([options, exit_code] { *exit_code = RunAgentCommand(*options); });
 }

@@ -140,8 +140,7 @@ void AddDemoCommand(CLI::App* app, int* exit_code) {
   CLI::App* command = app->add_subcommand("demo",
                                           "Generate the default dataset and solve it\n"
                                           "  e.g. bdpgo demo --side 20   (the paper's full Grid)");
-  command->add_option("--seed", options->dataset.seed, "Seed of the generated dataset")
-      ->capture_default_str();
+  AddSeedOption(command, &options->dataset.seed, "Seed of the generated dataset");
   command->add_option("--side", options->dataset.side, "Lattice points per axis of the Grid")
       ->capture_default_str();
   command->add_option("--threads", options->num_threads, "Threads for Ceres")

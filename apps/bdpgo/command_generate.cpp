@@ -61,7 +61,7 @@ CLI::App* AddGenerator(CLI::App* generate,
   command->add_option("--ground-truth",
                       shared->ground_truth,
                       "Where to write the ground truth (default: OUTPUT_gt.g2o)");
-  command->add_option("--seed", own->seed, "Seed of the random choices")->capture_default_str();
+  AddSeedOption(command, &own->seed, "Seed of the random choices");
   command
       ->add_option("--translation-noise",
                    own->noise.translation_stddev,

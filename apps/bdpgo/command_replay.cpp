@@ -185,7 +185,7 @@ void AddReplayCommand(CLI::App* app, int* exit_code) {
       ->required();
   command->add_option("--robot", options->robot, "The robot whose keyframes to replay")->required();
   command->add_option("--robots", options->robots, "Robots of the swarm")->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the scenario")->capture_default_str();
+  AddSeedOption(command, &options->seed, "Seed of the scenario");
   AddLinkOptions(command, &options->link);
   command->add_option("--speed", options->speed, "Scenario seconds per wall-clock second")
       ->capture_default_str();

@@ -86,7 +86,7 @@ void AddScenarioCommand(CLI::App* app, int* exit_code) {
   command->add_option("-o,--output", options->output, "The scenario file to write")->required();
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
       ->capture_default_str();
-  command->add_option("--seed", options->scenario.seed, "Seed of the paths")->capture_default_str();
+  AddSeedOption(command, &options->scenario.seed, "Seed of the paths");
   command->add_option("--rate", options->scenario.rate, "Keyframes per second of the longest path")
       ->capture_default_str();
   command

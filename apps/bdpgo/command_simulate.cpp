@@ -136,8 +136,7 @@ void AddSimulateCommand(CLI::App* app, int* exit_code) {
   command->add_option("path", options->path, "g2o file, multi-robot folder, or scenario file")
       ->required();
   command->add_option("--robots", options->robots, "Robots of the swarm")->capture_default_str();
-  command->add_option("--seed", options->seed, "Seed of the scenario, the network and partitions")
-      ->capture_default_str();
+  AddSeedOption(command, &options->seed, "Seed of the scenario, the network and partitions");
   command->add_option("--network", options->network, "router (all reach all) or adhoc (range)")
       ->check(CLI::IsMember({"router", "adhoc"}))
       ->capture_default_str();

@@ -74,8 +74,7 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
   partition::IncrementalOptions& o = options->incremental;
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
       ->capture_default_str();
-  command->add_option("--seed", options->scenario.seed, "Seed of the scenario and the partitioners")
-      ->capture_default_str();
+  AddSeedOption(command, &options->scenario.seed, "Seed of the scenario and the partitioners");
   AddOdometryOption(command, &options->scenario);
   CLI::Option* paper = command->add_flag(
       "--paper-rule",

@@ -109,6 +109,10 @@ TEST_F(CliTest, MissingFileAndBadOptionsExitWithTwo) {
             2);
   EXPECT_EQ(Run("frobnicate").exit_code, 2);
   EXPECT_EQ(Run("--help").exit_code, 0);
+  // A negative seed is refused, not wrapped round to 2^64 − 1.
+  const CliRun seed = Run("generate torus --seed -1 -o " + (dir_ / "torus.g2o").string());
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_NE(seed.err.find("--seed: must be at least 0, not -1"), std::string::npos) << seed.err;
 }
 
 TEST_F(CliTest, WarningsGoToStderrAndTheGraphIsStillRead) {
