@@ -488,8 +488,8 @@ int TimingRuns(const DgsOptions& options, double first_run_s) {
   return std::max(options.timing_repeats, static_cast<int>(fit));
 }
 
-// Runs the solve `runs` − 1 more times and gives `statistics` (the first run's) the runs' median
-// times (DgsOptions::timing_repeats).
+// Runs the solve `timing_runs` − 1 more times and gives `statistics` (the first run's) the runs'
+// median times (DgsOptions::timing_repeats, timing_budget_s).
 template <int D>
 Status TimeByTheMedianRun(const PoseGraph<D>& graph,
                           std::span<const RobotId> owner,
