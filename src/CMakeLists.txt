@@ -16,7 +16,7 @@ bdpgo_add_module(partition
   SOURCES partition/connectivity_fixer.cpp partition/contract.cpp partition/factor_work.cpp
           partition/fennel.cpp
           partition/incremental_partitioner.cpp partition/metis_backend.cpp
-          partition/metrics.cpp partition/partition.cpp partition/repartitioner.cpp
+          partition/measured_work.cpp partition/metrics.cpp partition/partition.cpp partition/repartitioner.cpp
           partition/scotch_backend.cpp partition/ura_pick_backend.cpp partition/work.cpp
   DEPS bdpgo::core)
 target_link_libraries(bdpgo_partition PRIVATE METIS::METIS SCOTCH::SCOTCH)

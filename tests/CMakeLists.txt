@@ -19,7 +19,7 @@ bdpgo_add_test(io_test
   DEPS bdpgo::io)
 bdpgo_add_test(partition_test
   SOURCES partition/connectivity_fixer_test.cpp partition/factor_work_test.cpp
-          partition/fennel_test.cpp partition/metrics_test.cpp
+          partition/fennel_test.cpp partition/measured_work_test.cpp partition/metrics_test.cpp
           partition/incremental_partitioner_test.cpp partition/repartitioner_test.cpp
   DEPS bdpgo::partition)
 bdpgo_add_test(solver_test

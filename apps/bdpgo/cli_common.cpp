@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <utility>
@@ -47,7 +48,8 @@ CLI::Validator NumberCheck(Holds holds, std::string requirement, std::string sho
       [holds, requirement](const std::string& text) -> std::string {
         double value = 0.0;
         if (!CLI::detail::lexical_cast(text, value)) return fmt::format("{} is not a number", text);
-        if (!holds(value)) return fmt::format("must be {}, not {}", requirement, text);
+        if (!std::isfinite(value) || !holds(value))
+          return fmt::format("must be {}, not {}", requirement, text);
         return std::string();
       },
       std::move(shown));
@@ -65,6 +67,18 @@ CLI::Validator Above(double bound) {
   return NumberCheck([bound](double value) { return value > bound; },
                      fmt::format("above {:g}", bound),
                      fmt::format("> {:g}", bound));
+}
+
+CLI::Validator InRange(double low, double high) {
+  return NumberCheck([low, high](double value) { return value >= low && value <= high; },
+                     fmt::format("in [{:g}, {:g}]", low, high),
+                     fmt::format("in [{:g}, {:g}]", low, high));
+}
+
+CLI::Validator OffOrAtLeast(double minimum) {
+  return NumberCheck([minimum](double value) { return value == 0.0 || value >= minimum; },
+                     fmt::format("0 (off) or at least {:g}", minimum),
+                     fmt::format("0 or >= {:g}", minimum));
 }
 
 CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::string& description) {

@@ -32,11 +32,15 @@ int ReportError(const Status& status);
 // Loads a dataset (g2o file or multi-robot folder), printing the reader's warnings on stderr.
 Result<AnyPoseGraph> LoadGraph(const std::filesystem::path& path, const io::ReadOptions& options);
 
-// Checks that a numeric option is at least `minimum` ("must be at least 1, not 0"), or above
-// `bound` ("must be above 0, not 0"), where CLI11's own PositiveNumber names a range up to the
-// largest double.
+// Checks that a numeric option is a finite number at least `minimum` ("must be at least 1, not
+// 0"), above `bound` ("must be above 0, not 0"), in [low, high] ("must be in [0, 1], not 2") or
+// 0 or at least `minimum` ("must be 0 (off) or at least 1, not 0.5"), where CLI11's own
+// PositiveNumber names a range up to the largest double and the library's checks name its
+// fields rather than the flags.
 CLI::Validator AtLeast(double minimum);
 CLI::Validator Above(double bound);
+CLI::Validator InRange(double low, double high);
+CLI::Validator OffOrAtLeast(double minimum);
 
 // --seed: a seed of the command's random choices, refused when negative (CLI11 alone would take
 // −1 for 2^64 − 1).

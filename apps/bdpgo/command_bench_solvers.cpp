@@ -40,6 +40,10 @@ struct BenchSolverOptions {
   // is no measurement of it.
   int seeds = 3;
   bool full_graph = true;
+  // DGS: the partitioners of NoFENNEL and Proposed learn from the robots' measured times
+  // (IncrementalOptions::time_feedback), each sampled solve preceded by the swarm's solve before
+  // it, whose times they learn from.
+  bool time_feedback = false;
   std::string csv;
   CommonOptions common;
 };
@@ -104,24 +108,65 @@ std::vector<std::size_t> SolvePoints(std::size_t keyframes, const BenchSolverOpt
   return chosen;
 }
 
+// Gives the robots' times of a solve to the partitioner that made its parts.
+template <int D>
+void FeedTimes(const solver::DistributedStatistics& statistics, ScenarioReplay<D>* replay) {
+  std::vector<double> seconds(replay->partitioner().options().num_parts, 0.0);
+  for (std::size_t i = 0; i < statistics.robot_ids.size(); ++i)
+    seconds[statistics.robot_ids[i]] = statistics.robot_time_s[i];
+  if (const Status s = replay->ObserveDgsTimes(seconds); !s.ok()) {
+    fmt::print(stderr,
+               "bdpgo: the robots' times at {} keyframes were refused: {}\n",
+               replay->keyframes(),
+               s.message());
+  }
+}
+
+// A solve of the replay's graph on its current partition; its times go to the partitioner when
+// it learns from them.
+template <int D>
+Result<DistributedRun<D>> SolveReplay(ScenarioReplay<D>* replay,
+                                      const BenchSolverOptions& options) {
+  Result<DistributedRun<D>> run = SolveDistributed(replay->DeliveredGraph(),
+                                                   replay->Owners(),
+                                                   options.partitioner.incremental.num_parts,
+                                                   options.distributed);
+  if (run.ok() && replay->partitioner().options().time_feedback)
+    FeedTimes(run->summary.distributed, replay);
+  return run;
+}
+
+// With the time feedback, the swarm's solve before `point` (a solve every --solve-every
+// keyframes), unless the run solved there already: the partitioner learns from its times, the
+// means do not count it.
+template <int D>
+void SolveBefore(std::size_t point, const BenchSolverOptions& options, ScenarioReplay<D>* replay) {
+  const auto every = static_cast<std::size_t>(options.solve_every);
+  if (!replay->partitioner().options().time_feedback || point <= every ||
+      replay->keyframes() >= point - every) {
+    return;
+  }
+  while (replay->keyframes() < point - every) replay->Step();
+  (void)SolveReplay(replay,
+                    options);  // a failure repeats at the protocol's solve, which reports it
+}
+
 // One solve of the protocol at the replay's current keyframe, added to `means` (a failure is
 // counted and reported, naming the run and the keyframe).
 template <int D>
-void SolveAt(const ScenarioReplay<D>& replay,
+void SolveAt(ScenarioReplay<D>* replay,
              partition::PartitionMethod method,
              const BenchSolverOptions& options,
              const std::string& label,
              ProtocolMeans* means) {
-  const PoseGraph<D> graph = replay.DeliveredGraph();
-  Result<DistributedRun<D>> run = SolveDistributed(
-      graph, replay.Owners(), options.partitioner.incremental.num_parts, options.distributed);
+  Result<DistributedRun<D>> run = SolveReplay(replay, options);
   if (!run.ok()) {
     ++means->failures;
     fmt::print(stderr,
                "bdpgo: {} {} at {} keyframes: {}\n",
                label,
                ToString(method),
-               replay.keyframes(),
+               replay->keyframes(),
                run.status().message());
     return;
   }
@@ -141,14 +186,18 @@ void RunProtocols(const sim::Scenario<D>& scenario,
   for (partition::PartitionMethod method : kMethods) {
     partition::IncrementalOptions incremental = options.partitioner.incremental;
     incremental.method = method;
+    // Baseline's parts are the robots' own: no balance to correct.
+    incremental.time_feedback =
+        incremental.time_feedback && method != partition::PartitionMethod::kBaseline;
     replays.push_back(std::make_unique<ScenarioReplay<D>>(scenario, incremental));
   }
   for (std::size_t point : SolvePoints(scenario.stream.size(), options)) {
     for (std::size_t m = 0; m < std::size(kMethods); ++m) {
       ScenarioReplay<D>& replay = *replays[m];
+      SolveBefore(point, options, &replay);
       while (replay.keyframes() < point) replay.Step();
       progress->Step(fmt::format("{} {} at {} keyframes", label, ToString(kMethods[m]), point));
-      SolveAt(replay, kMethods[m], options, label, &(*means)[m]);
+      SolveAt(&replay, kMethods[m], options, label, &(*means)[m]);
     }
   }
 }
@@ -382,6 +431,12 @@ Status FinishBenchSolverOptions(BenchSolverOptions* options) {
   options->distributed.solver = options->solver;
   MatchDgsFactorizations(options->distributed.dgs, &options->partitioner);
   BDPGO_RETURN_IF_ERROR(FinishPartitionerOptions(&options->partitioner));
+  if (options->time_feedback && options->partitioner.incremental.factor_balance.tolerance == 0.0) {
+    return Status::InvalidArgument(
+        "--time-feedback corrects the factor balance's predicted DGS work, which --balance, "
+        "--work-tolerance or --paper-rule has turned off");
+  }
+  options->partitioner.incremental.time_feedback = options->time_feedback;
   BDPGO_RETURN_IF_ERROR(options->distributed.dgs.Validate());
   return options->distributed.asapp.Validate();
 }
@@ -506,6 +561,12 @@ void AddBenchSolver(CLI::App* bench,
       ->capture_default_str();
   if (solver == "dgs") {
     command->add_flag("!--no-full-graph", options->full_graph, "Skip the full-graph comparison");
+    command->add_flag("--time-feedback",
+                      options->time_feedback,
+                      "NoFENNEL's and Proposed's factor balance scales each part's predicted "
+                      "work by the robots' measured times at the swarm's solve before (run "
+                      "too, uncounted, before each sampled solve); the partitions then follow "
+                      "the clock and differ from run to run");
   } else {
     command
         ->add_option("--time-budget",

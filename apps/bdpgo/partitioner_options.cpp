@@ -51,11 +51,14 @@ std::string DescribeBalance(const partition::IncrementalOptions& options) {
   if (options.factor_balance.tolerance > 0.0) {
     return fmt::format(
         ", parts balanced by their predicted DGS work (--factor-tolerance {:g}, "
-        "--factor-refine-every {}{})",
+        "--factor-refine-every {}{}{})",
         options.factor_balance.tolerance,
         options.factor_refine_interval,
         options.factor_balance.flagged_pose_stage ? ""
-                                                  : "; every block factoring its pose stage once");
+                                                  : "; every block factoring its pose stage once",
+        options.time_feedback ? "; corrected by the robots' measured times at the solve before, "
+                                "--time-feedback"
+                              : "");
   }
   if (options.repartition.part_size != partition::PartSize::kWork) return "";
   return options.repartition.work_model == partition::WorkModel::kDgs
@@ -67,12 +70,14 @@ nlohmann::json BalanceJson(const partition::IncrementalOptions& options) {
   return {{"part_size", partition::ToString(options.repartition.part_size)},
           {"work_model", partition::ToString(options.repartition.work_model)},
           {"factor_tolerance", options.factor_balance.tolerance},
-          {"factor_refine_interval", options.factor_refine_interval}};
+          {"factor_refine_interval", options.factor_refine_interval},
+          {"time_feedback", options.time_feedback}};
 }
 
 void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
   partition::IncrementalOptions& o = options->incremental;
   command->add_option("--robots", options->scenario.robots, "Robots of the swarm")
+      ->check(InRange(1, 256))
       ->capture_default_str();
   AddSeedOption(command, &options->scenario.seed, "Seed of the scenario and the partitioners");
   AddOdometryOption(command, &options->scenario);
@@ -88,18 +93,22 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
   const std::vector<CLI::Option*> tuning = {
       command
           ->add_option("--interval", o.repartition_interval, "Keyframes between repartitions (dn)")
+          ->check(AtLeast(1))
           ->capture_default_str(),
       command
           ->add_option("--growth-trigger",
                        o.growth_trigger,
                        "Also repartition when the graph grew by this fraction (0: off)")
+          ->check(InRange(0, 10))
           ->capture_default_str(),
       command->add_option("--fennel-nu", o.fennel.nu, "FENNEL load limit: parts fill up at nu*n/k")
+          ->check(AtLeast(1))
           ->capture_default_str(),
       command
           ->add_option("--fennel-max-imbalance",
                        o.fennel.max_imbalance,
                        "FENNEL also fills a part up at this multiple of the smallest (0: off)")
+          ->check(OffOrAtLeast(1))
           ->capture_default_str(),
       command
           ->add_option("--fennel-capacity",
@@ -121,41 +130,48 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                        o.repartition.work_tolerance,
                        "Repartitions also balance the solver's work (as --balance work weighs "
                        "it) to this fraction of the mean besides the pose count (0: off)")
+          ->check(InRange(0, 1))
           ->capture_default_str(),
       command
           ->add_option("--fennel-max-work",
                        o.fennel.max_work_imbalance,
                        "FENNEL also fills a part up when its work would pass this multiple of the "
                        "mean (0: off)")
+          ->check(OffOrAtLeast(1))
           ->capture_default_str(),
-      command->add_option("--factor-tolerance",
-                          o.factor_balance.tolerance,
-                          fmt::format("After each repartition, move poses until every part's "
-                                      "predicted DGS work (its AMD factor's flops, plus {:g} per "
-                                      "work unit in 3D or {:g} in 2D and {:g} per block) is "
-                                      "within this fraction of the mean (0: off) [0; {:g} when "
-                                      "DGS solves, unless --balance, --work-tolerance or "
-                                      "--paper-rule balances otherwise]",
-                                      partition::DgsWorkWeightsAt(3).per_vertex_work,
-                                      partition::DgsWorkWeightsAt(2).per_vertex_work,
-                                      partition::DgsWorkWeightsAt(3).per_block,
-                                      kDgsFactorTolerance)),
+      command
+          ->add_option("--factor-tolerance",
+                       o.factor_balance.tolerance,
+                       fmt::format("After each repartition, move poses until every part's "
+                                   "predicted DGS work (its AMD factor's flops, plus {:g} per "
+                                   "work unit in 3D or {:g} in 2D and {:g} per block) is "
+                                   "within this fraction of the mean (0: off) [0; {:g} when "
+                                   "DGS solves, unless --balance, --work-tolerance or "
+                                   "--paper-rule balances otherwise]",
+                                   partition::DgsWorkWeightsAt(3).per_vertex_work,
+                                   partition::DgsWorkWeightsAt(2).per_vertex_work,
+                                   partition::DgsWorkWeightsAt(3).per_block,
+                                   kDgsFactorTolerance))
+          ->check(InRange(0, 1)),
       command
           ->add_option("--factor-refine-every",
                        o.factor_refine_interval,
                        "With --factor-tolerance: also even the predicted DGS work between "
                        "repartitions, at every multiple of this many keyframes (0: only after "
                        "them)")
+          ->check(AtLeast(0))
           ->capture_default_str(),
   };
   for (CLI::Option* option : tuning) option->excludes(paper);
   command->add_option("--migration-cost", o.repartition.migration_cost, "em, in cut edges per move")
+      ->check(AtLeast(0.01))
       ->capture_default_str();
   command
       ->add_option(
           "--tolerance",
           o.repartition.imbalance_tolerance,
           "Repartitions leave every part within this fraction of the mean size (see --balance)")
+      ->check(InRange(0, 1))
       ->capture_default_str();
 }
 

@@ -68,6 +68,15 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "Table II's protocol and DGS, on partitions whose parts are sized by their DGS work (2 "
         "per edge end + 1 per pose; `--balance work`), which evens the edge ends but not the "
         "factors' fill (`partition.md`)."}},
+      {"dgs_feedback",
+       {"DGS on partitions that learn from the robots' times",
+        "Table II's protocol and DGS, the factor balance of NoFENNEL and Proposed corrected by "
+        "the robots' measured times (`--time-feedback`): each part's predicted work scaled by "
+        "its measured share of the robots' time over its predicted share at the swarm's solve "
+        "10 keyframes before (within [0.7, 1/0.7]), carried by its poses (`partition.md`). "
+        "Each sampled solve is preceded by that solve, which the means do not count. The "
+        "partitions follow the machine's clock, so a run's sweeps, costs and traffic differ "
+        "from the next run's, within the seeds' spread."}},
       {"dgs_coarse",
        {"DGS with the coarse correction",
         "Table II's protocol on the default partitions, DGS with `--coarse-correction`: before "

@@ -25,6 +25,11 @@ class ScenarioReplay {
   [[nodiscard]] const partition::IncrementalPartitioner& partitioner() const {
     return partitioner_;
   }
+  // The robots' times at a DGS solve of the current partition, for its time feedback
+  // (IncrementalPartitioner::ObserveDgsTimes).
+  Status ObserveDgsTimes(std::span<const double> seconds_by_part) {
+    return partitioner_.ObserveDgsTimes(seconds_by_part);
+  }
   // The partition quality of the keyframes delivered so far, a pose's work at this dimension's.
   [[nodiscard]] partition::PartitionMetrics Metrics() const;
 

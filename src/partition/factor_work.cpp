@@ -105,10 +105,15 @@ class InducedGraphs {
 // changes with any move that changes the order, so the work of every part is evaluated anew.
 class TurnAwareWork {
  public:
-  TurnAwareWork(const Adjacency& graph, bool flagged_pose_stage, int dimension)
+  // `part_scale`: each part's work is multiplied by its entry (none: by 1).
+  TurnAwareWork(const Adjacency& graph,
+                bool flagged_pose_stage,
+                int dimension,
+                std::span<const double> part_scale = {})
       : graph_(graph),
         flagged_pose_stage_(flagged_pose_stage),
         weights_(DgsWorkWeightsAt(dimension)),
+        part_scale_(part_scale.begin(), part_scale.end()),
         block_of_(graph.num_vertices(), kOutside),
         stamp_(graph.num_vertices(), kOutside),
         is_anchor_(graph.num_vertices(), false) {
@@ -127,6 +132,17 @@ class TurnAwareWork {
   std::vector<double> Work(std::span<const PartId> labels,
                            const std::vector<std::vector<VertexIndex>>& members,
                            const std::vector<PartShape>& shapes) {
+    std::vector<double> work = StructuralWork(labels, members, shapes);
+    BDPGO_ASSERT(part_scale_.empty() || part_scale_.size() == work.size(), "a scale per part");
+    for (std::size_t p = 0; p < part_scale_.size(); ++p) work[p] *= part_scale_[p];
+    return work;
+  }
+
+ private:
+  // The prediction from the parts' structure alone.
+  std::vector<double> StructuralWork(std::span<const PartId> labels,
+                                     const std::vector<std::vector<VertexIndex>>& members,
+                                     const std::vector<PartShape>& shapes) {
     std::vector<double> work(members.size());
     for (std::size_t p = 0; p < members.size(); ++p) {
       work[p] = weights_.per_vertex_work * shapes[p].vertex_work +
@@ -154,7 +170,6 @@ class TurnAwareWork {
     return work;
   }
 
- private:
   // The blocks, numbered part by part and, within a part, by their first vertex: the order of
   // DGS's blocks and of the shapes' pieces.
   void LabelBlocks(std::span<const PartId> labels,
@@ -214,6 +229,7 @@ class TurnAwareWork {
   const Adjacency& graph_;
   bool flagged_pose_stage_;
   DgsWorkWeights weights_;
+  std::vector<double> part_scale_;
   std::vector<std::uint32_t> block_of_;  // kOutside between calls
   std::vector<std::uint32_t> stamp_;     // kOutside between calls
   std::vector<bool> is_anchor_;
@@ -267,12 +283,13 @@ class FactorBalancer {
                  std::vector<PartId>* labels,
                  std::size_t num_parts,
                  const FactorBalanceOptions& options,
-                 int dimension)
+                 int dimension,
+                 std::span<const double> part_scale)
       : graph_(graph),
         labels_(*labels),
         options_(options),
         induced_(graph),
-        turns_(graph, options.flagged_pose_stage, dimension),
+        turns_(graph, options.flagged_pose_stage, dimension, part_scale),
         members_(MembersOf(*labels, num_parts)) {
     for (const std::vector<VertexIndex>& members : members_)
       shapes_.push_back(induced_.Shape(members));
@@ -540,14 +557,17 @@ std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
                                    std::size_t num_parts,
                                    bool flagged_pose_stage,
-                                   int dimension) {
+                                   int dimension,
+                                   std::span<const double> part_scale) {
   BDPGO_ASSERT(labels.size() == graph.num_vertices(), "one label per vertex");
+  BDPGO_ASSERT(part_scale.empty() || part_scale.size() == num_parts, "a scale per part");
   BDPGO_ASSERT(dimension == 2 || dimension == 3, "a pose graph is 2D or 3D");
   InducedGraphs induced(graph);
   const std::vector<std::vector<VertexIndex>> members = MembersOf(labels, num_parts);
   std::vector<PartShape> shapes;
   for (const std::vector<VertexIndex>& part : members) shapes.push_back(induced.Shape(part));
-  return TurnAwareWork(graph, flagged_pose_stage, dimension).Work(labels, members, shapes);
+  return TurnAwareWork(graph, flagged_pose_stage, dimension, part_scale)
+      .Work(labels, members, shapes);
 }
 
 Status FactorBalanceOptions::Validate() const {
@@ -567,17 +587,19 @@ FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,
                                       const FactorBalanceOptions& options,
-                                      int dimension) {
+                                      int dimension,
+                                      std::span<const double> part_scale) {
   BDPGO_ASSERT(options.Validate().ok(), "validate FactorBalanceOptions first");
   BDPGO_ASSERT(dimension == 2 || dimension == 3, "a pose graph is 2D or 3D");
   BDPGO_ASSERT(labels->size() == graph.num_vertices() && num_parts >= 1, "one label per vertex");
+  BDPGO_ASSERT(part_scale.empty() || part_scale.size() == num_parts, "a scale per part");
   if (num_parts == 1 || labels->empty()) {
     return {.before = 1.0,
             .after = 1.0,
-            .part_work =
-                PartFactorWork(graph, *labels, num_parts, options.flagged_pose_stage, dimension)};
+            .part_work = PartFactorWork(
+                graph, *labels, num_parts, options.flagged_pose_stage, dimension, part_scale)};
   }
-  return FactorBalancer(graph, labels, num_parts, options, dimension).Run();
+  return FactorBalancer(graph, labels, num_parts, options, dimension, part_scale).Run();
 }
 
 }  // namespace bdpgo::partition

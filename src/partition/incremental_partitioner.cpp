@@ -64,6 +64,10 @@ Status IncrementalOptions::Validate() const {
   }
   BDPGO_RETURN_IF_ERROR(fennel.Validate());
   BDPGO_RETURN_IF_ERROR(factor_balance.Validate());
+  if (time_feedback && factor_balance.tolerance == 0.0) {
+    return Status::InvalidArgument(
+        "the time feedback corrects the factor balance's prediction; it needs the factor balance");
+  }
   if (factor_balance.tolerance > 0.0 && repartition.part_size == PartSize::kWork) {
     return Status::InvalidArgument(
         "the factor balance and part_size work both say what a part's size is; choose one");
@@ -135,16 +139,41 @@ bool IncrementalPartitioner::PartsLargeEnough(std::size_t vertices) const {
   return vertices >= kDensityRepartitionMinPartSize * options_.num_parts;
 }
 
+Status IncrementalPartitioner::ObserveDgsTimes(std::span<const double> seconds_by_part) {
+  if (!options_.time_feedback) {
+    return Status::FailedPrecondition(
+        "robot times were given to a partitioner without time_feedback");
+  }
+  if (seconds_by_part.size() != options_.num_parts) {
+    return Status::InvalidArgument(fmt::format(
+        "{} robot times for a swarm of {} robots", seconds_by_part.size(), options_.num_parts));
+  }
+  return measured_scales_.Observe(CurrentAdjacency(),
+                                  partition_.labels(),
+                                  seconds_by_part,
+                                  options_.factor_balance.flagged_pose_stage,
+                                  options_.repartition.dimension);
+}
+
+std::vector<double> IncrementalPartitioner::BalanceFactors(const Adjacency& adjacency,
+                                                           std::vector<PartId>* labels) const {
+  const std::vector<double> scales = options_.time_feedback
+                                         ? measured_scales_.PartScales(*labels, options_.num_parts)
+                                         : std::vector<double>();
+  return BalanceFactorWork(adjacency,
+                           labels,
+                           options_.num_parts,
+                           options_.factor_balance,
+                           options_.repartition.dimension,
+                           scales)
+      .part_work;
+}
+
 void IncrementalPartitioner::RefineFactorWork() {
   const Stopwatch watch;
   const Adjacency adjacency = CurrentAdjacency();
   std::vector<PartId> labels(partition_.labels().begin(), partition_.labels().end());
-  const std::vector<double> predicted_work = BalanceFactorWork(adjacency,
-                                                               &labels,
-                                                               options_.num_parts,
-                                                               options_.factor_balance,
-                                                               options_.repartition.dimension)
-                                                 .part_work;
+  const std::vector<double> predicted_work = BalanceFactors(adjacency, &labels);
   statistics_.refinement_migrations += Adopt(adjacency, std::move(labels), predicted_work);
   ++statistics_.factor_refinements;
   statistics_.refinement_time_s += watch.ElapsedSeconds();
@@ -191,12 +220,7 @@ void IncrementalPartitioner::Repartition() {
   RepartitionResult result = RepartitionGraph(adjacency);
   std::vector<double> predicted_work;  // by part, with the factor balance
   if (options_.factor_balance.tolerance > 0.0) {
-    predicted_work = BalanceFactorWork(adjacency,
-                                       &result.labels,
-                                       options_.num_parts,
-                                       options_.factor_balance,
-                                       options_.repartition.dimension)
-                         .part_work;
+    predicted_work = BalanceFactors(adjacency, &result.labels);
   }
   statistics_.migrations += Adopt(adjacency, std::move(result.labels), predicted_work);
   fennel_.UpdateParameters(statistics_.keyframes, statistics_.edges, options_.repartition_interval);

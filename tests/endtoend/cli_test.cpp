@@ -115,6 +115,36 @@ TEST_F(CliTest, MissingFileAndBadOptionsExitWithTwo) {
   EXPECT_NE(seed.err.find("--seed: must be at least 0, not -1"), std::string::npos) << seed.err;
 }
 
+TEST_F(CliTest, PartitionerOptionsOutOfRangeNameTheirFlags) {
+  const std::string file = TestDataPath("small_2d.g2o").string();
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"--interval 0", "--interval: must be at least 1, not 0"},
+      {"--growth-trigger 11", "--growth-trigger: must be in [0, 10], not 11"},
+      {"--fennel-nu 0.5", "--fennel-nu: must be at least 1, not 0.5"},
+      {"--fennel-nu inf", "--fennel-nu: must be at least 1, not inf"},
+      {"--fennel-max-imbalance 0.5",
+       "--fennel-max-imbalance: must be 0 (off) or at least 1, not 0.5"},
+      {"--fennel-max-work -1", "--fennel-max-work: must be 0 (off) or at least 1, not -1"},
+      {"--work-tolerance 2", "--work-tolerance: must be in [0, 1], not 2"},
+      {"--factor-tolerance nan", "--factor-tolerance: must be in [0, 1], not nan"},
+      {"--migration-cost 0", "--migration-cost: must be at least 0.01, not 0"},
+      {"--tolerance -0.1", "--tolerance: must be in [0, 1], not -0.1"},
+      {"--robots 0", "--robots: must be in [1, 256], not 0"},
+  };
+  for (const auto& [option, says] : refused) {
+    for (const std::string command : {"partition ", "solve "}) {
+      const CliRun run = Run(command + file + " " + option);
+      EXPECT_EQ(run.exit_code, 2) << command << option;
+      EXPECT_NE(run.err.find(says), std::string::npos) << command << option << ": " << run.err;
+    }
+  }
+  // The ends of the ranges are taken.
+  EXPECT_EQ(Run("partition " + file +
+                " --robots 1 --growth-trigger 0 --fennel-max-imbalance 0 --tolerance 1")
+                .exit_code,
+            0);
+}
+
 TEST_F(CliTest, WarningsGoToStderrAndTheGraphIsStillRead) {
   const CliRun run = Run("info " + TestDataPath("unknown_tags.g2o").string());
   EXPECT_EQ(run.exit_code, 0);
@@ -328,7 +358,8 @@ TEST_F(CliTest, PartitionReportsTheTableIMetrics) {
   EXPECT_LT(work["final_work_imbalance"].get<double>(), p["final_work_imbalance"].get<double>());
   const CliRun bad_work = Run("partition " + graph + " --work-tolerance 2");
   EXPECT_EQ(bad_work.exit_code, 2);
-  EXPECT_NE(bad_work.err.find("work_tolerance = 2"), std::string::npos) << bad_work.err;
+  EXPECT_NE(bad_work.err.find("--work-tolerance: must be in [0, 1], not 2"), std::string::npos)
+      << bad_work.err;
   // Parts sized by their work: the work evens out, the pose counts spread.
   const CliRun sized_run = Run("partition " + graph + " --balance work --json");
   ASSERT_EQ(sized_run.exit_code, 0) << sized_run.err;
@@ -665,6 +696,38 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_NE(no_seeds.err.find("--seeds = 0 must be at least 1"), std::string::npos) << no_seeds.err;
 }
 
+TEST_F(CliTest, BenchDgsLearnsFromTheRobotsTimesWhenAsked) {
+  const std::string small =
+      " --no-full-graph --seeds 1 --grid-side 5 --max-solves 3 --data-dir " + dir_.string();
+  const CliRun plain = Run("bench dgs --json" + small);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["time_feedback"], false);
+  const CliRun learning = Run("bench dgs --json --time-feedback" + small);
+  ASSERT_EQ(learning.exit_code, 0) << learning.err;
+  const auto j = nlohmann::json::parse(learning.out);
+  EXPECT_EQ(j["time_feedback"], true);
+  ASSERT_EQ(j["rows"].size(), 3u);
+  for (const auto& row : j["rows"]) {
+    EXPECT_EQ(row["solves"], 3) << row["method"];  // the solves before them are not counted
+    EXPECT_EQ(row["failures"], 0) << row["method"];
+  }
+  EXPECT_EQ(learning.err.find("refused"), std::string::npos) << learning.err;
+  const CliRun text = Run("bench dgs --time-feedback" + small);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("corrected by the robots' measured times at the solve before"),
+            std::string::npos)
+      << text.out;
+  // It corrects the factor balance's prediction: not on partitions balanced otherwise.
+  const CliRun by_poses = Run("bench dgs --time-feedback --balance poses" + small);
+  EXPECT_EQ(by_poses.exit_code, 2);
+  EXPECT_NE(by_poses.err.find("--time-feedback corrects the factor balance's predicted DGS work"),
+            std::string::npos)
+      << by_poses.err;
+  const CliRun asapp = Run("bench asapp --time-feedback --data-dir " + dir_.string());
+  EXPECT_EQ(asapp.exit_code, 2);  // DGS's alone
+  EXPECT_NE(asapp.err.find("--time-feedback"), std::string::npos) << asapp.err;
+}
+
 TEST_F(CliTest, BenchTablesSayHowTheirSolverTimesTheSteps) {
   const std::string small = " --grid-side 4 --max-solves 1 --data-dir " + dir_.string();
   const CliRun dgs = Run("bench dgs --no-full-graph --seeds 1" + small);
@@ -803,6 +866,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
                               "## ASAPP (Table III)",
                               "## DGS on pose-count-balanced partitions",
                               "## DGS on parts sized by their DGS work",
+                              "## DGS on partitions that learn from the robots' times",
                               "## DGS with the coarse correction",
                               "## DGS with all of bdpgo's additions",
                               "## ASAPP on pose-count-balanced partitions",
@@ -824,7 +888,7 @@ TEST_F(CliTest, BenchPaperWritesTheResultsPageAndResumes) {
   const auto dgs_time = std::filesystem::last_write_time(out / "results/dgs.csv");
   const CliRun again = Run(command + " --grid-side 4");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(Occurrences(again.err, "done earlier"), 15u) << again.err;
+  EXPECT_EQ(Occurrences(again.err, "done earlier"), 16u) << again.err;
   EXPECT_EQ(std::filesystem::last_write_time(out / "results/dgs.csv"), dgs_time);
   // Another Grid: the benchmarks that include the Grid run again, the rest is kept.
   const CliRun changed = Run(command + " --grid-side 5");

@@ -234,6 +234,57 @@ TEST(IncrementalPartitionerTest, FactorRefinementsKeepTheBalanceBetweenRepartiti
   EXPECT_EQ(StreamThrough(stream, options).statistics().factor_refinements, 0u);
 }
 
+TEST(IncrementalPartitionerTest, TheTimeFeedbackMovesPosesOutOfAPartMeasuredSlow) {
+  // The dense-core grid stream, its last repartition at 950 keyframes; two partitioners alike
+  // but for the feedback, through 975 keyframes.
+  Stream stream = GridStream();
+  for (VertexIndex v = 300; v < 600; ++v) {
+    for (VertexIndex back : {2, 5, 9}) stream.neighbours[v].push_back(v - back);
+  }
+  IncrementalOptions options;
+  options.num_parts = stream.robots;
+  options.growth_trigger = 0.0;
+  options.factor_balance.tolerance = 0.03;
+  IncrementalPartitioner plain(options);
+  options.time_feedback = true;
+  IncrementalPartitioner learning(options);
+  const auto add = [&](VertexIndex from, VertexIndex to) {
+    for (VertexIndex v = from; v < to; ++v) {
+      plain.AddKeyframe(v % stream.robots, stream.neighbours[v]);
+      learning.AddKeyframe(v % stream.robots, stream.neighbours[v]);
+    }
+  };
+  add(0, 975);
+  ASSERT_TRUE(std::equal(plain.partition().labels().begin(),
+                         plain.partition().labels().end(),
+                         learning.partition().labels().begin()));
+  // A solve where robot 0 took 40 % more than its predicted share, the others their share.
+  std::vector<double> seconds =
+      PartFactorWork(learning.CurrentAdjacency(), learning.partition().labels(), stream.robots);
+  for (double& s : seconds) s *= 1e-9;
+  seconds[0] *= 1.4;
+  ASSERT_TRUE(learning.ObserveDgsTimes(seconds).ok());
+  // The refinement at 980 keyframes gives part 0 less to do.
+  add(975, 980);
+  EXPECT_LT(learning.partition().size(0), plain.partition().size(0));
+  EXPECT_GT(learning.statistics().refinement_migrations, plain.statistics().refinement_migrations);
+
+  // Times the partitioner cannot use are refused.
+  const Status unasked = plain.ObserveDgsTimes(seconds);
+  EXPECT_EQ(unasked.code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(unasked.message().find("without time_feedback"), std::string::npos)
+      << unasked.message();
+  const Status short_list = learning.ObserveDgsTimes(std::span(seconds).first(3));
+  EXPECT_NE(short_list.message().find("3 robot times for a swarm of 4 robots"), std::string::npos)
+      << short_list.message();
+  seconds[2] = -1.0;
+  EXPECT_NE(learning.ObserveDgsTimes(seconds).message().find("robot 2: its time -1 s"),
+            std::string::npos);
+  // The feedback corrects the factor balance, and needs it.
+  options.factor_balance.tolerance = 0.0;
+  EXPECT_NE(options.Validate().message().find("needs the factor balance"), std::string::npos);
+}
+
 TEST(IncrementalPartitionerTest, GrowthTriggerRepartitionsEarlyWhileTheGraphIsSmall) {
   const Stream stream = GridStream();
   IncrementalOptions options = IncrementalOptions::PaperRule(PartitionMethod::kProposed);

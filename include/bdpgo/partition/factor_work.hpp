@@ -49,12 +49,14 @@ constexpr double DgsVertexWork(std::size_t degree) {
 // Each part's predicted DGS work on a pose graph of `dimension` (2 or 3); unlabelled vertices
 // (kNoPart) count in no part. The gauge anchors are taken as DGS's default ones, the first vertex
 // of each connected component. With `flagged_pose_stage` false every piece counts as factoring
-// once (see FactorBalanceOptions).
+// once (see FactorBalanceOptions). Each part's work is multiplied by its entry of `part_scale`
+// when given (one per part).
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,
                                    std::size_t num_parts,
                                    bool flagged_pose_stage = true,
-                                   int dimension = 3);
+                                   int dimension = 3,
+                                   std::span<const double> part_scale = {});
 
 struct FactorBalanceOptions {
   // Move vertices until the heaviest part's predicted work is within (1 + tolerance) × the mean.
@@ -88,11 +90,14 @@ struct FactorBalanceResult {
 // than it had (a piece a batch would cut off goes with it) and never growing one past the size
 // cap; ends at the labelling with the lowest heaviest-to-mean ratio it passed through.
 // Deterministic. Options must be valid; the work is predicted as PartFactorWork does on a pose
-// graph of `dimension` (2 or 3), which the adjacency does not carry.
+// graph of `dimension` (2 or 3), which the adjacency does not carry, and each part's is
+// multiplied by its entry of `part_scale` when given (one per part: what the robots' measured
+// times said of the prediction, MeasuredWorkScales).
 FactorBalanceResult BalanceFactorWork(const Adjacency& graph,
                                       std::vector<PartId>* labels,
                                       std::size_t num_parts,
                                       const FactorBalanceOptions& options,
-                                      int dimension = 3);
+                                      int dimension = 3,
+                                      std::span<const double> part_scale = {});
 
 }  // namespace bdpgo::partition

@@ -20,6 +20,7 @@
 #include <bdpgo/core/pose_graph.hpp>
 #include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/partition/fennel.hpp>
+#include <bdpgo/partition/measured_work.hpp>
 #include <bdpgo/partition/partition.hpp>
 #include <bdpgo/partition/repartitioner.hpp>
 
@@ -61,6 +62,11 @@ struct IncrementalOptions {
   // which parts factor once depends on the labels of the moment (docs/partition.md). A divisor
   // of the solve interval refines just before every solve. 0: after repartitions only.
   std::size_t factor_refine_interval = 5;
+  // With the factor balance: scale each part's predicted work by what the robots' measured times
+  // said of it at the last solve (ObserveDgsTimes; measured_work.hpp). The partitions then follow
+  // the machine's clock, so runs of the same scenario no longer give the same partitions (nor
+  // sweeps, costs or traffic), only alike ones.
+  bool time_feedback = false;
 
   // The paper's rule: a repartition every dn = 100 keyframes only, FENNEL's load limit
   // ⌈1.1·n_v/k⌉ from the expected count, Scotch graphRepart.
@@ -94,6 +100,11 @@ class IncrementalPartitioner {
   // (already added, or the keyframe itself, which is ignored) at their other ends.
   void AddKeyframe(RobotId robot, std::span<const VertexIndex> neighbours);
 
+  // With time_feedback: the robots' times at a DGS solve of the current partition, one per part
+  // (0 for a part without poses), for the factor balance from now on (MeasuredWorkScales).
+  // Refused as MeasuredWorkScales::Observe refuses, or without time_feedback.
+  Status ObserveDgsTimes(std::span<const double> seconds_by_part);
+
   [[nodiscard]] const Partition& partition() const { return partition_; }
   [[nodiscard]] const IncrementalStatistics& statistics() const { return statistics_; }
   [[nodiscard]] const IncrementalOptions& options() const { return options_; }
@@ -115,6 +126,9 @@ class IncrementalPartitioner {
   [[nodiscard]] bool PartsLargeEnough(std::size_t vertices) const;
   // The factor balance's refinement of the current labels, between repartitions.
   void RefineFactorWork();
+  // BalanceFactorWork of `labels` with the factor balance's options and, with time_feedback,
+  // the measured scales of their parts; returns each part's predicted work at the end.
+  std::vector<double> BalanceFactors(const Adjacency& adjacency, std::vector<PartId>* labels) const;
   // Makes `labels` the partition, with each part's predicted DGS work under them when the
   // factor balance gave it; returns the poses that changed part.
   std::size_t Adopt(const Adjacency& adjacency,
@@ -152,6 +166,7 @@ class IncrementalPartitioner {
   // places between repartitions go where the factor balance left room, not to the parts it made
   // smaller because their factors are dense.
   std::vector<double> work_density_;
+  MeasuredWorkScales measured_scales_;  // with time_feedback
   std::size_t since_repartition_ = 0;
   bool repartitioned_ = false;
   IncrementalStatistics statistics_;
