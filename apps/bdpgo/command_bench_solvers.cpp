@@ -147,8 +147,8 @@ void SolveBefore(std::size_t point, const BenchSolverOptions& options, ScenarioR
     return;
   }
   while (replay->keyframes() < point - every) replay->Step();
-  (void)SolveReplay(replay,
-                    options);  // a failure repeats at the protocol's solve, which reports it
+  // A failure here repeats at the protocol's solve, which reports it.
+  (void)SolveReplay(replay, options);
 }
 
 // One solve of the protocol at the replay's current keyframe, added to `means` (a failure is
