@@ -430,6 +430,8 @@ Status FinishBenchSolverOptions(BenchSolverOptions* options) {
     return Status::InvalidArgument(fmt::format("--seeds = {} must be at least 1", options->seeds));
   options->distributed.solver = options->solver;
   MatchDgsFactorizations(options->distributed.dgs, &options->partitioner);
+  if (options->time_feedback)
+    options->partitioner.default_balance.factor_tolerance = kDgsFeedbackFactorTolerance;
   BDPGO_RETURN_IF_ERROR(FinishPartitionerOptions(&options->partitioner));
   if (options->time_feedback && options->partitioner.incremental.factor_balance.tolerance == 0.0) {
     return Status::InvalidArgument(
@@ -563,10 +565,13 @@ void AddBenchSolver(CLI::App* bench,
     command->add_flag("!--no-full-graph", options->full_graph, "Skip the full-graph comparison");
     command->add_flag("--time-feedback",
                       options->time_feedback,
-                      "NoFENNEL's and Proposed's factor balance scales each part's predicted "
-                      "work by the robots' measured times at the swarm's solve before (run "
-                      "too, uncounted, before each sampled solve); the partitions then follow "
-                      "the clock and differ from run to run");
+                      fmt::format("NoFENNEL's and Proposed's factor balance scales each "
+                                  "part's predicted work by the robots' measured times at the "
+                                  "swarm's solve before (run too, uncounted, before each sampled "
+                                  "solve), and evens it to --factor-tolerance {:g} unless told "
+                                  "otherwise; the partitions then follow the clock and differ "
+                                  "from run to run",
+                                  kDgsFeedbackFactorTolerance));
   } else {
     command
         ->add_option("--time-budget",

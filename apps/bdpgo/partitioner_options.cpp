@@ -146,12 +146,13 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
                                    "predicted DGS work (its AMD factor's flops, plus {:g} per "
                                    "work unit in 3D or {:g} in 2D and {:g} per block) is "
                                    "within this fraction of the mean (0: off) [0; {:g} when "
-                                   "DGS solves, unless --balance, --work-tolerance or "
-                                   "--paper-rule balances otherwise]",
+                                   "DGS solves ({:g} with --time-feedback), unless --balance, "
+                                   "--work-tolerance or --paper-rule balances otherwise]",
                                    partition::DgsWorkWeightsAt(3).per_vertex_work,
                                    partition::DgsWorkWeightsAt(2).per_vertex_work,
                                    partition::DgsWorkWeightsAt(3).per_block,
-                                   kDgsFactorTolerance))
+                                   kDgsFactorTolerance,
+                                   kDgsFeedbackFactorTolerance))
           ->check(InRange(0, 1)),
       command
           ->add_option("--factor-refine-every",

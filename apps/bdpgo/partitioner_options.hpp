@@ -21,6 +21,11 @@ struct PartBalance {
   double factor_tolerance = 0.0;
 };
 inline constexpr double kDgsFactorTolerance = 0.03;
+// With the robots' measured times (IncrementalOptions::time_feedback) the corrected prediction is
+// close enough to the times that a tighter balance pays (docs/partition.md, "A tighter tolerance
+// with the feedback"); without them the prediction's residual holds utilization and 0.015 gains
+// nothing over kDgsFactorTolerance.
+inline constexpr double kDgsFeedbackFactorTolerance = 0.015;
 
 struct PartitionerOptions {
   sim::ScenarioOptions scenario;

@@ -73,7 +73,8 @@ const std::vector<std::pair<std::string, Section>>& BenchSections() {
         "Table II's protocol and DGS, the factor balance of NoFENNEL and Proposed corrected by "
         "the robots' measured times (`--time-feedback`): each part's predicted work scaled by "
         "its measured share of the robots' time over its predicted share at the swarm's solve "
-        "10 keyframes before (within [0.7, 1/0.7]), carried by its poses (`partition.md`). "
+        "10 keyframes before (within [0.7, 1/0.7]), carried by its poses, and the balance "
+        "tightened to its default with the feedback, 1.5 % of the mean (`partition.md`). "
         "Each sampled solve is preceded by that solve, which the means do not count. The "
         "partitions follow the machine's clock, so a run's sweeps, costs and traffic differ "
         "from the next run's, within the seeds' spread."}},

@@ -706,6 +706,12 @@ TEST_F(CliTest, BenchDgsLearnsFromTheRobotsTimesWhenAsked) {
   ASSERT_EQ(learning.exit_code, 0) << learning.err;
   const auto j = nlohmann::json::parse(learning.out);
   EXPECT_EQ(j["time_feedback"], true);
+  // Its corrected prediction is even enough to balance tighter, unless told otherwise.
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(plain.out)["factor_tolerance"].get<double>(), 0.03);
+  EXPECT_DOUBLE_EQ(j["factor_tolerance"].get<double>(), 0.015);
+  const CliRun told = Run("bench dgs --json --time-feedback --factor-tolerance 0.05" + small);
+  ASSERT_EQ(told.exit_code, 0) << told.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(told.out)["factor_tolerance"].get<double>(), 0.05);
   ASSERT_EQ(j["rows"].size(), 3u);
   for (const auto& row : j["rows"]) {
     EXPECT_EQ(row["solves"], 3) << row["method"];  // the solves before them are not counted
