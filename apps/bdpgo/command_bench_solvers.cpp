@@ -20,6 +20,7 @@
 #include "partitioner_options.hpp"
 #include "progress.hpp"
 #include "scenario_replay.hpp"
+#include "solve_log.hpp"
 #include "table.hpp"
 
 namespace bdpgo::cli {
@@ -45,6 +46,7 @@ struct BenchSolverOptions {
   // it, whose times they learn from.
   bool time_feedback = false;
   std::string csv;
+  std::string solves_log;  // JSON Lines of every sampled solve (SolveLog); empty: none
   CommonOptions common;
 };
 
@@ -151,26 +153,39 @@ void SolveBefore(std::size_t point, const BenchSolverOptions& options, ScenarioR
   (void)SolveReplay(replay, options);
 }
 
+// One seed's scenario of a dataset under the protocol.
+struct ProtocolRun {
+  std::string label;        // for people: "Torus seed 2", or "Torus" when one seed runs
+  SolvePoint point;         // the dataset and the seed; each solve adds its method and keyframes
+  SolveLog* log = nullptr;  // with --log-solves
+};
+
 // One solve of the protocol at the replay's current keyframe, added to `means` (a failure is
-// counted and reported, naming the run and the keyframe).
+// counted and reported, naming the run and the keyframe) and to the log.
 template <int D>
 void SolveAt(ScenarioReplay<D>* replay,
              partition::PartitionMethod method,
              const BenchSolverOptions& options,
-             const std::string& label,
+             const ProtocolRun& protocol_run,
              ProtocolMeans* means) {
+  SolvePoint point = protocol_run.point;
+  point.method = ToString(method);
+  point.keyframes = replay->keyframes();
   Result<DistributedRun<D>> run = SolveReplay(replay, options);
   if (!run.ok()) {
     ++means->failures;
     fmt::print(stderr,
                "bdpgo: {} {} at {} keyframes: {}\n",
-               label,
-               ToString(method),
-               replay->keyframes(),
+               protocol_run.label,
+               point.method,
+               point.keyframes,
                run.status().message());
+    if (protocol_run.log != nullptr) protocol_run.log->WriteFailure(point, run.status().message());
     return;
   }
-  means->Add(DistributedJson(run->summary, std::nullopt));
+  const nlohmann::json summary = DistributedJson(run->summary, std::nullopt);
+  means->Add(summary);
+  if (protocol_run.log != nullptr) protocol_run.log->Write(point, summary);
 }
 
 // Every method's run on one scenario, added to `means` (one per method). The runs are interleaved:
@@ -179,7 +194,7 @@ void SolveAt(ScenarioReplay<D>* replay,
 template <int D>
 void RunProtocols(const sim::Scenario<D>& scenario,
                   const BenchSolverOptions& options,
-                  const std::string& label,
+                  const ProtocolRun& run,
                   Progress* progress,
                   std::vector<ProtocolMeans>* means) {
   std::vector<std::unique_ptr<ScenarioReplay<D>>> replays;
@@ -196,8 +211,8 @@ void RunProtocols(const sim::Scenario<D>& scenario,
       ScenarioReplay<D>& replay = *replays[m];
       SolveBefore(point, options, &replay);
       while (replay.keyframes() < point) replay.Step();
-      progress->Step(fmt::format("{} {} at {} keyframes", label, ToString(kMethods[m]), point));
-      SolveAt(&replay, kMethods[m], options, label, &(*means)[m]);
+      progress->Step(fmt::format("{} {} at {} keyframes", run.label, ToString(kMethods[m]), point));
+      SolveAt(&replay, kMethods[m], options, run, &(*means)[m]);
     }
   }
 }
@@ -371,6 +386,7 @@ std::size_t CountSolves(const std::vector<BenchmarkDataset>& datasets,
 // first seed's full graph besides.
 Status RunDataset(const BenchmarkDataset& dataset,
                   const BenchSolverOptions& options,
+                  SolveLog* log,
                   Progress* progress,
                   Table* protocol,
                   Table* full) {
@@ -381,15 +397,17 @@ Status RunDataset(const BenchmarkDataset& dataset,
     Result<sim::AnyScenario> scenario =
         sim::MakeAnyScenario(dataset.graph, seeded.partitioner.scenario);
     if (!scenario.ok()) return scenario.status();
-    const std::string label =
-        options.seeds == 1
-            ? dataset.name
-            : fmt::format("{} seed {}", dataset.name, seeded.partitioner.scenario.seed);
+    ProtocolRun run;
+    run.point.dataset = dataset.name;
+    run.point.seed = seeded.partitioner.scenario.seed;
+    run.label =
+        options.seeds == 1 ? dataset.name : fmt::format("{} seed {}", dataset.name, run.point.seed);
+    run.log = log;
     Status status = Status::Ok();
     std::visit(
         [&](const auto& sc) {
           const std::vector<ProtocolMeans> before = means;
-          RunProtocols(sc, seeded, label, progress, &means);
+          RunProtocols(sc, seeded, run, progress, &means);
           for (std::size_t m = 0; m < std::size(kMethods); ++m) means[m].CloseSeed(before[m]);
           if (i == 0 && options.full_graph && options.solver == "dgs")
             status = RunFullGraph(sc, dataset.name, seeded, progress, full);
@@ -505,12 +523,22 @@ int RunBenchSolver(BenchSolverOptions options) {
   Result<std::vector<BenchmarkDataset>> datasets =
       LoadBenchmarkDatasets(options.data_dir, options.grid_side);
   if (!datasets.ok()) return ReportError(datasets.status());
+  std::optional<SolveLog> log;
+  if (!options.solves_log.empty()) {
+    Result<SolveLog> opened = SolveLog::Open(options.solves_log);
+    if (!opened.ok()) return ReportError(opened.status());
+    log.emplace(std::move(opened).value());
+  }
+  SolveLog* log_or_none = log ? &*log : nullptr;
   Table protocol = ProtocolTable(options.solver);
   Table full = FullGraphTable();
   Progress progress(CountSolves(*datasets, options));
   for (const BenchmarkDataset& dataset : *datasets) {
-    if (const Status s = RunDataset(dataset, options, &progress, &protocol, &full); !s.ok())
-      return ReportError(s);
+    const Status s = RunDataset(dataset, options, log_or_none, &progress, &protocol, &full);
+    if (!s.ok()) return ReportError(s);
+  }
+  if (log) {
+    if (const Status s = log->Close(); !s.ok()) return ReportError(s);
   }
   if (!options.csv.empty()) {
     if (const Status s = protocol.WriteCsv(options.csv); !s.ok()) return ReportError(s);
@@ -583,6 +611,12 @@ void AddBenchSolver(CLI::App* bench,
   AddDgsVariantFlags(command, &options->distributed);
   AddTimingRunsOptions(command, &options->distributed);
   command->add_option("--csv", options->csv, "Also write the protocol table as CSV to this file");
+  command->add_option("--log-solves",
+                      options->solves_log,
+                      "Also write every sampled solve to this file, one JSON object per line: "
+                      "dataset, seed, method, keyframes and the solve's summary as `solve "
+                      "--json` prints it (each robot's time, poses and factor flops), or its "
+                      "error");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });
 }

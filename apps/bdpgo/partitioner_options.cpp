@@ -140,19 +140,20 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
           ->check(OffOrAtLeast(1))
           ->capture_default_str(),
       command
-          ->add_option("--factor-tolerance",
-                       o.factor_balance.tolerance,
-                       fmt::format("After each repartition, move poses until every part's "
-                                   "predicted DGS work (its AMD factor's flops, plus {:g} per "
-                                   "work unit in 3D or {:g} in 2D and {:g} per block) is "
-                                   "within this fraction of the mean (0: off) [0; {:g} when "
-                                   "DGS solves ({:g} with --time-feedback), unless --balance, "
-                                   "--work-tolerance or --paper-rule balances otherwise]",
-                                   partition::DgsWorkWeightsAt(3).per_vertex_work,
-                                   partition::DgsWorkWeightsAt(2).per_vertex_work,
-                                   partition::DgsWorkWeightsAt(3).per_block,
-                                   kDgsFactorTolerance,
-                                   kDgsFeedbackFactorTolerance))
+          ->add_option(
+              "--factor-tolerance",
+              o.factor_balance.tolerance,
+              fmt::format("After each repartition, move poses until every part's "
+                          "predicted DGS work (its AMD factor's flops, plus {:g} per "
+                          "work unit in 3D or {:g} in 2D and {:g} per block) is "
+                          "within this fraction of the mean (0: off) [0; {:g} when "
+                          "DGS solves ({:g} with bench dgs --time-feedback), unless "
+                          "--balance, --work-tolerance or --paper-rule balances otherwise]",
+                          partition::DgsWorkWeightsAt(3).per_vertex_work,
+                          partition::DgsWorkWeightsAt(2).per_vertex_work,
+                          partition::DgsWorkWeightsAt(3).per_block,
+                          kDgsFactorTolerance,
+                          kDgsFeedbackFactorTolerance))
           ->check(InRange(0, 1)),
       command
           ->add_option("--factor-refine-every",

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -694,6 +695,47 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   const CliRun no_seeds = Run("bench dgs --seeds 0 --data-dir " + dir_.string());
   EXPECT_EQ(no_seeds.exit_code, 2);
   EXPECT_NE(no_seeds.err.find("--seeds = 0 must be at least 1"), std::string::npos) << no_seeds.err;
+}
+
+TEST_F(CliTest, BenchLogsEverySampledSolveOnALineOfItsOwn) {
+  const std::filesystem::path log = dir_ / "solves.jsonl";
+  const CliRun run =
+      Run("bench dgs --no-full-graph --seeds 2 --grid-side 5 --max-solves 3 --json "
+          "--log-solves " +
+          log.string() + " --data-dir " + dir_.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto table = nlohmann::json::parse(run.out);
+  std::map<std::string, std::vector<nlohmann::json>> by_method;
+  std::istringstream lines(ReadAll(log));
+  for (std::string line; std::getline(lines, line);) {
+    const auto solve = nlohmann::json::parse(line);
+    EXPECT_EQ(solve["dataset"], "Grid");
+    EXPECT_EQ(solve["robot_time_ms"].size(), 10u) << line;
+    by_method[solve["method"].get<std::string>()].push_back(solve);
+  }
+  ASSERT_EQ(by_method.size(), 3u);
+  for (const auto& row : table["rows"]) {
+    const std::vector<nlohmann::json>& solves = by_method[row["method"].get<std::string>()];
+    ASSERT_EQ(solves.size(), 6u) << row["method"];  // 3 solve points of each of the 2 seeds
+    double utilization = 0.0;
+    for (std::size_t i = 0; i < solves.size(); ++i) {
+      EXPECT_EQ(solves[i]["seed"], i < 3 ? 1 : 2);
+      if (i % 3 != 0) {
+        EXPECT_GT(solves[i]["keyframes"].get<std::size_t>(),
+                  solves[i - 1]["keyframes"].get<std::size_t>());
+      }
+      utilization += solves[i]["utilization"].get<double>();
+    }
+    // The table's means are the log's.
+    EXPECT_NEAR(100.0 * utilization / 6.0, row["utilization_percent"].get<double>(), 1e-9);
+  }
+  const std::string nowhere = (dir_ / "no such folder" / "solves.jsonl").string();
+  const CliRun refused =
+      Run("bench dgs --log-solves '" + nowhere + "' --data-dir " + dir_.string());
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find(nowhere + ": cannot open for writing"), std::string::npos)
+      << refused.err;
+  EXPECT_EQ(refused.err.find("keyframes"), std::string::npos) << "refused before any solve";
 }
 
 TEST_F(CliTest, BenchDgsLearnsFromTheRobotsTimesWhenAsked) {
