@@ -128,10 +128,15 @@ class DgsRun {
     std::vector<bool> has_poses(num_robots_, false);
     std::vector<double> factor_flops(num_robots_, 0.0);
     std::vector<int> factorizations(num_robots_, 0);
-    for (const auto& block : robots_) {
-      has_poses[block.robot()] = true;
-      factor_flops[block.robot()] += block.block_factor_flops();
-      factorizations[block.robot()] += block.factorizations();
+    std::vector<int> blocks(num_robots_, 0);
+    std::vector<std::size_t> borrowed(num_robots_, 0);
+    for (std::size_t b = 0; b < robots_.size(); ++b) {
+      const RobotId robot = robots_[b].robot();
+      has_poses[robot] = true;
+      factor_flops[robot] += robots_[b].block_factor_flops();
+      factorizations[robot] += robots_[b].factorizations();
+      ++blocks[robot];
+      borrowed[robot] += blocks_[b].borrowed.size();
     }
     for (RobotId r = 0; r < num_robots_; ++r) {
       if (!has_poses[r]) continue;
@@ -141,6 +146,8 @@ class DgsRun {
       statistics->robot_edge_ends.push_back(robot_edge_ends_[r]);
       statistics->robot_factor_flops.push_back(factor_flops[r]);
       statistics->robot_factorizations.push_back(factorizations[r]);
+      statistics->robot_blocks.push_back(blocks[r]);
+      statistics->robot_borrowed_poses.push_back(borrowed[r]);
       statistics->step_time_s.push_back(timer_.trace()[r]);
       // Every robot solves (each of its blocks) once per sweep.
       statistics->robot_iterations.push_back(statistics->DgsSweeps());

@@ -438,6 +438,10 @@ TEST(DgsTest, ABlockWhoseNeighboursGoFirstFactorsOncePerStage) {
   unflagged.flagged_initialization = false;
   const DgsResult<3> every = testing::ValueOrDie(SolveDgs(graph, owner, 2, unflagged));
   EXPECT_EQ(every.summary.distributed.robot_factorizations, (std::vector<int>{2 + 2, 2}));
+  // Robot 0 solves two blocks, {0, 1} borrowing 2 and {4, 5} borrowing 3; robot 1's {2, 3}
+  // borrows 1 and 4.
+  EXPECT_EQ(flagged.summary.distributed.robot_blocks, (std::vector<int>{2, 1}));
+  EXPECT_EQ(flagged.summary.distributed.robot_borrowed_poses, (std::vector<std::size_t>{2, 2}));
 }
 
 TEST(DgsTest, CommunicationIsThirtyTwoBytesPerBorrowedPosePerSweep) {

@@ -49,6 +49,11 @@ struct DistributedStatistics {
   // flagged initialization two per block and stage, or one where every neighbouring block takes
   // its turn before it: core/turn_order.hpp); empty for ASAPP.
   std::vector<int> robot_factorizations;
+  // DGS, per robot: its blocks (the connected pieces of its part, each solved on its own) and the
+  // neighbour poses they borrow, summed over them: each costs its own set-up, steps and reads
+  // every round, whatever its size; empty for ASAPP.
+  std::vector<int> robot_blocks;
+  std::vector<std::size_t> robot_borrowed_poses;
   // Per robot (as robot_time_s), the time of each of its steps: DGS rounds (each stage's set-up,
   // the sweeps, the exchange and the retraction), ASAPP gradient steps.
   StepTimes step_time_s;
