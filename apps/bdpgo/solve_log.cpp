@@ -11,20 +11,16 @@ Result<SolveLog> SolveLog::Open(const std::string& path) {
 }
 
 void SolveLog::Write(const SolvePoint& point, const nlohmann::json& summary) {
-  WriteLine(point, summary);
-}
-
-void SolveLog::WriteFailure(const SolvePoint& point, const std::string& error) {
-  WriteLine(point, {{"error", error}});
-}
-
-void SolveLog::WriteLine(const SolvePoint& point, nlohmann::json fields) {
   nlohmann::json line = {{"dataset", point.dataset},
                          {"seed", point.seed},
                          {"method", point.method},
                          {"keyframes", point.keyframes}};
-  line.update(fields);
+  line.update(summary);
   *out_ << line.dump() << '\n';
+}
+
+void SolveLog::WriteFailure(const SolvePoint& point, const std::string& error) {
+  Write(point, {{"error", error}});
 }
 
 Status SolveLog::Close() {

@@ -39,7 +39,6 @@ class SolveLog {
  private:
   SolveLog(std::string path, std::unique_ptr<std::ofstream> out)
       : path_(std::move(path)), out_(std::move(out)) {}
-  void WriteLine(const SolvePoint& point, nlohmann::json fields);
 
   std::string path_;
   std::unique_ptr<std::ofstream> out_;
