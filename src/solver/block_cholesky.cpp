@@ -1,12 +1,44 @@
 #include "solver/block_cholesky.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
-
-#include <Eigen/Cholesky>
 
 namespace bdpgo::solver::detail {
 namespace {
+
+// Replaces the symmetric positive definite block `a` (its lower triangle read) by L⁻ᵀ, where
+// L is its Cholesky factor; false, with `a` undefined, where a pivot is not positive (or not a
+// number). In fixed-size loops: Eigen's LLT and its triangular solve of the inverse go through
+// general kernels, and on Intel's protocol they took 40 % of a factorization of 2–30 poses.
+template <int B>
+bool InvertCholeskyFactorTransposed(Eigen::Matrix<double, B, B>* a) {
+  Eigen::Matrix<double, B, B> l = Eigen::Matrix<double, B, B>::Zero();
+  Eigen::Matrix<double, B, 1> inverse_diagonal;
+  for (int j = 0; j < B; ++j) {
+    double pivot = (*a)(j, j);
+    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
+    if (!(pivot > 0.0)) return false;
+    l(j, j) = std::sqrt(pivot);
+    inverse_diagonal(j) = 1.0 / l(j, j);
+    for (int i = j + 1; i < B; ++i) {
+      double entry = (*a)(i, j);
+      for (int k = 0; k < j; ++k) entry -= l(i, k) * l(j, k);
+      l(i, j) = entry * inverse_diagonal(j);
+    }
+  }
+  // L⁻¹ by forward substitution, column by column, written transposed.
+  a->setZero();
+  for (int j = 0; j < B; ++j) {
+    (*a)(j, j) = inverse_diagonal(j);
+    for (int i = j + 1; i < B; ++i) {
+      double entry = 0.0;
+      for (int k = j; k < i; ++k) entry -= l(i, k) * (*a)(j, k);
+      (*a)(j, i) = entry * inverse_diagonal(i);
+    }
+  }
+  return true;
+}
 
 template <int B>
 class BlockCholeskyOf final : public BlockCholesky {
@@ -59,11 +91,8 @@ bool BlockCholeskyOf<B>::Factorize(const BlockSparseMatrix& a) {
   // Right-looking: column j is finished, then its outer product updates the columns it reaches.
   for (int j = 0; j < n; ++j) {
     const int diagonal = offsets_[j];
-    const Eigen::LLT<Block> llt(factor_[diagonal]);
-    if (llt.info() != Eigen::Success) return false;
     Block& inverse_transpose = factor_[diagonal];
-    inverse_transpose.setIdentity();
-    llt.matrixU().solveInPlace(inverse_transpose);
+    if (!InvertCholeskyFactorTransposed(&inverse_transpose)) return false;
     // L_ij = A_ij·L_jj⁻ᵀ, by a fixed-size product (a triangular solve per block goes through
     // Eigen's general solver, several times slower at these sizes).
     for (int p = diagonal + 1; p < offsets_[j + 1]; ++p)

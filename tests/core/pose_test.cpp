@@ -119,6 +119,22 @@ TYPED_TEST(PoseTest, ProjectionReturnsTheNearestRotation) {
   EXPECT_NEAR(ProjectToRotation<D>(reflected).determinant(), 1.0, 1e-12);
 }
 
+TYPED_TEST(PoseTest, ProjectionOfAnyMatrixIsNearerThanOtherRotations) {
+  constexpr int D = TypeParam::value;
+  Rng rng(8);
+  for (int trial = 0; trial < 20; ++trial) {
+    RotationMatrix<D> m;
+    for (int k = 0; k < m.size(); ++k) m(k) = rng.Uniform(-1.0, 1.0);
+    const RotationMatrix<D> projected = ProjectToRotation<D>(m);
+    EXPECT_LT((projected.transpose() * projected - RotationMatrix<D>::Identity()).norm(), 1e-12);
+    EXPECT_NEAR(projected.determinant(), 1.0, 1e-12);
+    for (int other = 0; other < 50; ++other) {
+      const RotationMatrix<D> rotation = RandomPose<D>(&rng).rotation();
+      EXPECT_LE((m - projected).norm(), (m - rotation).norm() + 1e-12);
+    }
+  }
+}
+
 TEST(So3Test, LogIsAccurateNearPi) {
   const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, -0.5).normalized();
   for (double angle : {std::numbers::pi - 1e-9, std::numbers::pi - 1e-4, 3.0}) {

@@ -1,5 +1,6 @@
 // White-box tests of the solver's private block matrix and local Cholesky factorization.
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -210,6 +211,18 @@ TEST(LocalCholeskyTest, ReportsASingularMatrix) {
     LocalCholesky cholesky(method);
     cholesky.Analyze(singular);
     EXPECT_FALSE(cholesky.Factorize(singular)) << static_cast<int>(method);
+  }
+}
+
+TEST(BlockCholeskyTest, RefusesAnIndefiniteOrNotANumberBlock) {
+  for (const double bad : {-1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    BlockSparseMatrix matrix(3, 2, {{1, 0}});
+    matrix.Add(0, 0, Eigen::Matrix3d::Identity());
+    Eigen::Matrix3d second = Eigen::Matrix3d::Identity();
+    second(2, 2) = bad;  // the last pivot of the second pose's block
+    matrix.Add(1, 1, second);
+    const std::unique_ptr<BlockCholesky> factor = BlockCholesky::Analyze(matrix);
+    EXPECT_FALSE(factor->Factorize(matrix)) << bad;
   }
 }
 
