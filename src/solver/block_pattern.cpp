@@ -19,25 +19,42 @@ std::vector<int> OffsetsOf(const std::vector<int>& count) {
 
 BlockPattern::BlockPattern(int num_blocks, const std::vector<std::pair<int, int>>& off_diagonal) {
   BDPGO_ASSERT(num_blocks >= 0, "a matrix of no or more blocks");
-  // (column, row) of every stored block, the diagonal included, sorted and without repeats: the
-  // column-major order of the lower triangle.
-  std::vector<std::pair<int, int>> stored;
-  stored.reserve(static_cast<std::size_t>(num_blocks) + off_diagonal.size());
-  for (int j = 0; j < num_blocks; ++j) stored.emplace_back(j, j);
+  const auto n = static_cast<std::size_t>(num_blocks);
+  // Each stored block (row, column) of the lower triangle is laid out by two counting passes
+  // (by row, then by column, so each column's rows come ascending) rather than by sorting the
+  // pairs: a robot builds its pattern at every solve's set-up, and the sort was a fifth of the
+  // set-up on Intel's small parts.
+  std::vector<int> row_count(n, 0);
+  std::vector<int> column_count(n, 1);  // the diagonal
   for (auto [i, j] : off_diagonal) {
     BDPGO_ASSERT(i != j && std::max(i, j) < num_blocks && std::min(i, j) >= 0,
                  "an off-diagonal block inside the matrix");
-    stored.emplace_back(std::min(i, j), std::max(i, j));
+    ++row_count[static_cast<std::size_t>(std::max(i, j))];
+    ++column_count[static_cast<std::size_t>(std::min(i, j))];
   }
-  std::sort(stored.begin(), stored.end());
-  stored.erase(std::unique(stored.begin(), stored.end()), stored.end());
-  std::vector<int> count(static_cast<std::size_t>(num_blocks), 0);
-  rows_of_column_.reserve(stored.size());
-  for (auto [column, row] : stored) {
-    ++count[column];
-    rows_of_column_.push_back(row);
+  const std::vector<int> row_offsets = OffsetsOf(row_count);
+  std::vector<int> columns_by_row(off_diagonal.size());
+  std::vector<int> next(row_offsets.begin(), row_offsets.end() - 1);
+  for (auto [i, j] : off_diagonal)
+    columns_by_row[static_cast<std::size_t>(next[std::max(i, j)]++)] = std::min(i, j);
+  // With repeats: every column's diagonal first, then its rows in ascending order.
+  const std::vector<int> with_repeats = OffsetsOf(column_count);
+  std::vector<int> rows(static_cast<std::size_t>(with_repeats[n]));
+  next.assign(with_repeats.begin(), with_repeats.end() - 1);
+  for (int j = 0; j < num_blocks; ++j) rows[static_cast<std::size_t>(next[j]++)] = j;
+  for (int row = 0; row < num_blocks; ++row) {
+    for (int p = row_offsets[row]; p < row_offsets[row + 1]; ++p)
+      rows[static_cast<std::size_t>(next[columns_by_row[p]]++)] = row;
   }
-  column_offsets_ = OffsetsOf(count);
+  // A repeated block follows itself in its column.
+  column_offsets_.assign(n + 1, 0);
+  rows_of_column_.reserve(rows.size());
+  for (int j = 0; j < num_blocks; ++j) {
+    for (int p = with_repeats[j]; p < with_repeats[j + 1]; ++p) {
+      if (p == with_repeats[j] || rows[p] != rows[p - 1]) rows_of_column_.push_back(rows[p]);
+    }
+    column_offsets_[j + 1] = static_cast<int>(rows_of_column_.size());
+  }
 }
 
 int BlockPattern::PositionInColumn(int i, int j) const {
