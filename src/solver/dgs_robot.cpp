@@ -1,32 +1,13 @@
 #include "solver/dgs_robot.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include <fmt/format.h>
 
+#include "solver/disjoint_sets.hpp"
 #include "solver/fill_reducing_ordering.hpp"
 
 namespace bdpgo::solver::detail {
-namespace {
-
-// Disjoint sets over the own positions, for the anchoring check.
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  std::size_t Find(std::size_t a) {
-    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
-    return a;
-  }
-  void Join(std::size_t a, std::size_t b) { parent_[Find(a)] = Find(b); }
-
- private:
-  std::vector<std::size_t> parent_;
-};
-
-}  // namespace
 
 BlockIndex IndexBlocks(std::size_t num_vertices, std::span<const RobotProblem> blocks) {
   BlockIndex index;

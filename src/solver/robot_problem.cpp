@@ -4,6 +4,8 @@
 
 #include <bdpgo/solver/robot_problem.hpp>
 
+#include "solver/disjoint_sets.hpp"
+
 namespace bdpgo::solver {
 namespace {
 
@@ -78,32 +80,23 @@ struct OwnComponents {
 
 template <int D>
 OwnComponents ComponentsOfOwn(const PoseGraph<D>& graph, const RobotProblem& problem) {
-  std::vector<std::vector<std::size_t>> adjacent(problem.own.size());
-  for (EdgeIndex e : problem.internal) {
-    const std::size_t a = PositionInOwn(problem, graph.edge(e).from);
-    const std::size_t b = PositionInOwn(problem, graph.edge(e).to);
-    adjacent[a].push_back(b);
-    adjacent[b].push_back(a);
-  }
+  // Disjoint sets rather than an adjacency list per pose: every solve splits every robot's part,
+  // and the lists' allocations were most of that split's time.
+  detail::DisjointSets sets(problem.own.size());
+  for (EdgeIndex e : problem.internal)
+    sets.Join(PositionInOwn(problem, graph.edge(e).from), PositionInOwn(problem, graph.edge(e).to));
+  // Components numbered by their first position; problem.own is ascending, so each one's poses
+  // are too.
   OwnComponents components{std::vector<int>(problem.own.size(), -1), {}};
-  for (std::size_t start = 0; start < problem.own.size(); ++start) {
-    if (components.of[start] >= 0) continue;
-    const int c = static_cast<int>(components.own.size());
-    std::vector<VertexIndex>& own = components.own.emplace_back();
-    std::vector<std::size_t> frontier = {start};
-    components.of[start] = c;
-    while (!frontier.empty()) {
-      const std::size_t k = frontier.back();
-      frontier.pop_back();
-      own.push_back(problem.own[k]);
-      for (std::size_t next : adjacent[k]) {
-        if (components.of[next] < 0) {
-          components.of[next] = c;
-          frontier.push_back(next);
-        }
-      }
+  std::vector<int> of_root(problem.own.size(), -1);
+  for (std::size_t k = 0; k < problem.own.size(); ++k) {
+    int& c = of_root[sets.Find(k)];
+    if (c < 0) {
+      c = static_cast<int>(components.own.size());
+      components.own.emplace_back();
     }
-    std::sort(own.begin(), own.end());
+    components.of[k] = c;
+    components.own[static_cast<std::size_t>(c)].push_back(problem.own[k]);
   }
   return components;
 }
