@@ -10,7 +10,7 @@ namespace {
 // Replaces the symmetric positive definite block `a` (its lower triangle read) by L⁻ᵀ, where
 // L is its Cholesky factor; false, with `a` undefined, where a pivot is not positive (or not a
 // number). In fixed-size loops: Eigen's LLT and its triangular solve of the inverse go through
-// general kernels, and on Intel's protocol they took 40 % of a factorization of 2–30 poses.
+// general kernels, and on Intel's protocol they took a third of the factorizations of its parts.
 template <int B>
 bool InvertCholeskyFactorTransposed(Eigen::Matrix<double, B, B>* a) {
   Eigen::Matrix<double, B, B> l = Eigen::Matrix<double, B, B>::Zero();

@@ -1,4 +1,4 @@
-// Private to solver: disjoint sets over 0 .. n − 1 (union by linking, path halving), for the
+// Private to solver: disjoint sets over 0 .. n − 1 (roots linked, paths halved), for the
 // connected components of a robot's own poses without building an adjacency list per pose.
 #pragma once
 
