@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <bdpgo/io/dataset.hpp>
+#include <bdpgo/partition/factor_work.hpp>
 
 #include "benchmark_datasets.hpp"
 #include "cli_common.hpp"
@@ -160,6 +161,20 @@ struct ProtocolRun {
   SolveLog* log = nullptr;  // with --log-solves
 };
 
+// Each robot's DGS work as the factor balance predicts it for the partition being solved
+// (PartFactorWork): the log sets it beside the robots' measured times, so that a study of the
+// prediction's miss needs no build of its own.
+template <int D>
+std::vector<double> PredictedDgsWork(const ScenarioReplay<D>& replay) {
+  const partition::IncrementalPartitioner& partitioner = replay.partitioner();
+  const partition::IncrementalOptions& options = partitioner.options();
+  return partition::PartFactorWork(partitioner.CurrentAdjacency(),
+                                   partitioner.partition().labels(),
+                                   options.num_parts,
+                                   options.factor_balance.flagged_pose_stage,
+                                   D);
+}
+
 // One solve of the protocol at the replay's current keyframe, added to `means` (a failure is
 // counted and reported, naming the run and the keyframe) and to the log.
 template <int D>
@@ -185,7 +200,10 @@ void SolveAt(ScenarioReplay<D>* replay,
   }
   const nlohmann::json summary = DistributedJson(run->summary, std::nullopt);
   means->Add(summary);
-  if (protocol_run.log != nullptr) protocol_run.log->Write(point, summary);
+  if (protocol_run.log == nullptr) return;
+  nlohmann::json logged = summary;
+  if (options.solver == "dgs") logged["robot_predicted_work"] = PredictedDgsWork(*replay);
+  protocol_run.log->Write(point, logged);
 }
 
 // Every method's run on one scenario, added to `means` (one per method). The runs are interleaved:
@@ -615,7 +633,8 @@ void AddBenchSolver(CLI::App* bench,
                       options->solves_log,
                       "Also write every sampled solve to this file, one JSON object per line: "
                       "dataset, seed, method, keyframes and the solve's summary as `solve "
-                      "--json` prints it (each robot's time, poses and factor flops), or its "
+                      "--json` prints it (each robot's time, poses and factor flops; for DGS "
+                      "also robot_predicted_work, the factor balance's prediction), or its "
                       "error");
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunBenchSolver(*options); });

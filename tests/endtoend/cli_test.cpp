@@ -711,6 +711,12 @@ TEST_F(CliTest, BenchLogsEverySampledSolveOnALineOfItsOwn) {
     const auto solve = nlohmann::json::parse(line);
     EXPECT_EQ(solve["dataset"], "Grid");
     EXPECT_EQ(solve["robot_time_ms"].size(), 10u) << line;
+    // The factor balance's prediction, of every robot that holds a pose and of no other.
+    const auto& predicted = solve["robot_predicted_work"];
+    ASSERT_EQ(predicted.size(), 10u) << line;
+    for (std::size_t r = 0; r < 10; ++r) {
+      EXPECT_EQ(predicted[r].get<double>() > 0.0, solve["robot_poses"][r].get<int>() > 0) << line;
+    }
     by_method[solve["method"].get<std::string>()].push_back(solve);
   }
   ASSERT_EQ(by_method.size(), 3u);
