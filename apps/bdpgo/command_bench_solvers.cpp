@@ -449,11 +449,13 @@ std::string DescribeDgsVariants(const solver::DgsOptions& dgs) {
 }
 
 std::string DescribeSeeds(const BenchSolverOptions& options) {
-  const std::uint64_t first = options.partitioner.scenario.seed;
-  if (options.seeds == 1) return fmt::format("seed {}", first);
-  return fmt::format("the pooled solves of seeds {}..{}",
-                     first,
-                     first + static_cast<std::uint64_t>(options.seeds) - 1);
+  const sim::ScenarioOptions& scenario = options.partitioner.scenario;
+  const std::string paths = fmt::format("paths up to {}x apart", scenario.length_ratio);
+  if (options.seeds == 1) return fmt::format("seed {}, {}", scenario.seed, paths);
+  return fmt::format("the pooled solves of seeds {}..{}, {}",
+                     scenario.seed,
+                     scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1,
+                     paths);
 }
 
 // Checks the options and completes what they imply (the solver's, the partitioner's defaults).
@@ -499,6 +501,7 @@ void PrintBenchJson(const BenchSolverOptions& options,
       {"timing_repeats", options.distributed.dgs.timing_repeats},
       {"timing_budget_s", options.distributed.dgs.timing_budget_s},
       {"robots", options.partitioner.scenario.robots},
+      {"length_ratio", options.partitioner.scenario.length_ratio},
       {"seeds",
        {options.partitioner.scenario.seed,
         options.partitioner.scenario.seed + static_cast<std::uint64_t>(options.seeds) - 1}},
@@ -595,6 +598,11 @@ void AddBenchSolver(CLI::App* bench,
   command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
       ->capture_default_str();
   AddPartitionerOptions(command, &options->partitioner);
+  command
+      ->add_option("--length-ratio",
+                   options->partitioner.scenario.length_ratio,
+                   "Longest over shortest robot path")
+      ->capture_default_str();
   command->add_option("--solve-every", options->solve_every, "Keyframes between solves")
       ->capture_default_str();
   command

@@ -697,6 +697,25 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_NE(no_seeds.err.find("--seeds = 0 must be at least 1"), std::string::npos) << no_seeds.err;
 }
 
+TEST_F(CliTest, BenchDgsWalksTheRobotsPathsOfTheLengthRatioAsked) {
+  const std::string common =
+      "bench dgs --no-full-graph --seeds 1 --grid-side 5 --max-solves 2 --json --data-dir " +
+      dir_.string();
+  const CliRun uneven = Run(common);
+  const CliRun even = Run(common + " --length-ratio 1");
+  ASSERT_EQ(uneven.exit_code, 0) << uneven.err;
+  ASSERT_EQ(even.exit_code, 0) << even.err;
+  const auto u = nlohmann::json::parse(uneven.out);
+  const auto e = nlohmann::json::parse(even.out);
+  EXPECT_EQ(u["length_ratio"], 40.0);
+  EXPECT_EQ(e["length_ratio"], 1.0);
+  // Other paths, another keyframe stream: the robots' solves start from other graphs.
+  EXPECT_NE(u["rows"][0]["initial_cost"], e["rows"][0]["initial_cost"]);
+  const CliRun refused = Run(common + " --length-ratio 0.5");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("length_ratio = 0.5 must be >= 1"), std::string::npos) << refused.err;
+}
+
 TEST_F(CliTest, BenchLogsEverySampledSolveOnALineOfItsOwn) {
   const std::filesystem::path log = dir_ / "solves.jsonl";
   const CliRun run =
