@@ -162,8 +162,8 @@ struct ProtocolRun {
 };
 
 // Each robot's DGS work as the factor balance predicts it for the partition being solved
-// (PartFactorWork): the log sets it beside the robots' measured times, so that a study of the
-// prediction's miss needs no build of its own.
+// (PartFactorWork, without the time feedback's scales): the log sets it beside the robots'
+// measured times, so that a study of the prediction's miss needs no build of its own.
 template <int D>
 std::vector<double> PredictedDgsWork(const ScenarioReplay<D>& replay) {
   const partition::IncrementalPartitioner& partitioner = replay.partitioner();
@@ -598,11 +598,6 @@ void AddBenchSolver(CLI::App* bench,
   command->add_option("--grid-side", options->grid_side, "Lattice side of the generated Grid")
       ->capture_default_str();
   AddPartitionerOptions(command, &options->partitioner);
-  command
-      ->add_option("--length-ratio",
-                   options->partitioner.scenario.length_ratio,
-                   "Longest over shortest robot path")
-      ->capture_default_str();
   command->add_option("--solve-every", options->solve_every, "Keyframes between solves")
       ->capture_default_str();
   command

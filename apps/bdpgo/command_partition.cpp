@@ -135,11 +135,6 @@ void AddPartitionCommand(CLI::App* app, int* exit_code) {
   AddPartitionerOptions(command, &options->partitioner);
   command->add_option(
       "--trace", options->trace_path, "Write the metrics after every keyframe to this CSV file");
-  command
-      ->add_option("--length-ratio",
-                   options->partitioner.scenario.length_ratio,
-                   "Longest over shortest robot path")
-      ->capture_default_str();
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunPartition(*options); });
 }

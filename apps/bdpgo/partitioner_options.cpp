@@ -81,6 +81,10 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       ->capture_default_str();
   AddSeedOption(command, &options->scenario.seed, "Seed of the scenario and the partitioners");
   AddOdometryOption(command, &options->scenario);
+  command
+      ->add_option(
+          "--length-ratio", options->scenario.length_ratio, "Longest over shortest robot path")
+      ->capture_default_str();
   CLI::Option* paper = command->add_flag(
       "--paper-rule",
       options->paper_rule,
