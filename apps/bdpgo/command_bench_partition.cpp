@@ -192,16 +192,18 @@ int RunBenchPartition(BenchPartitionOptions options) {
   if (options.common.json) {
     PrintJson({{"machine", DescribeMachine()},
                {"robots", options.partitioner.scenario.robots},
+               {"length_ratio", options.partitioner.scenario.length_ratio},
                {"seeds", {first_seed, last_seed}},
                {"rule", DescribeRule(options)},
                {"rows", table.ToJson()}});
   } else {
     fmt::print(
-        "Table I: incremental partitioning, {} robots, means over seeds {}..{}\n{}\nMachine: "
+        "Table I: incremental partitioning, {} robots, means over seeds {}..{}, {}\n{}\nMachine: "
         "{}\n\n{}",
         options.partitioner.scenario.robots,
         first_seed,
         last_seed,
+        DescribePathLengths(options.partitioner.scenario),
         DescribeRule(options),
         DescribeMachine(),
         table.ToMarkdown());

@@ -450,7 +450,7 @@ std::string DescribeDgsVariants(const solver::DgsOptions& dgs) {
 
 std::string DescribeSeeds(const BenchSolverOptions& options) {
   const sim::ScenarioOptions& scenario = options.partitioner.scenario;
-  const std::string paths = fmt::format("paths up to {}x apart", scenario.length_ratio);
+  const std::string paths = DescribePathLengths(scenario);
   if (options.seeds == 1) return fmt::format("seed {}, {}", scenario.seed, paths);
   return fmt::format("the pooled solves of seeds {}..{}, {}",
                      scenario.seed,

@@ -47,6 +47,10 @@ void MatchDgsFactorizations(const solver::DgsOptions& dgs, PartitionerOptions* o
       dgs.flagged_initialization && !dgs.translation_stage;
 }
 
+std::string DescribePathLengths(const sim::ScenarioOptions& options) {
+  return fmt::format("paths up to {}x apart", options.length_ratio);
+}
+
 std::string DescribeBalance(const partition::IncrementalOptions& options) {
   if (options.factor_balance.tolerance > 0.0) {
     return fmt::format(

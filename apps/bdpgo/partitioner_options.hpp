@@ -71,6 +71,9 @@ std::string DescribeBalance(const partition::IncrementalOptions& options);
 // "factor_tolerance".
 nlohmann::json BalanceJson(const partition::IncrementalOptions& options);
 
+// "paths up to 40x apart": the scenario's length ratio, for a table's title.
+std::string DescribePathLengths(const sim::ScenarioOptions& options);
+
 // --odometry chordal|initial, the source of the scenario's added odometry edges.
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
 

@@ -438,6 +438,15 @@ TEST_F(CliTest, BenchPartitionPrintsTableIBesideThePaper) {
   EXPECT_GE(json["rows"][2]["worst_imbalance"].get<double>(),
             json["rows"][2]["imbalance"].get<double>());
   EXPECT_NE(run.err.find("[8/8] Grid metis seed 2"), std::string::npos) << run.err;
+  EXPECT_EQ(json["length_ratio"], 40.0);
+  // Paths of one length: Baseline's parts, the robots' own keyframes, grow evenly.
+  const CliRun even =
+      Run("bench partition --grid-side 6 --seeds 2 --json --length-ratio 1 --data-dir " +
+          dir_.string());
+  ASSERT_EQ(even.exit_code, 0) << even.err;
+  const auto e = nlohmann::json::parse(even.out);
+  EXPECT_EQ(e["length_ratio"], 1.0);
+  EXPECT_LT(e["rows"][0]["imbalance"].get<double>(), json["rows"][0]["imbalance"].get<double>());
   EXPECT_EQ(Run("bench partition --seeds 0 --data-dir " + dir_.string()).exit_code, 2);
 }
 
