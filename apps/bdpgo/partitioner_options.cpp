@@ -19,6 +19,11 @@ partition::WorkModel WorkModelFor(const std::string& solver) {
 
 }  // namespace
 
+void AddLengthRatioOption(CLI::App* command, sim::ScenarioOptions* options) {
+  command->add_option("--length-ratio", options->length_ratio, "Longest over shortest robot path")
+      ->capture_default_str();
+}
+
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
   const std::map<std::string, sim::OdometrySource> sources = {
       {"chordal", sim::OdometrySource::kChordal}, {"initial", sim::OdometrySource::kInitial}};
@@ -85,10 +90,7 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       ->capture_default_str();
   AddSeedOption(command, &options->scenario.seed, "Seed of the scenario and the partitioners");
   AddOdometryOption(command, &options->scenario);
-  command
-      ->add_option(
-          "--length-ratio", options->scenario.length_ratio, "Longest over shortest robot path")
-      ->capture_default_str();
+  AddLengthRatioOption(command, &options->scenario);
   CLI::Option* paper = command->add_flag(
       "--paper-rule",
       options->paper_rule,

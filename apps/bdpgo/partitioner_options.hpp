@@ -77,6 +77,9 @@ std::string DescribePathLengths(const sim::ScenarioOptions& options);
 // --odometry chordal|initial, the source of the scenario's added odometry edges.
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
 
+// --length-ratio, how far apart the scenario's longest and shortest robot paths are.
+void AddLengthRatioOption(CLI::App* command, sim::ScenarioOptions* options);
+
 // Completes the incremental options from the parsed ones (the rule, parts = robots, the backend,
 // the seed) and validates both sets. The method must be set before.
 Status FinishPartitionerOptions(PartitionerOptions* options);
