@@ -36,7 +36,7 @@ bdpgo_add_module(swarm
   DEPS bdpgo::partition bdpgo::solver spdlog::spdlog)
 
 bdpgo_add_module(sim
-  SOURCES sim/scenario.cpp sim/scenario_io.cpp sim/sim_network.cpp sim/swarm_simulation.cpp
+  SOURCES sim/path_cover.cpp sim/scenario.cpp sim/scenario_io.cpp sim/sim_network.cpp sim/swarm_simulation.cpp
   DEPS bdpgo::io bdpgo::solver bdpgo::swarm)
 
 # net_lcm: the only module that links LCM (found by pkg-config: Debian ships no CMake config).

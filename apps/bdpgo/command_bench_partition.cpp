@@ -192,6 +192,7 @@ int RunBenchPartition(BenchPartitionOptions options) {
   if (options.common.json) {
     PrintJson({{"machine", DescribeMachine()},
                {"robots", options.partitioner.scenario.robots},
+               {"paths", sim::ToString(options.partitioner.scenario.paths)},
                {"length_ratio", options.partitioner.scenario.length_ratio},
                {"seeds", {first_seed, last_seed}},
                {"rule", DescribeRule(options)},
@@ -203,7 +204,7 @@ int RunBenchPartition(BenchPartitionOptions options) {
         options.partitioner.scenario.robots,
         first_seed,
         last_seed,
-        DescribePathLengths(options.partitioner.scenario),
+        DescribePaths(options.partitioner.scenario),
         DescribeRule(options),
         DescribeMachine(),
         table.ToMarkdown());

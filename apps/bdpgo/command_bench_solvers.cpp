@@ -450,7 +450,7 @@ std::string DescribeDgsVariants(const solver::DgsOptions& dgs) {
 
 std::string DescribeSeeds(const BenchSolverOptions& options) {
   const sim::ScenarioOptions& scenario = options.partitioner.scenario;
-  const std::string paths = DescribePathLengths(scenario);
+  const std::string paths = DescribePaths(scenario);
   if (options.seeds == 1) return fmt::format("seed {}, {}", scenario.seed, paths);
   return fmt::format("the pooled solves of seeds {}..{}, {}",
                      scenario.seed,
@@ -501,6 +501,7 @@ void PrintBenchJson(const BenchSolverOptions& options,
       {"timing_repeats", options.distributed.dgs.timing_repeats},
       {"timing_budget_s", options.distributed.dgs.timing_budget_s},
       {"robots", options.partitioner.scenario.robots},
+      {"paths", sim::ToString(options.partitioner.scenario.paths)},
       {"length_ratio", options.partitioner.scenario.length_ratio},
       {"seeds",
        {options.partitioner.scenario.seed,

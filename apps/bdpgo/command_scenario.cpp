@@ -89,7 +89,7 @@ void AddScenarioCommand(CLI::App* app, int* exit_code) {
   AddSeedOption(command, &options->scenario.seed, "Seed of the paths");
   command->add_option("--rate", options->scenario.rate, "Keyframes per second of the longest path")
       ->capture_default_str();
-  AddLengthRatioOption(command, &options->scenario);
+  AddPathOptions(command, &options->scenario);
   AddOdometryOption(command, &options->scenario);
   AddCommonOptions(command, &options->common);
   command->callback([options, exit_code] { *exit_code = RunScenarioCommand(*options); });

@@ -19,7 +19,17 @@ partition::WorkModel WorkModelFor(const std::string& solver) {
 
 }  // namespace
 
-void AddLengthRatioOption(CLI::App* command, sim::ScenarioOptions* options) {
+void AddPathOptions(CLI::App* command, sim::ScenarioOptions* options) {
+  const std::map<std::string, sim::PathCover> covers = {
+      {"walk", sim::PathCover::kWalk}, {"depth-first", sim::PathCover::kDepthFirst}};
+  command
+      ->add_option("--paths",
+                   options->paths,
+                   "How the robots' paths cover the dataset: depth-first (to a random "
+                   "neighbour) or walk (to the neighbour with the fewest unvisited ones: few "
+                   "steps without an edge, like the paper's)")
+      ->transform(CLI::CheckedTransformer(covers))
+      ->default_str("depth-first");
   command->add_option("--length-ratio", options->length_ratio, "Longest over shortest robot path")
       ->capture_default_str();
 }
@@ -52,8 +62,9 @@ void MatchDgsFactorizations(const solver::DgsOptions& dgs, PartitionerOptions* o
       dgs.flagged_initialization && !dgs.translation_stage;
 }
 
-std::string DescribePathLengths(const sim::ScenarioOptions& options) {
-  return fmt::format("paths up to {}x apart", options.length_ratio);
+std::string DescribePaths(const sim::ScenarioOptions& options) {
+  return fmt::format(
+      "{} paths up to {}x apart", sim::ToString(options.paths), options.length_ratio);
 }
 
 std::string DescribeBalance(const partition::IncrementalOptions& options) {
@@ -90,7 +101,7 @@ void AddPartitionerOptions(CLI::App* command, PartitionerOptions* options) {
       ->capture_default_str();
   AddSeedOption(command, &options->scenario.seed, "Seed of the scenario and the partitioners");
   AddOdometryOption(command, &options->scenario);
-  AddLengthRatioOption(command, &options->scenario);
+  AddPathOptions(command, &options->scenario);
   CLI::Option* paper = command->add_flag(
       "--paper-rule",
       options->paper_rule,

@@ -71,14 +71,15 @@ std::string DescribeBalance(const partition::IncrementalOptions& options);
 // "factor_tolerance".
 nlohmann::json BalanceJson(const partition::IncrementalOptions& options);
 
-// "paths up to 40x apart": the scenario's length ratio, for a table's title.
-std::string DescribePathLengths(const sim::ScenarioOptions& options);
+// "walk paths up to 40x apart": the scenario's path cover and length ratio, for a table's title.
+std::string DescribePaths(const sim::ScenarioOptions& options);
 
 // --odometry chordal|initial, the source of the scenario's added odometry edges.
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options);
 
-// --length-ratio, how far apart the scenario's longest and shortest robot paths are.
-void AddLengthRatioOption(CLI::App* command, sim::ScenarioOptions* options);
+// --paths, how the scenario's robot paths cover the dataset, and --length-ratio, how far apart
+// the longest and shortest are.
+void AddPathOptions(CLI::App* command, sim::ScenarioOptions* options);
 
 // Completes the incremental options from the parsed ones (the rule, parts = robots, the backend,
 // the seed) and validates both sets. The method must be set before.

@@ -10,6 +10,7 @@
 #include <bdpgo/solver/chordal_initialization.hpp>
 
 #include "sim/delivery.hpp"
+#include "sim/path_cover.hpp"
 
 namespace bdpgo::sim {
 namespace {
@@ -19,33 +20,10 @@ constexpr EnumNames<OdometrySource, 2> kOdometrySourceNames = {{
     {OdometrySource::kInitial, "initial"},
 }};
 
-// Depth-first preorder from vertex 0, every component in turn, neighbours in a seeded random order.
-std::vector<VertexIndex> TraversalOrder(const Adjacency& adjacency, Rng* rng) {
-  const std::size_t n = adjacency.num_vertices();
-  std::vector<bool> visited(n, false);
-  std::vector<VertexIndex> order;
-  order.reserve(n);
-  std::vector<VertexIndex> stack;
-  for (VertexIndex root = 0; root < n; ++root) {
-    if (visited[root]) continue;
-    stack.push_back(root);
-    while (!stack.empty()) {
-      const VertexIndex v = stack.back();
-      stack.pop_back();
-      if (visited[v]) continue;
-      visited[v] = true;
-      order.push_back(v);
-      std::vector<VertexIndex> next(adjacency.targets.begin() + adjacency.offsets[v],
-                                    adjacency.targets.begin() + adjacency.offsets[v + 1]);
-      for (std::size_t i = next.size(); i > 1; --i)
-        std::swap(next[i - 1], next[rng->UniformIndex(i)]);
-      for (VertexIndex w : next) {
-        if (!visited[w]) stack.push_back(w);
-      }
-    }
-  }
-  return order;
-}
+constexpr EnumNames<PathCover, 2> kPathCoverNames = {{
+    {PathCover::kWalk, "walk"},
+    {PathCover::kDepthFirst, "depth-first"},
+}};
 
 // Path lengths summing to n: log-uniform weights in [1, ratio] with both ends present, each at
 // least min_length, assigned to robots in a seeded random order.
@@ -88,6 +66,10 @@ Information<D> MeanOdometryInformation(const PoseGraph<D>& dataset) {
 const char* ToString(OdometrySource source) { return NameOf(kOdometrySourceNames, source); }
 bool FromString(std::string_view name, OdometrySource* source) {
   return ValueOf(kOdometrySourceNames, name, source);
+}
+const char* ToString(PathCover cover) { return NameOf(kPathCoverNames, cover); }
+bool FromString(std::string_view name, PathCover* cover) {
+  return ValueOf(kPathCoverNames, name, cover);
 }
 
 Status ScenarioOptions::Validate() const {
@@ -245,7 +227,7 @@ Result<Scenario<D>> MakeScenario(const PoseGraph<D>& dataset,
   BDPGO_RETURN_IF_ERROR(CheckScenarioInputs(dataset, options, ground_truth));
   Rng rng(options.seed);
   const Adjacency adjacency = BuildAdjacency(dataset);
-  const std::vector<VertexIndex> order = TraversalOrder(adjacency, &rng);
+  const std::vector<VertexIndex> order = detail::PathCoverOrder(adjacency, options.paths, &rng);
   Scenario<D> scenario;
   scenario.options = options;
   scenario.path_lengths = PathLengths(dataset.num_vertices(), options, &rng);

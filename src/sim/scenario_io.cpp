@@ -76,6 +76,11 @@ Status ParseInfo(const std::vector<std::string_view>& tokens,
         return Status::ParseError(fmt::format(
             "{}: SCENARIO_INFO odometry = '{}' is not chordal or initial", where, value));
       }
+    } else if (key == "paths") {
+      if (!FromString(value, &records->options.paths)) {
+        return Status::ParseError(
+            fmt::format("{}: SCENARIO_INFO paths = '{}' is not walk or depth-first", where, value));
+      }
     }  // other keys: written by a newer version, ignored
     if (!ok)
       return Status::ParseError(
@@ -173,7 +178,7 @@ Status WriteScenarioFile(const Scenario<D>& scenario, const std::filesystem::pat
   out << kHeader << '\n'
       << fmt::format(
              "{} robots {} seed {} rate {:.17g} length_ratio {:.17g} min_path_length {} "
-             "odometry {} added_odometry_edges {}\n",
+             "odometry {} paths {} added_odometry_edges {}\n",
              kInfoTag,
              o.robots,
              o.seed,
@@ -181,6 +186,7 @@ Status WriteScenarioFile(const Scenario<D>& scenario, const std::filesystem::pat
              o.length_ratio,
              o.min_path_length,
              ToString(o.odometry_source),
+             ToString(o.paths),
              scenario.added_odometry_edges);
   for (const KeyframeEvent& event : scenario.stream) {
     out << fmt::format("{} {:.17g} {} {}\n",

@@ -706,23 +706,33 @@ TEST_F(CliTest, BenchDgsAndAsappRunThePapersProtocol) {
   EXPECT_NE(no_seeds.err.find("--seeds = 0 must be at least 1"), std::string::npos) << no_seeds.err;
 }
 
-TEST_F(CliTest, BenchDgsWalksTheRobotsPathsOfTheLengthRatioAsked) {
+TEST_F(CliTest, BenchDgsWalksTheRobotsPathsAsked) {
   const std::string common =
       "bench dgs --no-full-graph --seeds 1 --grid-side 5 --max-solves 2 --json --data-dir " +
       dir_.string();
   const CliRun uneven = Run(common);
   const CliRun even = Run(common + " --length-ratio 1");
+  const CliRun walk = Run(common + " --paths walk");
   ASSERT_EQ(uneven.exit_code, 0) << uneven.err;
   ASSERT_EQ(even.exit_code, 0) << even.err;
+  ASSERT_EQ(walk.exit_code, 0) << walk.err;
   const auto u = nlohmann::json::parse(uneven.out);
   const auto e = nlohmann::json::parse(even.out);
+  const auto w = nlohmann::json::parse(walk.out);
   EXPECT_EQ(u["length_ratio"], 40.0);
   EXPECT_EQ(e["length_ratio"], 1.0);
+  EXPECT_EQ(u["paths"], "depth-first");
+  EXPECT_EQ(w["paths"], "walk");
   // Other paths, another keyframe stream: the robots' solves start from other graphs.
   EXPECT_NE(u["rows"][0]["initial_cost"], e["rows"][0]["initial_cost"]);
-  const CliRun refused = Run(common + " --length-ratio 0.5");
-  EXPECT_NE(refused.exit_code, 0);
-  EXPECT_NE(refused.err.find("length_ratio = 0.5 must be >= 1"), std::string::npos) << refused.err;
+  EXPECT_NE(u["rows"][0]["initial_cost"], w["rows"][0]["initial_cost"]);
+  const CliRun short_paths = Run(common + " --length-ratio 0.5");
+  EXPECT_NE(short_paths.exit_code, 0);
+  EXPECT_NE(short_paths.err.find("length_ratio = 0.5 must be >= 1"), std::string::npos)
+      << short_paths.err;
+  const CliRun no_cover = Run(common + " --paths tsp");
+  EXPECT_NE(no_cover.exit_code, 0);
+  EXPECT_NE(no_cover.err.find("--paths"), std::string::npos) << no_cover.err;
 }
 
 TEST_F(CliTest, BenchLogsEverySampledSolveOnALineOfItsOwn) {

@@ -59,6 +59,23 @@ TEST_F(ScenarioFileTest, RoundTripKeepsTheStreamAndTheGraph) {
   EXPECT_EQ(s.added_odometry_edges, scenario_.added_odometry_edges);
   EXPECT_EQ(s.graph.num_edges(), scenario_.graph.num_edges());
   EXPECT_EQ(s.options.seed, scenario_.options.seed);
+  EXPECT_EQ(s.options.paths, PathCover::kDepthFirst);
+}
+
+TEST_F(ScenarioFileTest, KeepsTheCoverThePathsWereMadeBy) {
+  io::TorusOptions options;
+  options.rings = 10;
+  options.poses_per_ring = 20;
+  ScenarioOptions walk;
+  walk.paths = PathCover::kWalk;
+  scenario_ = ValueOrDie(MakeScenario(ValueOrDie(io::GenerateTorus(options)).noisy, walk));
+  ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
+  EXPECT_EQ(std::get<Scenario<3>>(ValueOrDie(ReadScenarioFile(path_))).options.paths,
+            PathCover::kWalk);
+  // Files from before the walk say nothing of their cover: theirs was the depth-first one.
+  Corrupt(2, "SCENARIO_INFO robots 10 seed 1 rate 1 length_ratio 40 min_path_length 3");
+  EXPECT_EQ(std::get<Scenario<3>>(ValueOrDie(ReadScenarioFile(path_))).options.paths,
+            PathCover::kDepthFirst);
 }
 
 TEST_F(ScenarioFileTest, ReadsAsADatasetWithoutWarnings) {
@@ -93,6 +110,12 @@ TEST_F(ScenarioFileTest, BadStreamsNameFileAndLine) {
   Corrupt(2, "SCENARIO_INFO robots 3 odometry magic");
   EXPECT_NE(ReadScenarioFile(path_).status().message().find(
                 ":2: SCENARIO_INFO odometry = 'magic' is not chordal or initial"),
+            std::string::npos);
+
+  ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());
+  Corrupt(2, "SCENARIO_INFO robots 3 paths tsp");
+  EXPECT_NE(ReadScenarioFile(path_).status().message().find(
+                ":2: SCENARIO_INFO paths = 'tsp' is not walk or depth-first"),
             std::string::npos);
 
   ASSERT_TRUE(WriteScenarioFile(scenario_, path_).ok());

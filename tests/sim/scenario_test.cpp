@@ -20,9 +20,13 @@ io::GeneratedDataset<2> City() {
   return ValueOrDie(io::GenerateManhattan(options));
 }
 
-TEST(ScenarioTest, PathsCoverEveryVertexExactlyOnce) {
+class EveryPathCoverTest : public ::testing::TestWithParam<PathCover> {};
+
+TEST_P(EveryPathCoverTest, PathsCoverEveryVertexExactlyOnce) {
   const PoseGraph<2> dataset = City().noisy;
-  const Scenario<2> s = ValueOrDie(MakeScenario(dataset, ScenarioOptions{}));
+  ScenarioOptions options;
+  options.paths = GetParam();
+  const Scenario<2> s = ValueOrDie(MakeScenario(dataset, options));
   ASSERT_EQ(s.graph.num_vertices(), dataset.num_vertices());
   std::vector<VertexIndex> sources = s.source_vertex;
   std::sort(sources.begin(), sources.end());
@@ -35,6 +39,42 @@ TEST(ScenarioTest, PathsCoverEveryVertexExactlyOnce) {
     EXPECT_TRUE(IsApprox(s.graph.vertex(v).pose, dataset.vertex(s.source_vertex[v]).pose, 0.0));
   }
   EXPECT_EQ(per_robot, s.path_lengths);
+}
+
+INSTANTIATE_TEST_SUITE_P(Covers,
+                         EveryPathCoverTest,
+                         ::testing::Values(PathCover::kWalk, PathCover::kDepthFirst),
+                         [](const ::testing::TestParamInfo<PathCover>& param_info) {
+                           std::string name = ToString(param_info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+// The paper's LKH-3 paths step between vertices without an edge only where they must; the walk
+// comes close, where the depth-first cover jumps at every backtrack. The cover changes the
+// order only: the same seed draws the same path lengths.
+TEST(ScenarioTest, TheWalkJumpsFarLessOftenThanTheDepthFirstCover) {
+  io::TorusOptions torus;
+  torus.rings = 20;
+  torus.poses_per_ring = 30;
+  const PoseGraph<3> ring = ValueOrDie(io::GenerateTorus(torus)).noisy;
+  const PoseGraph<2> city = City().noisy;
+  for (std::uint64_t seed : {1, 2}) {
+    ScenarioOptions options;
+    options.seed = seed;
+    options.paths = PathCover::kDepthFirst;
+    const Scenario<2> city_depth_first = ValueOrDie(MakeScenario(city, options));
+    const Scenario<3> ring_depth_first = ValueOrDie(MakeScenario(ring, options));
+    options.paths = PathCover::kWalk;
+    const Scenario<2> city_walk = ValueOrDie(MakeScenario(city, options));
+    const Scenario<3> ring_walk = ValueOrDie(MakeScenario(ring, options));
+    EXPECT_LT(3 * city_walk.added_odometry_edges, city_depth_first.added_odometry_edges)
+        << "seed " << seed;
+    EXPECT_LT(3 * ring_walk.added_odometry_edges, ring_depth_first.added_odometry_edges)
+        << "seed " << seed;
+    EXPECT_EQ(city_walk.path_lengths, city_depth_first.path_lengths);
+    EXPECT_NE(city_walk.source_vertex, city_depth_first.source_vertex);
+  }
 }
 
 TEST(ScenarioTest, PathLengthsAreUnevenAsInThePaper) {

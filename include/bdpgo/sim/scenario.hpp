@@ -39,6 +39,18 @@ enum class OdometrySource {
 const char* ToString(OdometrySource source);
 bool FromString(std::string_view name, OdometrySource* source);
 
+// How the robots' paths cover the dataset: one walk over every vertex, cut into the paths. The
+// paper's scripts solve a multiple-TSP with LKH-3 that charges 10^6 for a step between vertices
+// without an edge and -10..10 for one along an edge, so its paths jump only where they must.
+enum class PathCover {
+  kDepthFirst,  // steps to a random neighbour: a jump at every backtrack (Cubicle: 725 of the
+                // 5750 steps, seed 1)
+  kWalk,        // steps to the neighbour with the fewest unvisited neighbours (Warnsdorff's
+                // rule), ties at random: few jumps, like the paper's (Cubicle 97)
+};
+const char* ToString(PathCover cover);
+bool FromString(std::string_view name, PathCover* cover);
+
 struct ScenarioOptions {
   int robots = 10;  // ≥ 1, ≤ 256
   std::uint64_t seed = 1;
@@ -46,6 +58,7 @@ struct ScenarioOptions {
   double length_ratio = 40.0;  // longest over shortest path, ≥ 1
   int min_path_length = 3;     // keyframes, ≥ 1 (the paper's scripts use 3)
   OdometrySource odometry_source = OdometrySource::kChordal;
+  PathCover paths = PathCover::kDepthFirst;
   [[nodiscard]] Status Validate() const;
 };
 
