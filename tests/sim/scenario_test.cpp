@@ -41,6 +41,36 @@ TEST_P(EveryPathCoverTest, PathsCoverEveryVertexExactlyOnce) {
   EXPECT_EQ(per_robot, s.path_lengths);
 }
 
+// Three chains of 20 poses, numbered along each, and a pose with no edge at all.
+PoseGraph<2> ThreeChainsAndALonePose() {
+  PoseGraph<2> graph;
+  for (SequenceId k = 0; k < 61; ++k)
+    EXPECT_TRUE(graph.AddVertex(KeyframeId(0, k), Pose<2>()).ok());
+  for (VertexIndex v = 0; v + 1 < 60; ++v) {
+    if ((v + 1) % 20 == 0) continue;
+    Edge<2> e;
+    e.from = v;
+    e.to = v + 1;
+    e.kind = EdgeKind::kOdometry;
+    EXPECT_TRUE(graph.AddEdge(e).ok());
+  }
+  return graph;
+}
+
+TEST_P(EveryPathCoverTest, WalksEveryComponentAndJumpsOnlyBetweenThem) {
+  ScenarioOptions options;
+  options.paths = GetParam();
+  options.robots = 4;
+  const Scenario<2> s = ValueOrDie(MakeScenario(ThreeChainsAndALonePose(), options));
+  std::vector<VertexIndex> sources = s.source_vertex;
+  std::sort(sources.begin(), sources.end());
+  ASSERT_EQ(sources.size(), 61u);
+  for (VertexIndex v = 0; v < sources.size(); ++v) ASSERT_EQ(sources[v], v);
+  // Each chain is walked from its end, so the only steps without an edge are the three from one
+  // component to the next (fewer where a robot's path ends there).
+  EXPECT_LE(s.added_odometry_edges, 3u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Covers,
                          EveryPathCoverTest,
                          ::testing::Values(PathCover::kWalk, PathCover::kDepthFirst),
