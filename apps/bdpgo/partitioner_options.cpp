@@ -1,5 +1,6 @@
 #include "partitioner_options.hpp"
 
+#include <initializer_list>
 #include <map>
 
 #include <fmt/format.h>
@@ -17,33 +18,42 @@ partition::WorkModel WorkModelFor(const std::string& solver) {
   return solver == "dgs" ? partition::WorkModel::kDgs : partition::WorkModel::kAsapp;
 }
 
+// `flag` choosing among `values` of a scenario enum by the names sim gives them (ToString), its
+// default the name of the value `target` holds.
+template <typename Enum>
+void AddScenarioEnumOption(CLI::App* command,
+                           const std::string& flag,
+                           Enum* target,
+                           std::initializer_list<Enum> values,
+                           const std::string& help) {
+  std::map<std::string, Enum> names;
+  for (Enum value : values) names.emplace(ToString(value), value);
+  command->add_option(flag, *target, help)
+      ->transform(CLI::CheckedTransformer(names))
+      ->default_str(ToString(*target));
+}
+
 }  // namespace
 
 void AddPathOptions(CLI::App* command, sim::ScenarioOptions* options) {
-  const std::map<std::string, sim::PathCover> covers = {
-      {"walk", sim::PathCover::kWalk}, {"depth-first", sim::PathCover::kDepthFirst}};
-  command
-      ->add_option("--paths",
-                   options->paths,
-                   "How the robots' paths cover the dataset: depth-first (to a random "
-                   "neighbour) or walk (to the neighbour with the fewest unvisited ones: few "
-                   "steps without an edge, like the paper's)")
-      ->transform(CLI::CheckedTransformer(covers))
-      ->default_str("depth-first");
+  AddScenarioEnumOption(command,
+                        "--paths",
+                        &options->paths,
+                        {sim::PathCover::kDepthFirst, sim::PathCover::kWalk},
+                        "How the robots' paths cover the dataset: depth-first (to a random "
+                        "neighbour) or walk (to the neighbour with the fewest unvisited ones: few "
+                        "steps without an edge, like the paper's)");
   command->add_option("--length-ratio", options->length_ratio, "Longest over shortest robot path")
       ->capture_default_str();
 }
 
 void AddOdometryOption(CLI::App* command, sim::ScenarioOptions* options) {
-  const std::map<std::string, sim::OdometrySource> sources = {
-      {"chordal", sim::OdometrySource::kChordal}, {"initial", sim::OdometrySource::kInitial}};
-  command
-      ->add_option("--odometry",
-                   options->odometry_source,
-                   "Poses the added odometry edges are measured from, without ground truth: "
-                   "chordal or initial")
-      ->transform(CLI::CheckedTransformer(sources))
-      ->default_str("chordal");
+  AddScenarioEnumOption(command,
+                        "--odometry",
+                        &options->odometry_source,
+                        {sim::OdometrySource::kChordal, sim::OdometrySource::kInitial},
+                        "Poses the added odometry edges are measured from, without ground truth: "
+                        "chordal or initial");
 }
 
 PartBalance DefaultBalance(const std::string& solver) {
