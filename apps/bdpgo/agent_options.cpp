@@ -18,6 +18,14 @@ void AddAgentOptions(CLI::App* command, AgentCliOptions* options) {
   command->add_option("--interval", a.repartition_interval, "Keyframes between repartitions (dn)")
       ->capture_default_str();
   command
+      ->add_option("--factor-tolerance",
+                   a.factor_balance.tolerance,
+                   "The main moves poses until every part's predicted DGS work is within this "
+                   "fraction of the mean, after each repartition and before each session (0: off; "
+                   "on Cubicle it left the sessions further from the optimum)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  command
       ->add_option("--round-timeout",
                    a.session.round_timeout_s,
                    "Seconds a DGS round waits for a peer's values")

@@ -18,6 +18,7 @@ Table SubswarmTable(const sim::SimulationReport& report) {
                {"of total", "fraction", 3},
                {"connected", "connected"},
                {"members agree", "members_agree"},
+               {"work max/mean", "predicted_work_balance", 3},
                {"final cost", "final_cost", 4},
                {"optimum", "optimum_cost", 4},
                {"gap", "relative_gap", 4}});
@@ -31,6 +32,7 @@ Table SubswarmTable(const sim::SimulationReport& report) {
                   fraction,
                   s.connected ? "yes" : "no",
                   s.members_agree ? "yes" : "no",
+                  s.predicted_work_balance,
                   s.final_cost,
                   s.optimum_cost,
                   s.relative_gap});
@@ -56,6 +58,7 @@ Table AgentTable(const sim::SimulationReport& report) {
                {"epoch", "partition_epoch"},
                {"by main", "partition_main"},
                {"repartitions", "repartitions"},
+               {"balances", "factor_refinements"},
                {"sessions started", "sessions_started"},
                {"joined", "sessions_joined"},
                {"declined", "sessions_declined"},
@@ -71,6 +74,7 @@ Table AgentTable(const sim::SimulationReport& report) {
          a.partition.epoch,
          a.partition.main,
          a.statistics.repartitions,
+         a.statistics.factor_refinements,
          a.statistics.sessions_started,
          a.statistics.sessions_joined,
          a.statistics.sessions_declined,
@@ -94,6 +98,7 @@ nlohmann::json SimulationJson(const sim::SimulationReport& report) {
                          {"edges", s.edges},
                          {"connected", s.connected},
                          {"members_agree", s.members_agree},
+                         {"predicted_work_balance", s.predicted_work_balance},
                          {"final_cost", s.final_cost},
                          {"optimum_cost", s.optimum_cost},
                          {"relative_gap", s.relative_gap}});

@@ -1,9 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
 #include <bdpgo/core/clock.hpp>
+#include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/sim/swarm_simulation.hpp>
 #include <bdpgo/solver/central.hpp>
 #include <bdpgo/solver/chordal_initialization.hpp>
@@ -66,6 +68,27 @@ AgentReport ReportAgent(const swarm::Agent<D>& agent, bool alive) {
   return report;
 }
 
+// The heaviest member part's predicted DGS work over the members' mean, in `main`'s graph.
+template <int D>
+double PredictedWorkBalance(const swarm::Agent<D>& main,
+                            const PoseGraph<D>& graph,
+                            const std::vector<RobotId>& members) {
+  std::vector<partition::PartId> labels;
+  labels.reserve(graph.num_vertices());
+  for (const Vertex<D>& vertex : graph.vertices()) {
+    const RobotId part = *main.store().PartOf(vertex.id);
+    const auto it = std::lower_bound(members.begin(), members.end(), part);
+    labels.push_back(it != members.end() && *it == part
+                         ? static_cast<partition::PartId>(it - members.begin())
+                         : partition::kNoPart);
+  }
+  const std::vector<double> work =
+      partition::PartFactorWork(BuildAdjacency(graph), labels, members.size(), true, D);
+  const double mean =
+      std::accumulate(work.begin(), work.end(), 0.0) / static_cast<double>(members.size());
+  return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 0.0;
+}
+
 template <int D>
 SubswarmReport ReportSubswarm(const swarm::Agent<D>& main,
                               const std::vector<RobotId>& members,
@@ -82,6 +105,7 @@ SubswarmReport ReportSubswarm(const swarm::Agent<D>& main,
     return agents[r].keyframes_digest == agents[members.front()].keyframes_digest &&
            agents[r].partition_digest == agents[members.front()].partition_digest;
   });
+  report.predicted_work_balance = PredictedWorkBalance(main, graph, members);
   const std::vector<Pose<D>> estimates = graph.Poses();
   report.final_cost = solver::EvaluateCosts<D>(graph, estimates).chordal;
   if (central_reference && graph.num_edges() > 0) {

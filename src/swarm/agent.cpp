@@ -70,6 +70,7 @@ Status AgentOptions::Validate() const {
         "work with repartition.work_tolerance");
   }
   BDPGO_RETURN_IF_ERROR(repartition.Validate());
+  BDPGO_RETURN_IF_ERROR(factor_balance.Validate());
   if (repartition.part_size == partition::PartSize::kWork) {
     // Its repartitions would size the parts by work and its placement by count, against each
     // other.
@@ -399,29 +400,67 @@ void Agent<D>::MaybeRepartition(double now) {
 
 template <int D>
 void Agent<D>::Repartition() {
-  const std::vector<RobotId>& members = membership_.members();
   typename KeyframeStore<D>::Structure structure = store_.BuildStructure();
-  std::vector<partition::PartId> old_labels;
-  old_labels.reserve(structure.parts.size());
+  partition::RepartitionResult result = repartitioner_->Repartition(
+      structure.adjacency, MemberLabels(structure), membership_.members().size());
+  BalanceFactorWork(structure, &result.labels);
+  ++statistics_.repartitions;
+  size_at_repartition_ = store_.size();
+  membership_at_repartition_ = membership_.version();
+  PublishPartition(std::move(structure), result.labels);
+}
+
+template <int D>
+std::vector<partition::PartId> Agent<D>::MemberLabels(
+    const typename KeyframeStore<D>::Structure& structure) const {
+  const std::vector<RobotId>& members = membership_.members();
+  std::vector<partition::PartId> labels;
+  labels.reserve(structure.parts.size());
   for (RobotId part : structure.parts) {
     const std::size_t k = IndexOf(members, part);
-    old_labels.push_back(k < members.size() ? static_cast<partition::PartId>(k)
-                                            : partition::kNoPart);
+    labels.push_back(k < members.size() ? static_cast<partition::PartId>(k) : partition::kNoPart);
   }
-  const partition::RepartitionResult result =
-      repartitioner_->Repartition(structure.adjacency, old_labels, members.size());
+  return labels;
+}
+
+template <int D>
+std::size_t Agent<D>::BalanceFactorWork(const typename KeyframeStore<D>::Structure& structure,
+                                        std::vector<partition::PartId>* labels) const {
+  if (options_.factor_balance.tolerance == 0.0) return 0;
+  return partition::BalanceFactorWork(
+             structure.adjacency, labels, membership_.members().size(), options_.factor_balance, D)
+      .moved;
+}
+
+template <int D>
+void Agent<D>::PublishPartition(typename KeyframeStore<D>::Structure structure,
+                                const std::vector<partition::PartId>& labels) {
+  const std::vector<RobotId>& members = membership_.members();
   PartitionUpdate update;
   update.stamp = {std::max(stamp_.epoch, newest_epoch_seen_) + 1, options_.id};
   update.members = members;
   update.keyframes = std::move(structure.keyframes);
-  update.parts.reserve(result.labels.size());
-  for (partition::PartId label : result.labels) update.parts.push_back(members[label]);
-  ++statistics_.repartitions;
-  size_at_repartition_ = store_.size();
-  membership_at_repartition_ = membership_.version();
+  update.parts.reserve(labels.size());
+  for (partition::PartId label : labels) update.parts.push_back(members[label]);
   newest_epoch_seen_ = update.stamp.epoch;
   Adopt(update);
   Send(kBroadcast, std::move(update));
+}
+
+template <int D>
+bool Agent<D>::BalanceBeforeSession() {
+  if (options_.method != AgentMethod::kProposed || balanced_for_session_) return false;
+  balanced_for_session_ = true;
+  typename KeyframeStore<D>::Structure structure = store_.BuildStructure();
+  std::vector<partition::PartId> labels = MemberLabels(structure);
+  // A keyframe in the part of a robot outside the sub-swarm waits for the next repartition.
+  if (std::find(labels.begin(), labels.end(), partition::kNoPart) != labels.end()) return false;
+  const std::size_t moved = BalanceFactorWork(structure, &labels);
+  if (moved == 0) return false;
+  ++statistics_.factor_refinements;
+  statistics_.factor_refinement_moves += moved;
+  PublishPartition(std::move(structure), labels);
+  return true;
 }
 
 template <int D>
@@ -485,6 +524,7 @@ void Agent<D>::MaybeStartSession(double now) {
   const std::vector<RobotId>& members = membership_.members();
   if (options_.method == AgentMethod::kProposed) {
     if (partition_members_ != members) return;
+    if (BalanceBeforeSession()) return;
     // Every member must hold our partition (a lost push is pulled again), or it would decline.
     for (RobotId r : members) {
       if (r != options_.id && !(peer_stamp_[r] == stamp_)) return;
@@ -497,6 +537,7 @@ void Agent<D>::MaybeStartSession(double now) {
   start.known = Snapshot();
   start.solver = options_.solver;
   next_solve_ = now + options_.solve_period_s;
+  balanced_for_session_ = false;
   if (RepeatsLastSession(start)) return;
   std::optional<SessionGraph<D>> graph = store_.BuildSession(start.known, members);
   BDPGO_ASSERT(graph.has_value(), "the main holds every keyframe of its own snapshot");

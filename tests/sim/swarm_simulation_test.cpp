@@ -87,6 +87,23 @@ TEST(SwarmSimulationTest, ACutRobotRejoinsAndCatchesUp) {
   EXPECT_TRUE(r.subswarms[0].members_agree);
 }
 
+TEST(SwarmSimulationTest, TheMainEvensThePartsPredictedDgsWork) {
+  const Scenario<2> scenario = CityScenario(5);
+  SimulationOptions options;  // the agents' default: no factor balance
+  const SimulationReport by_count = Simulate(scenario, options);
+  options.agent.factor_balance.tolerance = 0.03;
+  const SimulationReport balanced = Simulate(scenario, options);
+  ASSERT_EQ(by_count.subswarms.size(), 1u);
+  ASSERT_EQ(balanced.subswarms.size(), 1u);
+  EXPECT_EQ(by_count.agents[0].statistics.factor_refinements, 0u);
+  EXPECT_GT(balanced.agents[0].statistics.factor_refinements, 0u);
+  const SubswarmReport& s = balanced.subswarms[0];
+  EXPECT_TRUE(s.members_agree);
+  EXPECT_LT(s.predicted_work_balance, by_count.subswarms[0].predicted_work_balance);
+  EXPECT_LE(s.predicted_work_balance, 1.05);
+  EXPECT_LT(s.relative_gap, 0.05);
+}
+
 TEST(SwarmSimulationTest, BadOptionsAreRefusedByName) {
   const Scenario<2> scenario = CityScenario(3, 60);
   SimulationOptions options;

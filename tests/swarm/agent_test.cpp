@@ -205,6 +205,14 @@ TEST(AgentOptionsTest, FennelWorkCapIsRefusedWithTheAlternative) {
   EXPECT_NE(status.message().find("work_tolerance"), std::string::npos);
 }
 
+TEST(AgentOptionsTest, AFactorToleranceOutsideZeroToOneIsRefused) {
+  AgentOptions options;
+  options.factor_balance.tolerance = 1.5;
+  const Status status = options.Validate();
+  EXPECT_NE(status.message().find("factor balance tolerance = 1.5"), std::string::npos)
+      << status.message();
+}
+
 TEST(AgentOptionsTest, WorkSizedPartsAreRefusedWithTheAlternative) {
   AgentOptions options;
   options.repartition.part_size = partition::PartSize::kWork;

@@ -51,9 +51,12 @@ struct SubswarmReport {
   std::size_t edges = 0;
   bool connected = false;
   bool members_agree = false;  // same keyframes and the same parts on every member
-  double final_cost = 0.0;     // chordal, SE-Sync weights, of the main robot's estimates
-  double optimum_cost = 0.0;   // the central solver's on the same graph (0 if not solved)
-  double relative_gap = 0.0;   // (final − optimum) / optimum
+  // The heaviest part's predicted DGS work over the mean (partition/factor_work.hpp), of the
+  // main robot's graph and parts: what the factor balance evens (AgentOptions::factor_balance).
+  double predicted_work_balance = 0.0;
+  double final_cost = 0.0;    // chordal, SE-Sync weights, of the main robot's estimates
+  double optimum_cost = 0.0;  // the central solver's on the same graph (0 if not solved)
+  double relative_gap = 0.0;  // (final − optimum) / optimum
 };
 
 struct AgentReport {

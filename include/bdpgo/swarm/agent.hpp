@@ -12,7 +12,9 @@
 //    pulls what a peer holds and it lacks (anti-entropy, which also merges sub-swarms). The main
 //    robot (smallest id of the sub-swarm, once membership has been stable for one timeout)
 //    repartitions on a topology change or after dn new keyframes (or 5 % growth), with the
-//    repartition backend (URA's role), and pushes the partition.
+//    repartition backend (URA's role), and pushes the partition. On request it evens the parts'
+//    predicted DGS work after each repartition and again before each session (AgentOptions::
+//    factor_balance), since FENNEL's placements in between fill parts by their pose counts.
 //  - NeedSolvePGO, at a fixed rate: the main starts a DPGO session (swarm/dpgo_session.hpp) over
 //    the keyframes every member holds.
 // Baseline mode is the old behaviour: every keyframe stays in its robot's part, and a sub-swarm's
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include <bdpgo/core/clock.hpp>
+#include <bdpgo/partition/factor_work.hpp>
 #include <bdpgo/partition/fennel.hpp>
 #include <bdpgo/partition/repartitioner.hpp>
 #include <bdpgo/swarm/dpgo_session.hpp>
@@ -58,6 +61,13 @@ struct AgentOptions {
   partition::FennelOptions fennel = {
       .nu = 1.03, .capacity_from_current_size = true, .max_imbalance = 1.10};
   partition::RepartitionOptions repartition = {.backend = partition::RepartitionBackend::kUraPick};
+  // The main moves poses until every part's predicted DGS work (partition/factor_work.hpp) is
+  // within the tolerance of the mean, after each repartition and before each session, as
+  // `bench dgs` balances DGS's parts (docs/partition.md); tolerance 0 (the default) turns it
+  // off. Off by default: at 0.03 it evened the parts' predicted work from 1.10–1.79 × the mean
+  // to 1.02–1.03 on five datasets, but Cubicle's sessions then ended 38–118 % above the optimum
+  // against 8–20 % (docs/swarm.md).
+  partition::FactorBalanceOptions factor_balance;
   // NeedSolvePGO's rate. Sessions of large graphs last longer than this, so it sets how much
   // of the robots' CPU DPGO takes: at 30 s the Grid (8000 keyframes, 10 robots) simulates in
   // 96–117 s, at 20 s in 128 s, at 10 s in 137 s. On Intel 20 s ended closer to F*
@@ -76,6 +86,9 @@ struct AgentStatistics {
   std::size_t duplicate_keyframes = 0;
   std::size_t pulls_sent = 0;
   std::size_t repartitions = 0;
+  // As main: the factor balances before a session that moved poses, and the poses they moved.
+  std::size_t factor_refinements = 0;
+  std::size_t factor_refinement_moves = 0;
   std::size_t sessions_started = 0;  // as main
   std::size_t sessions_joined = 0;
   std::size_t sessions_declined = 0;
@@ -141,6 +154,20 @@ class Agent {
   void Pull(double now);
   void MaybeRepartition(double now);
   void Repartition();
+  // Each held keyframe's part as an index into the sub-swarm's members, kNoPart for a part of a
+  // robot outside it.
+  [[nodiscard]] std::vector<partition::PartId> MemberLabels(
+      const typename KeyframeStore<D>::Structure& structure) const;
+  // The factor balance of `labels` (by member index) over `structure`; returns the poses moved.
+  std::size_t BalanceFactorWork(const typename KeyframeStore<D>::Structure& structure,
+                                std::vector<partition::PartId>* labels) const;
+  // Adopts and pushes `labels` (by member index, one per keyframe of `structure`) as a
+  // partition with a new stamp.
+  void PublishPartition(typename KeyframeStore<D>::Structure structure,
+                        const std::vector<partition::PartId>& labels);
+  // As main, once per due session: evens the current parts' predicted work; true if that moved
+  // poses and pushed a new partition, which the members must hold before the session starts.
+  bool BalanceBeforeSession();
   void MaybeStartSession(double now);
   // Whether `start` is the last session this robot started, over the same graph, and it ended.
   [[nodiscard]] bool RepeatsLastSession(const DpgoStart& start) const;
@@ -191,6 +218,7 @@ class Agent {
   double next_heartbeat_ = 0.0;
   double next_pull_ = 0.0;
   double next_solve_ = 0.0;
+  bool balanced_for_session_ = false;  // the due session's factor balance has run
   std::uint64_t sessions_ = 0;
   std::unique_ptr<DpgoSession<D>> session_;
   double session_started_ = 0.0;
