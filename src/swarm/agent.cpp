@@ -449,7 +449,9 @@ void Agent<D>::PublishPartition(typename KeyframeStore<D>::Structure structure,
 
 template <int D>
 bool Agent<D>::BalanceBeforeSession() {
-  if (options_.method != AgentMethod::kProposed || balanced_for_session_) return false;
+  if (options_.method != AgentMethod::kProposed || options_.factor_balance.tolerance == 0.0 ||
+      balanced_for_session_)
+    return false;
   balanced_for_session_ = true;
   typename KeyframeStore<D>::Structure structure = store_.BuildStructure();
   std::vector<partition::PartId> labels = MemberLabels(structure);
