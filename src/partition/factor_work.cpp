@@ -253,11 +253,6 @@ double MeanOf(const std::vector<double>& work) {
   return std::accumulate(work.begin(), work.end(), 0.0) / static_cast<double>(work.size());
 }
 
-double HeaviestOverMean(const std::vector<double>& work) {
-  const double mean = MeanOf(work);
-  return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 1.0;
-}
-
 // Σ over the parts above the mean of (work / mean − 1)²: how far the heavy parts stand out,
 // each part counted, not only the heaviest.
 double ExcessOverMean(const std::vector<double>& work) {
@@ -552,6 +547,11 @@ class FactorBalancer {
 };
 
 }  // namespace
+
+double HeaviestOverMean(const std::vector<double>& work) {
+  const double mean = MeanOf(work);
+  return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 1.0;
+}
 
 std::vector<double> PartFactorWork(const Adjacency& graph,
                                    std::span<const PartId> labels,

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include <fmt/format.h>
 
@@ -82,11 +81,8 @@ double PredictedWorkBalance(const swarm::Agent<D>& main,
                          ? static_cast<partition::PartId>(it - members.begin())
                          : partition::kNoPart);
   }
-  const std::vector<double> work =
-      partition::PartFactorWork(BuildAdjacency(graph), labels, members.size(), true, D);
-  const double mean =
-      std::accumulate(work.begin(), work.end(), 0.0) / static_cast<double>(members.size());
-  return mean > 0.0 ? *std::max_element(work.begin(), work.end()) / mean : 0.0;
+  return partition::HeaviestOverMean(
+      partition::PartFactorWork(BuildAdjacency(graph), labels, members.size(), true, D));
 }
 
 template <int D>

@@ -155,6 +155,12 @@ TEST(FactorWorkTest, ThePartThatFactorsOnceTakesMorePoses) {
   EXPECT_EQ(result.part_work, PartFactorWork(graph, labels, 2));
 }
 
+TEST(FactorWorkTest, TheBalanceIsTheHeaviestPartOverTheMean) {
+  EXPECT_DOUBLE_EQ(HeaviestOverMean({1.0, 2.0, 3.0}), 1.5);
+  EXPECT_DOUBLE_EQ(HeaviestOverMean({4.0, 4.0}), 1.0);
+  EXPECT_DOUBLE_EQ(HeaviestOverMean({0.0, 0.0}), 1.0);  // no work anywhere is even
+}
+
 TEST(FactorWorkTest, UnlabelledVerticesCountInNoPart) {
   const Adjacency graph = AdjacencyFromEdges(3, {{0, 1}, {1, 2}});
   const std::vector<PartId> labels = {0, kNoPart, 0};

@@ -58,6 +58,10 @@ std::vector<double> PartFactorWork(const Adjacency& graph,
                                    int dimension = 3,
                                    std::span<const double> part_scale = {});
 
+// The heaviest part's work over the mean (1 when every part is empty): what the factor balance
+// evens.
+double HeaviestOverMean(const std::vector<double>& work);
+
 struct FactorBalanceOptions {
   // Move vertices until the heaviest part's predicted work is within (1 + tolerance) × the mean.
   // 0 turns the refinement off. In [0, 1].
