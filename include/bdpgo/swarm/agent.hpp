@@ -66,7 +66,7 @@ struct AgentOptions {
   // `bench dgs` balances DGS's parts (docs/partition.md); tolerance 0 (the default) turns it
   // off. Off by default: at 0.03 it evened the parts' predicted work from 1.10–1.79 × the mean
   // to 1.02–1.03 on five datasets, but Cubicle's sessions then ended 38–118 % above the optimum
-  // against 8–20 % (docs/swarm.md).
+  // against 8–20 %, and Intel's with a failed robot 32 % against 2 % (docs/swarm.md).
   partition::FactorBalanceOptions factor_balance;
   // NeedSolvePGO's rate. Sessions of large graphs last longer than this, so it sets how much
   // of the robots' CPU DPGO takes: at 30 s the Grid (8000 keyframes, 10 robots) simulates in
